@@ -7,7 +7,8 @@ struct tracer_ops;
 /* The streamed uniform-grid tracer (tracers/grid/). */
 extern const struct tracer_ops grid_tracer;
 
-/* The same pipeline over the hierarchical grid (tracers/hgrid/). */
+/* The same pipeline over the hierarchical grid (entry in tracers/grid/grid.c,
+ * build in tracers/hgrid/). */
 extern const struct tracer_ops hgrid_tracer;
 
 /* The 4x4 packet BIH tracer, the paper's baseline (tracers/bih_packet/). */

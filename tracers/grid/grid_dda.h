@@ -92,6 +92,11 @@ static inline void dda_grid_blocks(struct dda_grid *g, const uint8_t *bbits, con
     g->jumps = jumps;
 }
 
+/* fminf and fmaxf without libm's call, for a first argument that is never
+ * NaN: a NaN second argument gives a, as fminf/fmaxf do. */
+static inline float dda_fmin(float a, float b) { return b < a ? b : a; }
+static inline float dda_fmax(float a, float b) { return b > a ? b : a; }
+
 static inline bool dda_bit(const uint8_t *bits, int32_t index)
 {
     return (bits[(uint32_t)index >> 3] >> ((uint32_t)index & 7u)) & 1u;
@@ -177,7 +182,7 @@ static inline bool dda_setup(struct dda *d, const struct dda_grid *g, v4f org, v
     tf = v4f_select(zero, v4f_select(inside, inf, ninf), tf);
     tn = v4f_insert(tn, 3, -INFINITY);
     tf = v4f_insert(tf, 3, INFINITY);
-    float enter = fmaxf(tmin, v4f_hmax(tn)), leave = fminf(tmax, v4f_hmin(tf));
+    float enter = dda_fmax(tmin, v4f_hmax(tn)), leave = dda_fmin(tmax, v4f_hmin(tf));
     if (!(enter <= leave))
         return false;
     *t0 = enter;
@@ -278,7 +283,9 @@ static inline int dda_skip_empty(struct dda *d, const struct dda_grid *g, v4f li
  * lanes, in parallel, as in Listing 1); the current cell holds the limit when
  * a stepped axis's tMax reaches it. On entering a block without triangles
  * the walk jumps across it. Returns the walk's end, or -1 to go on. */
-static inline int dda_step(struct dda *d, const struct dda_grid *g, const uint8_t *bits, v4f limit)
+static inline __attribute__((always_inline)) int dda_step(struct dda *d, const struct dda_grid *g,
+                                                         const uint8_t *bits, v4f limit,
+                                                         bool blocks)
 {
     v4f t = d->tmax;
     v4b axis = v4b_and(v4f_le(t, v4f_rotxyz1(t)), v4f_le(t, v4f_rotxyz2(t)));
@@ -289,7 +296,7 @@ static inline int dda_step(struct dda *d, const struct dda_grid *g, const uint8_
     d->index += d->index_step[v4b_movemask(axis) & 7];
     if (v4b_any(v4i_eq(d->cell, d->just_out)))
         return DDA_OUT;
-    if (g->bbits) {
+    if (blocks) {
         int entered = v4b_movemask(v4b_and(axis, v4i_eq(v4i_and(d->cell, v4i_splat(DDA_BLOCK - 1)),
                                                         d->block_entry))) & 7;
         if (entered) {
@@ -333,12 +340,35 @@ static inline enum dda_result dda_walk(struct dda *d, const struct dda_grid *g,
     if (r >= 0)
         return (enum dda_result)r;
     uint64_t n = 0;
-    do
-        n++;
-    while ((r = dda_step(d, g, bits, limit)) < 0);
+    /* Two loops, so that the common walk without block bits tests nothing
+     * for them per step. */
+    if (g->bbits)
+        do
+            n++;
+        while ((r = dda_step(d, g, bits, limit, true)) < 0);
+    else
+        do
+            n++;
+        while ((r = dda_step(d, g, bits, limit, false)) < 0);
     /* A stop at the limit did not step. */
     *steps += n - (r == DDA_LIMIT);
     return (enum dda_result)r;
+}
+
+/* Steps two walks together until one of them ends. */
+static inline __attribute__((always_inline)) void dda_steps2(struct dda *a, struct dda *b,
+                                                           const struct dda_grid *g,
+                                                           const uint8_t *bits, v4f la, v4f lb,
+                                                           int *xa, int *xb, uint64_t *steps,
+                                                           bool blocks)
+{
+    uint64_t n = 0;
+    while (*xa < 0 && *xb < 0) {
+        *xa = dda_step(a, g, bits, la, blocks);
+        *xb = dda_step(b, g, bits, lb, blocks);
+        n += 2 - (*xa == DDA_LIMIT) - (*xb == DDA_LIMIT);
+    }
+    *steps += n;
 }
 
 /* Two walks at once. Each step of a walk is one long dependency chain (the
@@ -353,13 +383,10 @@ static inline void dda_walk2(struct dda *a, struct dda *b, const struct dda_grid
     v4f la = v4f_splat(limit_a), lb = v4f_splat(limit_b);
     int xa = dda_start(a, g, bits, la, test_a);
     int xb = dda_start(b, g, bits, lb, test_b);
-    uint64_t n = 0;
-    while (xa < 0 && xb < 0) {
-        xa = dda_step(a, g, bits, la);
-        xb = dda_step(b, g, bits, lb);
-        n += 2 - (xa == DDA_LIMIT) - (xb == DDA_LIMIT);
-    }
-    *steps += n;
+    if (g->bbits)
+        dda_steps2(a, b, g, bits, la, lb, &xa, &xb, steps, true);
+    else
+        dda_steps2(a, b, g, bits, la, lb, &xa, &xb, steps, false);
     *ra = xa < 0 ? dda_walk(a, g, bits, limit_a, false, steps) : (enum dda_result)xa;
     *rb = xb < 0 ? dda_walk(b, g, bits, limit_b, false, steps) : (enum dda_result)xb;
 }

@@ -417,30 +417,32 @@ static void spawn(struct grid_worker *w, const struct ray *r, int parent_slot)
 
 /* --- one iteration ---------------------------------------------------------- */
 
-/* Walks every lane that needs it to its next non-empty top cell, two at a
- * time; a lane inside a sub-grid stays in its cell. */
-static void walk_lanes(struct grid_worker *w, struct lane *L, unsigned n, enum dda_result *res)
+/* Walks lane i to its next non-empty top cell, together with the next lane
+ * that needs a walk (two chains at once: dda_walk2); a lane inside a
+ * sub-grid stays in its cell. Fills res from i on; returns the first lane
+ * not yet walked. */
+static unsigned walk_from(struct grid_worker *w, struct lane *L, unsigned n, unsigned i,
+                          enum dda_result *res)
 {
-    unsigned todo[PIPE_RAYS], m = 0;
-    for (unsigned i = 0; i < n; i++) {
-        if (L[i].g->state == RS_SUB)
-            res[i] = DDA_FOUND;
-        else
-            todo[m++] = i;
+    if (L[i].g->state == RS_SUB) {
+        res[i] = DDA_FOUND;
+        return i + 1;
     }
-    for (unsigned k = 0; k < m; k += 2) {
-        struct lane *a = &L[todo[k]];
-        float la = fminf(a->g->t, a->g->t1);
-        if (k + 1 == m) {
-            res[todo[k]] = dda_walk(&a->d, &w->dg, w->bits, la, a->g->state == RS_UNTESTED,
-                                    &w->ctr->cells_stepped);
-            break;
-        }
-        struct lane *b = &L[todo[k + 1]];
-        dda_walk2(&a->d, &b->d, &w->dg, w->bits, la, fminf(b->g->t, b->g->t1),
-                  a->g->state == RS_UNTESTED, b->g->state == RS_UNTESTED, &res[todo[k]],
-                  &res[todo[k + 1]], &w->ctr->cells_stepped);
+    struct lane *a = &L[i];
+    float la = dda_fmin(a->g->t, a->g->t1);
+    unsigned j = i + 1;
+    while (j < n && L[j].g->state == RS_SUB)
+        res[j++] = DDA_FOUND;
+    if (j == n) {
+        res[i] = dda_walk(&a->d, &w->dg, w->bits, la, a->g->state == RS_UNTESTED,
+                          &w->ctr->cells_stepped);
+        return n;
     }
+    struct lane *b = &L[j];
+    dda_walk2(&a->d, &b->d, &w->dg, w->bits, la, dda_fmin(b->g->t, b->g->t1),
+              a->g->state == RS_UNTESTED, b->g->state == RS_UNTESTED, &res[i], &res[j],
+              &w->ctr->cells_stepped);
+    return j + 1;
 }
 
 /* The micro-cache (§3.5): the first earlier lane of this iteration whose key
@@ -488,7 +490,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
     struct gray *g = l->g;
     struct dda_grid sg = subgrid_of(&w->dg, l->d.cell);
     struct dda sd;
-    float limit = fminf(g->t, g->t1);
+    float limit = dda_fmin(g->t, g->t1);
     v4f org = vec_of(g->r.org), dir = vec_of(g->r.dir);
     enum dda_result r;
     /* The sub-grid walk shares the top walk's direction terms (no divisions). */
@@ -504,7 +506,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
                      &w->ctr->subcells_stepped);
     } else {
         /* Enter where the ray enters the top cell (or starts, if inside it). */
-        dda_enter(&sd, &sg, org, dir, fmaxf(g->r.tmin, dda_entry(&l->d)));
+        dda_enter(&sd, &sg, org, dir, dda_fmax(g->r.tmin, dda_entry(&l->d)));
         r = dda_walk(&sd, &sg, (const uint8_t *)rec->mask, limit, true,
                      &w->ctr->subcells_stepped);
     }
@@ -543,11 +545,13 @@ static void iterate(struct grid_worker *w, unsigned n)
     for (unsigned i = n; i < PIPE_RAYS; i++)
         keys[i] = -1;
     /* 1. Traverse to the next non-empty cell; load its record line, once per
-     * cell in the iteration (the micro-cache). */
+     * cell in the iteration (the micro-cache). A lane's load is issued as
+     * soon as its walk ends, so that it overlaps the following lanes' walks. */
     enum dda_result res[PIPE_RAYS];
-    walk_lanes(w, L, n, res);
     int loads = 0;
-    for (unsigned i = 0; i < n; i++) {
+    for (unsigned i = 0, walked = 0; i < n; i++) {
+        if (i == walked)
+            walked = walk_from(w, L, n, i, res);
         L[i].found = res[i] == DDA_FOUND;
         keys[i] = -1;
         w->slot[i].key = -1;

@@ -24,6 +24,8 @@
 
 /* --- helpers ---------------------------------------------------------------- */
 
+/* xorshift64 from a fixed seed, not tests/rng.h: this file's rays stay the
+ * sequence its tests were written against. */
 static uint64_t rng_next(uint64_t *s)
 {
     *s ^= *s << 13;

@@ -12,37 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-static const char *rtbench(void)
-{
-    const char *p = getenv("RTBENCH");
-    return p ? p : "build/rtbench";
-}
-
-/* Runs rtbench with args; returns the exit status; stdout and stderr into out, err. */
-static int run(const char *args, char *out, size_t out_size, char *err, size_t err_size)
-{
-    char errfile[] = "/tmp/rtbench-figures-err-XXXXXX";
-    int fd = mkstemp(errfile);
-    cr_assert(fd >= 0);
-    close(fd);
-    char cmd[2048];
-    snprintf(cmd, sizeof cmd, "%s %s 2>%s", rtbench(), args, errfile);
-    FILE *p = popen(cmd, "r");
-    cr_assert_not_null(p);
-    size_t n = fread(out, 1, out_size - 1, p);
-    out[n] = '\0';
-    int status = pclose(p);
-    FILE *f = fopen(errfile, "r");
-    n = f ? fread(err, 1, err_size - 1, f) : 0;
-    err[n] = '\0';
-    if (f)
-        fclose(f);
-    unlink(errfile);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+#include "tests/rtbench_run.h"
 
 /* The whole file (malloc'd, NUL-terminated), its size in *size; fails the test if missing. */
 static char *slurp(const char *dir, const char *name, size_t *size)
@@ -87,7 +58,7 @@ Test(figures, quick_fig5_writes_csv_json_plots_and_its_report_section, .timeout 
     static char out[1 << 16], err[1 << 16];
     char args[256];
     snprintf(args, sizeof args, "figures --quick --only fig5 --out %s", dir);
-    int rc = run(args, out, sizeof out, err, sizeof err);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
     cr_assert_eq(rc, 0, "rtbench %s: exit %d (stderr: %s)", args, rc, err);
     cr_assert(strstr(err, "fig5"), "a progress line names the figure: %s", err);
 
@@ -186,7 +157,7 @@ Test(figures, unknown_only_name_is_a_usage_error_that_names_it, .timeout = 30)
     static char out[1 << 14], err[1 << 14];
     char args[1200];
     snprintf(args, sizeof args, "figures --quick --only fig5,fig99 --out %s", sub);
-    int rc = run(args, out, sizeof out, err, sizeof err);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
     cr_assert_eq(rc, 2, "exit %d, expected 2 (stderr: %s)", rc, err);
     cr_assert(strstr(err, "fig99"), "the message names the bad figure: %s", err);
     cr_assert(strstr(err, "fig5") && strstr(err, "accuracy"), "and lists the known: %s", err);
@@ -201,7 +172,7 @@ Test(tiles, sweep_json_keeps_the_shapes_that_fit, .timeout = 60)
     const char *args = "tiles --scene spherebox:tris=5000 --tracer grid --width 64 --height 48 "
                        "--depth 1 --workers 1 --tiles 8x8,16x16,640x2 --repeats 1 --warmup 0 "
                        "--json";
-    int rc = run(args, out, sizeof out, err, sizeof err);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
     cr_assert_eq(rc, 0, "exit %d (stderr: %s)", rc, err);
     cJSON *j = cJSON_Parse(out);
     cr_assert_not_null(j, "one JSON object: %.200s", out);
@@ -222,11 +193,12 @@ Test(tiles, sweep_json_keeps_the_shapes_that_fit, .timeout = 60)
 Test(tiles, bad_tile_lists_exit_2_naming_the_value, .timeout = 30)
 {
     static char out[1 << 14], err[1 << 14];
-    int rc = run("tiles --tiles 8x8,9y9 --width 64 --height 64", out, sizeof out, err,
-                 sizeof err);
+    int rc = rtbench_run("tiles --tiles 8x8,9y9 --width 64 --height 64", out, sizeof out, err,
+                         sizeof err);
     cr_assert_eq(rc, 2, "exit %d (stderr: %s)", rc, err);
     cr_assert(strstr(err, "9y9"), "names the bad shape: %s", err);
-    rc = run("tiles --tiles 2000x1 --width 64 --height 64", out, sizeof out, err, sizeof err);
+    rc = rtbench_run("tiles --tiles 2000x1 --width 64 --height 64", out, sizeof out, err,
+                     sizeof err);
     cr_assert_eq(rc, 2, "exit %d (stderr: %s)", rc, err);
     cr_assert(strstr(err, "no shape fits"), "says why: %s", err);
 }

@@ -45,40 +45,8 @@
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 #include "tests/brute.h"
-
-/* ---- a fixed-seed PRNG ------------------------------------------------------ */
-
-struct rng {
-    uint64_t s;
-};
-
-static uint64_t rng_next(struct rng *r)
-{
-    uint64_t z = (r->s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-/* Uniform in [a, b). */
-static float rng_uniform(struct rng *r, float a, float b)
-{
-    double u = (double)(rng_next(r) >> 11) * (1.0 / 9007199254740992.0);
-    return (float)((double)a + u * ((double)b - (double)a));
-}
-
-static uint32_t rng_below(struct rng *r, uint32_t n) { return (uint32_t)(rng_next(r) % n); }
-
-/* A random direction (not normalised to exactly 1: the tracer must not care). */
-static void rng_dir(struct rng *r, float d[3])
-{
-    float l;
-    do {
-        for (int k = 0; k < 3; k++)
-            d[k] = rng_uniform(r, -1.0f, 1.0f);
-        l = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    } while (l < 0.01f || l > 1.0f);
-}
+#include "tests/fixture.h"
+#include "tests/rng.h"
 
 /* ---- hang guard ------------------------------------------------------------- */
 
@@ -762,71 +730,6 @@ Test(grid_dda, walk2_equals_two_walks)
 
 /* ---- part 2: nearest hits against brute force and Embree ------------------- */
 
-static struct scene *scene_begin(const char *name)
-{
-    struct scene *s = scene_new(name);
-    cr_assert_not_null(s);
-    struct err e = {0};
-    struct material m = {.ambient = {1, 1, 1}, .diffuse = {0.8f, 0.8f, 0.8f}, .ior = 1.0f,
-                         .texture = -1};
-    cr_assert_eq(scene_add_material(s, &m, &e), 0, "%s", e.msg);
-    return s;
-}
-
-static uint32_t add_tri(struct scene *s, const float a[3], const float b[3], const float c[3])
-{
-    float v[3][3];
-    memcpy(v[0], a, sizeof v[0]);
-    memcpy(v[1], b, sizeof v[1]);
-    memcpy(v[2], c, sizeof v[2]);
-    struct err e = {0};
-    cr_assert_eq(scene_add_triangle(s, (const float(*)[3])v, NULL, NULL, 0, &e), ERR_OK, "%s", e.msg);
-    return s->ntris - 1;
-}
-
-static void scene_end(struct scene *s)
-{
-    struct err e = {0};
-    cr_assert_eq(scene_finalize(s, &e), ERR_OK, "%s", e.msg);
-}
-
-static struct ray mkray(const float o[3], const float d[3], float tmin, float tmax,
-                        enum ray_kind kind)
-{
-    struct ray r;
-    memset(&r, 0, sizeof r);
-    memcpy(r.org, o, sizeof r.org);
-    memcpy(r.dir, d, sizeof r.dir);
-    r.tmin = tmin;
-    r.tmax = tmax;
-    r.weight[0] = r.weight[1] = r.weight[2] = 1.0f;
-    r.kind = (uint8_t)kind;
-    return r;
-}
-
-/* Traces n rays with ops (built from s under desc) on `workers` workers;
- * returns the summed counters. */
-static struct spe_counters trace(const struct tracer_ops *ops, const struct scene *s,
-                                 const struct tracer_desc *desc, const struct ray *rays,
-                                 struct hit *hits, uint32_t n, unsigned workers)
-{
-    struct err e = {0};
-    struct tracer *t = NULL;
-    struct build_stats bs;
-    cr_assert_eq(ops->build(s, desc, &t, &bs, &e), ERR_OK, "%s build: %s", ops->name, e.msg);
-    struct render_opts o = {0};
-    o.spe.workers = workers;
-    struct render_result res;
-    for (uint32_t i = 0; i < n; i++)
-        hits[i] = (struct hit){.t = -1.0f, .prim = 0xdeadbeefu};
-    cr_assert_eq(frame_trace(ops, t, s, rays, hits, n, &o, &res, &e), ERR_OK, "%s trace: %s",
-                 ops->name, e.msg);
-    struct spe_counters c = res.spe.sum;
-    render_result_free(&res);
-    ops->destroy(t);
-    return c;
-}
-
 struct tally {
     uint32_t rays, skipped, agree, hits, mismatch;
 };
@@ -876,9 +779,9 @@ static void check_rays(const char *label, const struct scene *s, const struct tr
     cr_assert(hg && he && ex);
     for (uint32_t i = 0; i < n; i++)
         ex[i] = brute_nearest(s, &rays[i]);
-    trace(&grid_tracer, s, desc, rays, hg, n, 2);
+    fixture_trace(&grid_tracer, s, desc, rays, hg, n, 2);
     struct tracer_desc none = {0};
-    trace(&embree_tracer, s, &none, rays, he, n, 2);
+    fixture_trace(&embree_tracer, s, &none, rays, he, n, 2);
     struct tally tg = compare("grid", s, rays, hg, ex, n);
     struct tally te = compare("embree", s, rays, he, ex, n);
     cr_log_info("%s: %u rays, %u left out as ambiguous, %u hits; grid agrees on %u, embree on "
@@ -911,7 +814,7 @@ static struct grid_params grid_planes(const struct scene *s, const struct tracer
 static struct scene *soup(const char *name, uint32_t n, float off, float size, float frac,
                           uint64_t seed)
 {
-    struct scene *s = scene_begin(name);
+    struct scene *s = fixture_scene_begin(name);
     struct rng r = {seed};
     for (uint32_t i = 0; i < n; i++) {
         float c[3], v[3][3];
@@ -920,16 +823,16 @@ static struct scene *soup(const char *name, uint32_t n, float off, float size, f
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 3; k++)
                 v[j][k] = c[k] + rng_uniform(&r, -0.5f, 0.5f) * frac * size;
-        add_tri(s, v[0], v[1], v[2]);
+        fixture_tri(s, v[0], v[1], v[2]);
     }
     float a[3] = {off, off, off}, b[3] = {off + 1e-3f * size, off, off},
           c2[3] = {off, off + 1e-3f * size, off};
-    add_tri(s, a, b, c2);
+    fixture_tri(s, a, b, c2);
     float e[3] = {off + size, off + size, off + size},
           f[3] = {off + size - 1e-3f * size, off + size, off + size},
           g[3] = {off + size, off + size - 1e-3f * size, off + size};
-    add_tri(s, e, f, g);
-    scene_end(s);
+    fixture_tri(s, e, f, g);
+    fixture_scene_end(s);
     return s;
 }
 
@@ -993,7 +896,8 @@ static struct ray *hard_rays(const struct grid_params *p, uint32_t n, uint64_t s
             tmin = rng_uniform(&r, 0, big / dl);
             tmax = tmin + rng_uniform(&r, 0, big / dl);
         }
-        rays[i] = mkray(o, d, tmin, tmax, rng_below(&r, 5) == 0 ? RAY_SHADOW : RAY_PRIMARY);
+        rays[i] = fixture_ray(o, d, tmin, tmax,
+                              rng_below(&r, 5) == 0 ? RAY_SHADOW : RAY_PRIMARY);
     }
     return rays;
 }
@@ -1040,15 +944,15 @@ Test(grid_trace, random_soup_far_from_origin) { soup_case("soup +1e4", 1e4f, 10.
  * cell in between must still win. */
 Test(grid_trace, large_quad_and_small_triangles)
 {
-    struct scene *s = scene_begin("quad and small triangles");
+    struct scene *s = fixture_scene_begin("quad and small triangles");
     const float zq = 5.3f;
     float q0[3] = {0, 0, zq}, q1[3] = {10, 0, zq}, q2[3] = {10, 10, zq}, q3[3] = {0, 10, zq};
-    uint32_t qa = add_tri(s, q0, q1, q2), qb = add_tri(s, q0, q2, q3);
+    uint32_t qa = fixture_tri(s, q0, q1, q2), qb = fixture_tri(s, q0, q2, q3);
     /* Bounds [0, 10]^3. */
     float c0[3] = {0, 0, 0}, c1[3] = {0.01f, 0, 0}, c2[3] = {0, 0.01f, 0};
     float d0[3] = {10, 10, 10}, d1[3] = {9.99f, 10, 10}, d2[3] = {10, 9.99f, 10};
-    add_tri(s, c0, c1, c2);
-    add_tri(s, d0, d1, d2);
+    fixture_tri(s, c0, c1, c2);
+    fixture_tri(s, d0, d1, d2);
     /* Ray row k at y = ys[k] runs from x = 0.5, z = 5.2 with slope 0.02 and
      * meets the quad at x = 5.5; its small triangle stands at x = xs[k]. */
     const float ys[] = {0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.5f, 7.5f, 8.5f};
@@ -1059,9 +963,9 @@ Test(grid_trace, large_quad_and_small_triangles)
         float zr = 5.2f + 0.02f * (xs[k] - 0.5f);
         float a[3] = {xs[k], ys[k] - 0.4f, zr - 0.1f}, b[3] = {xs[k], ys[k] + 0.4f, zr - 0.1f},
               c[3] = {xs[k], ys[k], zr + 0.1f};
-        small[k] = add_tri(s, a, b, c);
+        small[k] = fixture_tri(s, a, b, c);
     }
-    scene_end(s);
+    fixture_scene_end(s);
     const struct tracer_desc descs[] = {
         {.grid_max_cells = 1000, .grid_lambda = 1e4f},
         {.grid_max_cells = 8000, .grid_lambda = 1e4f},
@@ -1084,29 +988,29 @@ Test(grid_trace, large_quad_and_small_triangles)
             uint32_t nearest = xs[k] < 5.5f ? small[k] : HIT_NONE; /* HIT_NONE: the quad */
             float t_near = fminf(t_small, t_quad), t_far = fmaxf(t_small, t_quad);
             want[n] = nearest;
-            rays[n++] = mkray(o, d, 0, INFINITY, RAY_PRIMARY);
+            rays[n++] = fixture_ray(o, d, 0, INFINITY, RAY_PRIMARY);
             /* the same line from the other end: the other triangle is nearer */
             float o2[3] = {10.5f, ys[k], 5.2f + 0.2f}, dr[3] = {-1, 0, -0.02f};
             want[n] = xs[k] > 5.5f ? small[k] : HIT_NONE;
-            rays[n++] = mkray(o2, dr, 0, INFINITY, RAY_PRIMARY);
+            rays[n++] = fixture_ray(o2, dr, 0, INFINITY, RAY_PRIMARY);
             /* a range that starts past the nearer one: the farther one */
             want[n] = xs[k] < 5.5f ? HIT_NONE : small[k];
-            rays[n++] = mkray(o, d, 0.5f * (t_near + t_far), INFINITY, RAY_PRIMARY);
+            rays[n++] = fixture_ray(o, d, 0.5f * (t_near + t_far), INFINITY, RAY_PRIMARY);
             /* a range that ends before both: a miss */
             want[n] = HIT_NONE - 1; /* marks an expected miss */
-            rays[n++] = mkray(o, d, 0, t_near - 0.5f, RAY_PRIMARY);
+            rays[n++] = fixture_ray(o, d, 0, t_near - 0.5f, RAY_PRIMARY);
             /* shadow rays: before both, between, after both */
             want[n] = HIT_NONE - 1;
-            rays[n++] = mkray(o, d, 0, t_near - 0.5f, RAY_SHADOW);
+            rays[n++] = fixture_ray(o, d, 0, t_near - 0.5f, RAY_SHADOW);
             want[n] = nearest;
-            rays[n++] = mkray(o, d, 0, 0.5f * (t_near + t_far), RAY_SHADOW);
+            rays[n++] = fixture_ray(o, d, 0, 0.5f * (t_near + t_far), RAY_SHADOW);
             want[n] = xs[k] < 5.5f ? HIT_NONE : small[k];
-            rays[n++] = mkray(o, d, 0.5f * (t_near + t_far), INFINITY, RAY_SHADOW);
+            rays[n++] = fixture_ray(o, d, 0.5f * (t_near + t_far), INFINITY, RAY_SHADOW);
             want[n] = HIT_NONE - 1;
-            rays[n++] = mkray(o, d, t_far + 0.5f, INFINITY, RAY_SHADOW);
+            rays[n++] = fixture_ray(o, d, t_far + 0.5f, INFINITY, RAY_SHADOW);
         }
         struct hit hits[ROWS * 8];
-        trace(&grid_tracer, s, &descs[di], rays, hits, n, 1);
+        fixture_trace(&grid_tracer, s, &descs[di], rays, hits, n, 1);
         int bad = 0;
         for (uint32_t i = 0; i < n; i++) {
             bool want_miss = want[i] == HIT_NONE - 1;
@@ -1177,10 +1081,10 @@ Test(grid_trace, triangles_on_cell_walls)
                 v[2][b] = plane[b][i0], v[2][c] = plane[c][k1];
                 if (j == 2) /* slanted: its far vertex one cell off the wall */
                     v[2][a] = plane[a][i + 1 < p.res[a] ? i + 1 : i - 1];
-                add_tri(s, v[0], v[1], v[2]);
+                fixture_tri(s, v[0], v[1], v[2]);
             }
     uint32_t last = s->ntris;
-    scene_end(s);
+    fixture_scene_end(s);
     for (size_t di = 0; di < sizeof descs / sizeof descs[0]; di++) {
         struct grid_params q = grid_planes(s, &descs[di]);
         cr_assert(memcmp(q.lo, p.lo, sizeof p.lo) == 0 &&
@@ -1221,7 +1125,7 @@ Test(grid_trace, triangles_on_cell_walls)
                     d[k] = rng_below(&r, 2) ? 0.0f : -0.0f;
         if (d[0] == 0 && d[1] == 0 && d[2] == 0)
             d[0] = 1;
-        rays[i] = mkray(o, d, 0, INFINITY, i % 5 == 4 ? RAY_SHADOW : RAY_PRIMARY);
+        rays[i] = fixture_ray(o, d, 0, INFINITY, i % 5 == 4 ? RAY_SHADOW : RAY_PRIMARY);
     }
     for (size_t di = 0; di < sizeof descs / sizeof descs[0]; di++)
         check_rays(descs[di].watertight ? "walls, watertight" : "walls", s, &descs[di], rays, N,
@@ -1236,7 +1140,7 @@ Test(grid_trace, triangles_on_cell_walls)
  * walks do jump (and never without it). */
 Test(grid_trace, block_skipping_same_hits)
 {
-    struct scene *s = scene_begin("two clusters");
+    struct scene *s = fixture_scene_begin("two clusters");
     struct rng r = {77};
     for (int i = 0; i < 160; i++) {
         float base = i % 2 ? 17.0f : 0.0f, v[3][3];
@@ -1245,9 +1149,9 @@ Test(grid_trace, block_skipping_same_hits)
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 3; k++)
                 v[j][k] = c[k] + rng_uniform(&r, -0.4f, 0.4f);
-        add_tri(s, v[0], v[1], v[2]);
+        fixture_tri(s, v[0], v[1], v[2]);
     }
-    scene_end(s);
+    fixture_scene_end(s);
     const struct tracer_desc skip = {.grid_lambda = 400.0f, .grid_max_cells = 64000,
                                      .block_skip = true};
     const struct tracer_desc noskip = {.grid_lambda = 400.0f, .grid_max_cells = 64000};
@@ -1267,15 +1171,15 @@ Test(grid_trace, block_skipping_same_hits)
         }
         if (i % 7 == 0)
             d[rng_below(&r, 3)] = rng_below(&r, 2) ? 0.0f : -0.0f;
-        rays[i] = mkray(o, d, i % 3 == 0 ? 0.5f : 0.0f, INFINITY,
-                        i % 5 == 0 ? RAY_SHADOW : RAY_PRIMARY);
+        rays[i] = fixture_ray(o, d, i % 3 == 0 ? 0.5f : 0.0f, INFINITY,
+                              i % 5 == 0 ? RAY_SHADOW : RAY_PRIMARY);
     }
     check_rays("two clusters, block skipping", s, &skip, rays, N, 0.05);
     check_rays("two clusters, no block skipping", s, &noskip, rays, N, 0.05);
     struct hit *h1 = calloc(N, sizeof *h1), *h2 = calloc(N, sizeof *h2);
     cr_assert(h1 && h2);
-    struct spe_counters c1 = trace(&grid_tracer, s, &skip, rays, h1, N, 2);
-    struct spe_counters c2 = trace(&grid_tracer, s, &noskip, rays, h2, N, 2);
+    struct spe_counters c1 = fixture_trace(&grid_tracer, s, &skip, rays, h1, N, 2);
+    struct spe_counters c2 = fixture_trace(&grid_tracer, s, &noskip, rays, h2, N, 2);
     cr_assert_eq(memcmp(h1, h2, N * sizeof *h1), 0, "block skipping changes hits");
     cr_log_info("two clusters: %llu cells stepped and %llu block jumps with skipping, %llu "
                 "cells without", (unsigned long long)c1.cells_stepped,
@@ -1299,8 +1203,8 @@ static void add_box(struct scene *s, const float lo[3], const float hi[3])
     static const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
                                     {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
     for (int f = 0; f < 6; f++) {
-        add_tri(s, v[faces[f][0]], v[faces[f][1]], v[faces[f][2]]);
-        add_tri(s, v[faces[f][0]], v[faces[f][2]], v[faces[f][3]]);
+        fixture_tri(s, v[faces[f][0]], v[faces[f][1]], v[faces[f][2]]);
+        fixture_tri(s, v[faces[f][0]], v[faces[f][2]], v[faces[f][3]]);
     }
 }
 
@@ -1309,10 +1213,10 @@ static void add_box(struct scene *s, const float lo[3], const float hi[3])
  * with signed zeros; from outside through the faces and past the cube. */
 Test(grid_trace, unit_cube)
 {
-    struct scene *s = scene_begin("unit cube");
+    struct scene *s = fixture_scene_begin("unit cube");
     float lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
     add_box(s, lo, hi);
-    scene_end(s);
+    fixture_scene_end(s);
     enum { N = 2000 };
     struct ray *rays = calloc(N, sizeof *rays);
     cr_assert_not_null(rays);
@@ -1338,7 +1242,7 @@ Test(grid_trace, unit_cube)
         } else {
             rng_dir(&r, d);
         }
-        rays[i] = mkray(o, d, 0, INFINITY, i % 7 == 0 ? RAY_SHADOW : RAY_PRIMARY);
+        rays[i] = fixture_ray(o, d, 0, INFINITY, i % 7 == 0 ? RAY_SHADOW : RAY_PRIMARY);
     }
     /* A quarter of the rays aim at edges and vertices: ambiguous for the
      * brute force, checked below by their known distance instead. */
@@ -1350,7 +1254,7 @@ Test(grid_trace, unit_cube)
     struct hit *h = calloc(N, sizeof *h);
     cr_assert_not_null(h);
     for (size_t c = 0; c < NCONFIGS; c++) {
-        trace(&grid_tracer, s, &CONFIGS[c], rays, h, N, 2);
+        fixture_trace(&grid_tracer, s, &CONFIGS[c], rays, h, N, 2);
         uint32_t miss = 0, wrong = 0, inside = 0;
         for (uint32_t i = 0; i < N; i++) {
             if (i % 4 == 3)
@@ -1388,10 +1292,10 @@ Test(grid_trace, unit_cube)
  * the wall behind them. */
 static void degenerate_case(bool watertight)
 {
-    struct scene *s = scene_begin("degenerate");
+    struct scene *s = fixture_scene_begin("degenerate");
     float wall[4][3] = {{-16, -16, 6}, {16, -16, 6}, {16, 16, 6}, {-16, 16, 6}};
-    uint32_t w0 = add_tri(s, wall[0], wall[1], wall[2]);
-    uint32_t w1 = add_tri(s, wall[0], wall[2], wall[3]);
+    uint32_t w0 = fixture_tri(s, wall[0], wall[1], wall[2]);
+    uint32_t w1 = fixture_tri(s, wall[0], wall[2], wall[3]);
     /* Exactly degenerate in float: b - a = 2 (m - a) for the collinear ones. */
     static const float tri[][3][3] = {
         {{0.3f, 0.2f, 1}, {0.3f, 0.2f, 1}, {0.3f, 0.2f, 1}},          /* a point */
@@ -1405,9 +1309,9 @@ static void degenerate_case(bool watertight)
     enum { NT = sizeof tri / sizeof tri[0] };
     uint32_t first = s->ntris;
     for (int i = 0; i < NT; i++)
-        add_tri(s, tri[i][0], tri[i][1], tri[i][2]);
+        fixture_tri(s, tri[i][0], tri[i][1], tri[i][2]);
     uint32_t last = s->ntris;
-    scene_end(s);
+    fixture_scene_end(s);
     for (uint32_t i = first; i < last; i++)
         cr_assert(brute_degenerate(&s->tris[i]), "triangle %u must have zero area", i);
     /* From three eyes through each vertex and through points along each
@@ -1426,10 +1330,11 @@ static void degenerate_case(bool watertight)
                     p[k] = p0[k] + fr[f] * (p1[k] - p0[k]);
                 for (int j = 0; j < 3; j++) {
                     float d[3] = {p[0] - eyes[j][0], p[1] - eyes[j][1], p[2] - eyes[j][2]};
-                    rays[n++] = mkray(eyes[j], d, 0, INFINITY, j == 2 ? RAY_SHADOW : RAY_PRIMARY);
+                    rays[n++] = fixture_ray(eyes[j], d, 0, INFINITY,
+                                            j == 2 ? RAY_SHADOW : RAY_PRIMARY);
                 }
                 float o2[3] = {p[0], p[1], p[2] - 0.5f}, d2[3] = {0, 0, 1};
-                rays[n++] = mkray(o2, d2, 0, INFINITY, RAY_PRIMARY);
+                rays[n++] = fixture_ray(o2, d2, 0, INFINITY, RAY_PRIMARY);
             }
     const struct tracer_desc descs[] = {{.watertight = watertight},
                                         {.grid_lambda = 200, .watertight = watertight},
@@ -1437,7 +1342,7 @@ static void degenerate_case(bool watertight)
     int bad = 0;
     for (size_t di = 0; di < sizeof descs / sizeof descs[0]; di++) {
         struct hit h[NR];
-        trace(&grid_tracer, s, &descs[di], rays, h, n, 1);
+        fixture_trace(&grid_tracer, s, &descs[di], rays, h, n, 1);
         for (uint32_t i = 0; i < n; i++) {
             if (h[i].prim >= first && h[i].prim < last) {
                 if (bad++ < 12)
@@ -1473,7 +1378,7 @@ Test(grid_trace, degenerate_triangles_never_hit_watertight)
  * rays from above, from below and at grazing angles agree with brute force. */
 Test(grid_trace, flat_scene)
 {
-    struct scene *s = scene_begin("flat");
+    struct scene *s = fixture_scene_begin("flat");
     struct rng r = {5};
     for (int i = 0; i < 200; i++) {
         float c[2] = {rng_uniform(&r, 0, 10), rng_uniform(&r, 0, 10)}, v[3][3];
@@ -1482,9 +1387,9 @@ Test(grid_trace, flat_scene)
             v[j][1] = c[1] + rng_uniform(&r, -0.6f, 0.6f);
             v[j][2] = 0.0f;
         }
-        add_tri(s, v[0], v[1], v[2]);
+        fixture_tri(s, v[0], v[1], v[2]);
     }
-    scene_end(s);
+    fixture_scene_end(s);
     cr_assert_eq(s->bounds_lo[2], 0.0f);
     cr_assert_eq(s->bounds_hi[2], 0.0f);
     for (size_t c = 0; c < NCONFIGS; c++) {
@@ -1519,7 +1424,8 @@ Test(grid_trace, flat_scene)
             } else { /* starting on the plane, leaving it */
                 rng_dir(&r, d);
             }
-            rays[i] = mkray(o, d, k == 3 ? 1e-3f : 0.0f, INFINITY, i % 5 == 0 ? RAY_SHADOW : RAY_PRIMARY);
+            rays[i] = fixture_ray(o, d, k == 3 ? 1e-3f : 0.0f, INFINITY,
+                                  i % 5 == 0 ? RAY_SHADOW : RAY_PRIMARY);
         }
         char label[64];
         snprintf(label, sizeof label, "flat, %s", CONFIG_NAMES[c]);
@@ -1528,12 +1434,12 @@ Test(grid_trace, flat_scene)
          * of a triangle (its determinant is zero). */
         struct ray side[4];
         float o1[3] = {-1, 5, 0}, dx[3] = {1, 0, 0}, o2[3] = {5, -1, 0}, dy[3] = {-0.0f, 1, -0.0f};
-        side[0] = mkray(o1, dx, 0, INFINITY, RAY_PRIMARY);
-        side[1] = mkray(o2, dy, 0, INFINITY, RAY_PRIMARY);
-        side[2] = mkray(o1, dx, 0, INFINITY, RAY_SHADOW);
-        side[3] = mkray(o2, dy, 0, INFINITY, RAY_SHADOW);
+        side[0] = fixture_ray(o1, dx, 0, INFINITY, RAY_PRIMARY);
+        side[1] = fixture_ray(o2, dy, 0, INFINITY, RAY_PRIMARY);
+        side[2] = fixture_ray(o1, dx, 0, INFINITY, RAY_SHADOW);
+        side[3] = fixture_ray(o2, dy, 0, INFINITY, RAY_SHADOW);
         struct hit hs[4];
-        trace(&grid_tracer, s, &CONFIGS[c], side, hs, 4, 1);
+        fixture_trace(&grid_tracer, s, &CONFIGS[c], side, hs, 4, 1);
         for (int i = 0; i < 4; i++)
             cr_log_info("flat, %s: ray in the plane %d: prim %u", CONFIG_NAMES[c], i,
                         hs[i].prim);
@@ -1545,15 +1451,15 @@ Test(grid_trace, flat_scene)
 /* The empty scene: every ray misses (and nothing crashes). */
 Test(grid_trace, empty_scene)
 {
-    struct scene *s = scene_begin("empty");
-    scene_end(s);
+    struct scene *s = fixture_scene_begin("empty");
+    fixture_scene_end(s);
     struct grid_params p = grid_planes(s, &(struct tracer_desc){0});
     cr_assert(p.ncells >= 1);
     struct ray *rays = hard_rays(&p, 500, 11);
     struct hit *h = calloc(500, sizeof *h);
     cr_assert_not_null(h);
     for (size_t c = 0; c < NCONFIGS; c++) {
-        trace(&grid_tracer, s, &CONFIGS[c], rays, h, 500, 2);
+        fixture_trace(&grid_tracer, s, &CONFIGS[c], rays, h, 500, 2);
         for (uint32_t i = 0; i < 500; i++)
             cr_assert_eq(h[i].prim, HIT_NONE, "%s: ray %u hits prim %u in an empty scene",
                          CONFIG_NAMES[c], i, h[i].prim);
@@ -1567,15 +1473,15 @@ Test(grid_trace, empty_scene)
  * z = 3, 5 and 7, rays along +z through all three. */
 Test(grid_trace, ray_range_cuts_triangles)
 {
-    struct scene *s = scene_begin("three squares");
+    struct scene *s = fixture_scene_begin("three squares");
     const float zs[3] = {3, 5, 7};
     for (int k = 0; k < 3; k++) {
         float a[3] = {-2, -2, zs[k]}, b[3] = {2, -2, zs[k]}, c[3] = {2, 2, zs[k]},
               d[3] = {-2, 2, zs[k]};
-        add_tri(s, a, b, c);
-        add_tri(s, a, c, d);
+        fixture_tri(s, a, b, c);
+        fixture_tri(s, a, c, d);
     }
-    scene_end(s);
+    fixture_scene_end(s);
     struct {
         float tmin, tmax;
         int want; /* square index, or -1 for a miss */
@@ -1591,16 +1497,16 @@ Test(grid_trace, ray_range_cuts_triangles)
     const float o2[3] = {0.3f, -0.2f, 10}, d2[3] = {0.0f, -0.0f, -1};
     const float o3[3] = {-0.6f, 0.6f, 0}, d3[3] = {0.1f, -0.1f, 1};
     for (uint32_t i = 0; i < NC; i++) {
-        rays[n++] = mkray(o, d, cases[i].tmin, cases[i].tmax, RAY_PRIMARY);
-        rays[n++] = mkray(o, d, cases[i].tmin, cases[i].tmax, RAY_SHADOW);
-        rays[n++] = mkray(o2, d2, cases[i].tmin, cases[i].tmax, RAY_PRIMARY);
-        rays[n++] = mkray(o3, d3, cases[i].tmin, cases[i].tmax, RAY_PRIMARY);
+        rays[n++] = fixture_ray(o, d, cases[i].tmin, cases[i].tmax, RAY_PRIMARY);
+        rays[n++] = fixture_ray(o, d, cases[i].tmin, cases[i].tmax, RAY_SHADOW);
+        rays[n++] = fixture_ray(o2, d2, cases[i].tmin, cases[i].tmax, RAY_PRIMARY);
+        rays[n++] = fixture_ray(o3, d3, cases[i].tmin, cases[i].tmax, RAY_PRIMARY);
     }
     const struct tracer_desc descs[] = {{0}, {.grid_lambda = 300}, {.grid_max_cells = 1},
                                         {.grid_lambda = 300, .watertight = true}};
     for (size_t di = 0; di < sizeof descs / sizeof descs[0]; di++) {
         struct hit h[NC * 4];
-        trace(&grid_tracer, s, &descs[di], rays, h, n, 1);
+        fixture_trace(&grid_tracer, s, &descs[di], rays, h, n, 1);
         for (uint32_t i = 0; i < NC; i++) {
             int want = cases[i].want;
             uint32_t p0 = h[4 * i].prim, p1 = h[4 * i + 1].prim;
@@ -1701,7 +1607,7 @@ static uint32_t closed_mesh_escapes(const struct scene *s, const struct mesh *m,
         float d[3];
         for (int k = 0; k < 3; k++)
             d[k] = m->v[i][k] - inside[k];
-        rays[n++] = mkray(inside, d, 0, INFINITY, RAY_PRIMARY);
+        rays[n++] = fixture_ray(inside, d, 0, INFINITY, RAY_PRIMARY);
     }
     static const float fr[3] = {0.5f, 0.25f, 0.8125f};
     for (uint32_t i = 0; i < m->nf; i++)
@@ -1711,12 +1617,12 @@ static uint32_t closed_mesh_escapes(const struct scene *s, const struct mesh *m,
                 float d[3];
                 for (int k = 0; k < 3; k++)
                     d[k] = (a[k] + fr[j] * (b[k] - a[k])) - inside[k];
-                rays[n++] = mkray(inside, d, 0, INFINITY, RAY_PRIMARY);
+                rays[n++] = fixture_ray(inside, d, 0, INFINITY, RAY_PRIMARY);
             }
         }
     struct hit *h = calloc(n, sizeof *h);
     cr_assert_not_null(h);
-    trace(&grid_tracer, s, desc, rays, h, n, 2);
+    fixture_trace(&grid_tracer, s, desc, rays, h, n, 2);
     uint32_t escapes = 0;
     for (uint32_t i = 0; i < n; i++)
         escapes += h[i].prim == HIT_NONE;
@@ -1729,10 +1635,10 @@ static uint32_t closed_mesh_escapes(const struct scene *s, const struct mesh *m,
 static void watertight_case(const char *name, const float c[3], float rad)
 {
     struct mesh m = sphere_mesh(c, rad, 3);
-    struct scene *s = scene_begin(name);
+    struct scene *s = fixture_scene_begin(name);
     for (uint32_t i = 0; i < m.nf; i++)
-        add_tri(s, m.v[m.f[i][0]], m.v[m.f[i][1]], m.v[m.f[i][2]]);
-    scene_end(s);
+        fixture_tri(s, m.v[m.f[i][0]], m.v[m.f[i][1]], m.v[m.f[i][2]]);
+    fixture_scene_end(s);
     const float offs[3][3] = {{0, 0, 0}, {0.11f, -0.07f, 0.05f}, {-0.31f, 0.22f, -0.4f}};
     uint32_t mt_total = 0, wt_total = 0, rays_total = 0;
     for (int oi = 0; oi < 3; oi++) {
@@ -1783,7 +1689,7 @@ Test(grid_trace, watertight_closed_mesh_far_from_origin)
  * centre vertex and through every shared edge hit it in watertight mode. */
 Test(grid_trace, watertight_fan)
 {
-    struct scene *s = scene_begin("fan");
+    struct scene *s = fixture_scene_begin("fan");
     enum { K = 17 };
     float centre[3] = {0.1f, -0.2f, 0}, rim[K][3];
     for (int i = 0; i < K; i++) {
@@ -1793,8 +1699,8 @@ Test(grid_trace, watertight_fan)
         rim[i][2] = (float)(0.05 * sin(3 * a)); /* not quite flat */
     }
     for (int i = 0; i < K; i++)
-        add_tri(s, centre, rim[i], rim[(i + 1) % K]);
-    scene_end(s);
+        fixture_tri(s, centre, rim[i], rim[(i + 1) % K]);
+    fixture_scene_end(s);
     enum { PER = 40 };
     struct ray rays[K * PER + 8];
     uint32_t n = 0;
@@ -1810,12 +1716,12 @@ Test(grid_trace, watertight_fan)
             o[2] = 2.0f;
             for (int k = 0; k < 3; k++)
                 d[k] = p[k] - o[k];
-            rays[n++] = mkray(o, d, 0, INFINITY, RAY_PRIMARY);
+            rays[n++] = fixture_ray(o, d, 0, INFINITY, RAY_PRIMARY);
         }
     for (int j = 0; j < 8; j++) {
         float o[3] = {centre[0] + rng_uniform(&r, -1, 1), centre[1] + rng_uniform(&r, -1, 1), -3};
         float d[3] = {centre[0] - o[0], centre[1] - o[1], centre[2] - o[2]};
-        rays[n++] = mkray(o, d, 0, INFINITY, RAY_PRIMARY);
+        rays[n++] = fixture_ray(o, d, 0, INFINITY, RAY_PRIMARY);
     }
     struct hit h[K * PER + 8];
     const float lambdas[3] = {0.0f, 50.0f, 500.0f};
@@ -1823,10 +1729,10 @@ Test(grid_trace, watertight_fan)
     for (int li = 0; li < 3; li++) {
         struct tracer_desc mt = {.grid_lambda = lambdas[li]};
         struct tracer_desc wt = {.grid_lambda = lambdas[li], .watertight = true};
-        trace(&grid_tracer, s, &mt, rays, h, n, 1);
+        fixture_trace(&grid_tracer, s, &mt, rays, h, n, 1);
         for (uint32_t i = 0; i < n; i++)
             mt_miss += h[i].prim == HIT_NONE;
-        trace(&grid_tracer, s, &wt, rays, h, n, 1);
+        fixture_trace(&grid_tracer, s, &wt, rays, h, n, 1);
         for (uint32_t i = 0; i < n; i++) {
             wt_miss += h[i].prim == HIT_NONE;
             if (h[i].prim == HIT_NONE)
@@ -1848,13 +1754,13 @@ Test(grid_trace, watertight_fan)
 /* NaN and Inf in origins and directions: a miss, no crash, no hang. */
 static void nan_inf_case(bool nan_origins)
 {
-    struct scene *s = scene_begin("cube for NaN");
+    struct scene *s = fixture_scene_begin("cube for NaN");
     float lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
     add_box(s, lo, hi);
     /* a second box so the grid has empty cells around the first */
     float lo2[3] = {3, 3, 3}, hi2[3] = {4, 4, 4};
     add_box(s, lo2, hi2);
-    scene_end(s);
+    fixture_scene_end(s);
     const float nan = NAN, inf = INFINITY;
     const float inf_o[][3] = {{inf, 0, 0},     {-inf, 0, 0}, {0, 0, inf},
                               {inf, inf, inf}, {-inf, 2, 2}, {0, -inf, 0.5f}};
@@ -1873,18 +1779,18 @@ static void nan_inf_case(bool nan_origins)
         enum ray_kind k = kind ? RAY_SHADOW : RAY_PRIMARY;
         for (int i = 0; i < NO; i++)
             for (int j = 0; j < NG; j++)
-                rays[n++] = mkray(bad_o[i], good_d[j], 0, INFINITY, k);
+                rays[n++] = fixture_ray(bad_o[i], good_d[j], 0, INFINITY, k);
         for (int i = 0; i < ND && !nan_origins; i++)
             for (int j = 0; j < NG; j++)
-                rays[n++] = mkray(good_o[j], bad_d[i], 0, INFINITY, k);
+                rays[n++] = fixture_ray(good_o[j], bad_d[i], 0, INFINITY, k);
         for (int i = 0; i < NO; i++)
             for (int j = 0; j < ND; j++)
-                rays[n++] = mkray(bad_o[i], bad_d[j], 0, INFINITY, k);
+                rays[n++] = fixture_ray(bad_o[i], bad_d[j], 0, INFINITY, k);
     }
     const struct tracer_desc descs[] = {{0}, {.grid_lambda = 100}, {.watertight = true}};
     for (size_t di = 0; di < sizeof descs / sizeof descs[0]; di++) {
         struct hit h[sizeof rays / sizeof rays[0]];
-        trace(&grid_tracer, s, &descs[di], rays, h, n, 1);
+        fixture_trace(&grid_tracer, s, &descs[di], rays, h, n, 1);
         int bad = 0;
         for (uint32_t i = 0; i < n; i++)
             if (h[i].prim != HIT_NONE) {
@@ -1916,27 +1822,15 @@ Test(grid_trace, nan_origin_rays_miss)
 
 /* ---- part 3: images ---------------------------------------------------------- */
 
-struct image {
-    float *px;
-    size_t bytes;
-    struct spe_counters c;
-};
-
-static struct image render(const struct tracer_ops *ops, struct tracer *t, const struct scene *s,
-                           unsigned workers, uint32_t tw, uint32_t th, enum dma_mode dma)
+static struct fixture_image render(const struct tracer_ops *ops, struct tracer *t,
+                                   const struct scene *s, unsigned workers, uint32_t tw,
+                                   uint32_t th, enum dma_mode dma)
 {
     struct render_opts o = {.width = 160, .height = 128, .tile_w = tw, .tile_h = th};
     o.spe.workers = workers;
     o.spe.dma = dma;
     o.shade.max_depth = 5;
-    struct render_result r;
-    struct err e = {0};
-    cr_assert_eq(frame_render(ops, t, s, &o, &r, &e), ERR_OK, "render %ux%u, %u workers: %s", tw,
-                 th, workers, e.msg);
-    struct image im = {r.frame, (size_t)r.width * r.height * 4 * sizeof(float), r.spe.sum};
-    r.frame = NULL;
-    render_result_free(&r);
-    return im;
+    return fixture_render(ops, t, s, &o);
 }
 
 static struct tracer *build_grid(const struct scene *s, const struct tracer_desc *d)
@@ -1961,12 +1855,12 @@ Test(grid_image, workers_and_tile_shapes_identical)
     struct scene *s = spherebox();
     struct tracer_desc d = {0};
     struct tracer *t = build_grid(s, &d);
-    struct image ref = render(&grid_tracer, t, s, 1, 32, 32, DMA_PREFETCH);
+    struct fixture_image ref = render(&grid_tracer, t, s, 1, 32, 32, DMA_PREFETCH);
     cr_assert_gt(ref.c.rays_reflect, 0, "spherebox must spawn secondary rays");
     const uint32_t shapes[][3] = {{2, 32, 32}, {1, 8, 8}, {2, 8, 8}, {2, 640, 2}, {1, 640, 2}};
     for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++) {
-        struct image im = render(&grid_tracer, t, s, shapes[i][0], shapes[i][1], shapes[i][2],
-                                 DMA_PREFETCH);
+        struct fixture_image im = render(&grid_tracer, t, s, shapes[i][0], shapes[i][1],
+                                         shapes[i][2], DMA_PREFETCH);
         cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0,
                      "%u workers, %ux%u tiles: the image differs from 1 worker, 32x32",
                      shapes[i][0], shapes[i][1], shapes[i][2]);
@@ -1980,7 +1874,7 @@ Test(grid_image, workers_and_tile_shapes_identical)
     struct build_stats bs;
     struct err e = {0};
     cr_assert_eq(embree_tracer.build(s, &d, &te, &bs, &e), ERR_OK, "%s", e.msg);
-    struct image em = render(&embree_tracer, te, s, 2, 32, 32, DMA_PREFETCH);
+    struct fixture_image em = render(&embree_tracer, te, s, 2, 32, 32, DMA_PREFETCH);
     uint32_t differ = 0, npx = 160 * 128;
     for (uint32_t i = 0; i < npx; i++)
         for (int k = 0; k < 3; k++)
@@ -2003,14 +1897,14 @@ Test(grid_image, switches_keep_the_image)
     struct scene *s = spherebox();
     struct tracer_desc d0 = {0};
     struct tracer *t0 = build_grid(s, &d0);
-    struct image ref = render(&grid_tracer, t0, s, 2, 32, 32, DMA_PREFETCH);
+    struct fixture_image ref = render(&grid_tracer, t0, s, 2, 32, 32, DMA_PREFETCH);
     cr_assert_gt(ref.c.microcache_hits, 0, "the micro-cache must hit on spherebox");
     cr_assert_gt(ref.c.direct_secondary_hits, 0, "secondary rays must start in loaded cells");
     cr_assert_gt(ref.c.packet_tests, 0);
 
     struct tracer_desc dm = {.no_microcache = true};
     struct tracer *tm = build_grid(s, &dm);
-    struct image im = render(&grid_tracer, tm, s, 2, 32, 32, DMA_PREFETCH);
+    struct fixture_image im = render(&grid_tracer, tm, s, 2, 32, 32, DMA_PREFETCH);
     cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "no_microcache changes the image");
     cr_assert_eq(im.c.microcache_hits, 0, "no_microcache: %llu micro-cache hits",
                  (unsigned long long)im.c.microcache_hits);
@@ -2070,11 +1964,11 @@ Test(grid_image, dma_checking_mode_same_image)
     struct scene *s = spherebox();
     struct tracer_desc d = {0};
     struct tracer *t = build_grid(s, &d);
-    struct image ref = render(&grid_tracer, t, s, 2, 32, 32, DMA_PREFETCH);
-    struct image chk = render(&grid_tracer, t, s, 2, 32, 32, DMA_CHECKING);
+    struct fixture_image ref = render(&grid_tracer, t, s, 2, 32, 32, DMA_PREFETCH);
+    struct fixture_image chk = render(&grid_tracer, t, s, 2, 32, 32, DMA_CHECKING);
     cr_assert_eq(memcmp(chk.px, ref.px, ref.bytes), 0, "DMA checking mode changes the image");
     cr_assert_eq(chk.c.rays, ref.c.rays);
-    struct image eager = render(&grid_tracer, t, s, 1, 640, 2, DMA_EAGER);
+    struct fixture_image eager = render(&grid_tracer, t, s, 1, 640, 2, DMA_EAGER);
     cr_assert_eq(memcmp(eager.px, ref.px, ref.bytes), 0, "eager DMA changes the image");
     free(eager.px);
     free(chk.px);

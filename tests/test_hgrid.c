@@ -49,40 +49,8 @@
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 #include "tests/brute.h"
-
-/* ---- a fixed-seed PRNG ------------------------------------------------------ */
-
-struct rng {
-    uint64_t s;
-};
-
-static uint64_t rng_next(struct rng *r)
-{
-    uint64_t z = (r->s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-/* Uniform in [a, b). */
-static float rng_uniform(struct rng *r, float a, float b)
-{
-    double u = (double)(rng_next(r) >> 11) * (1.0 / 9007199254740992.0);
-    return (float)((double)a + u * ((double)b - (double)a));
-}
-
-static uint32_t rng_below(struct rng *r, uint32_t n) { return (uint32_t)(rng_next(r) % n); }
-
-/* A random direction (not normalised to exactly 1: the tracer must not care). */
-static void rng_dir(struct rng *r, float d[3])
-{
-    float l;
-    do {
-        for (int k = 0; k < 3; k++)
-            d[k] = rng_uniform(r, -1.0f, 1.0f);
-        l = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    } while (l < 0.01f || l > 1.0f);
-}
+#include "tests/fixture.h"
+#include "tests/rng.h"
 
 /* ---- part 1: the rank functions ------------------------------------------------ */
 
@@ -189,43 +157,14 @@ Test(hgrid_subrank, all_positions_against_a_naive_count)
 
 /* ---- scenes and rays ------------------------------------------------------------ */
 
-static struct scene *scene_begin(const char *name)
-{
-    struct scene *s = scene_new(name);
-    cr_assert_not_null(s);
-    struct err e = {0};
-    struct material m = {.ambient = {1, 1, 1}, .diffuse = {0.8f, 0.8f, 0.8f}, .ior = 1.0f,
-                         .texture = -1};
-    cr_assert_eq(scene_add_material(s, &m, &e), 0, "%s", e.msg);
-    return s;
-}
-
-static uint32_t add_tri(struct scene *s, const float a[3], const float b[3], const float c[3])
-{
-    float v[3][3];
-    memcpy(v[0], a, sizeof v[0]);
-    memcpy(v[1], b, sizeof v[1]);
-    memcpy(v[2], c, sizeof v[2]);
-    struct err e = {0};
-    cr_assert_eq(scene_add_triangle(s, (const float(*)[3])v, NULL, NULL, 0, &e), ERR_OK, "%s",
-                 e.msg);
-    return s->ntris - 1;
-}
-
-static void scene_end(struct scene *s)
-{
-    struct err e = {0};
-    cr_assert_eq(scene_finalize(s, &e), ERR_OK, "%s", e.msg);
-}
-
 /* Two tiny triangles that fix the scene's bounds to [lo, hi]^3. */
 static void add_bounds(struct scene *s, float lo, float hi)
 {
     float k = 1e-3f * (hi - lo);
     float a[3] = {lo, lo, lo}, b[3] = {lo + k, lo, lo}, c[3] = {lo, lo + k, lo};
-    add_tri(s, a, b, c);
+    fixture_tri(s, a, b, c);
     float d[3] = {hi, hi, hi}, e[3] = {hi - k, hi, hi}, f[3] = {hi, hi - k, hi};
-    add_tri(s, d, e, f);
+    fixture_tri(s, d, e, f);
 }
 
 /* n random triangles of up to frac * size across, centred in the box
@@ -240,7 +179,7 @@ static void add_soup(struct scene *s, struct rng *r, uint32_t n, const float c[3
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 3; k++)
                 v[j][k] = m[k] + rng_uniform(r, -0.5f, 0.5f) * frac * size;
-        add_tri(s, v[0], v[1], v[2]);
+        fixture_tri(s, v[0], v[1], v[2]);
     }
 }
 
@@ -248,7 +187,7 @@ static void add_soup(struct scene *s, struct rng *r, uint32_t n, const float c[3
  * size]^3 and two dense clusters of small triangles. */
 static struct scene *uneven(const char *name, float off, float size, uint64_t seed)
 {
-    struct scene *s = scene_begin(name);
+    struct scene *s = fixture_scene_begin(name);
     struct rng r = {seed};
     add_bounds(s, off, off + size);
     float mid[3] = {off + 0.5f * size, off + 0.5f * size, off + 0.5f * size};
@@ -257,21 +196,15 @@ static struct scene *uneven(const char *name, float off, float size, uint64_t se
     add_soup(s, &r, 250, c1, 0.12f * size, 0.15f);
     float c2[3] = {off + 0.75f * size, off + 0.7f * size, off + 0.25f * size};
     add_soup(s, &r, 150, c2, 0.2f * size, 0.08f);
-    scene_end(s);
+    fixture_scene_end(s);
     return s;
 }
 
+/* A fixture_ray at depth 1 unless primary, as the renderer spawns them. */
 static struct ray mkray(const float o[3], const float d[3], float tmin, float tmax,
                         enum ray_kind kind)
 {
-    struct ray r;
-    memset(&r, 0, sizeof r);
-    memcpy(r.org, o, sizeof r.org);
-    memcpy(r.dir, d, sizeof r.dir);
-    r.tmin = tmin;
-    r.tmax = tmax;
-    r.weight[0] = r.weight[1] = r.weight[2] = 1.0f;
-    r.kind = (uint8_t)kind;
+    struct ray r = fixture_ray(o, d, tmin, tmax, kind);
     r.depth = kind == RAY_PRIMARY ? 0 : 1;
     return r;
 }
@@ -694,26 +627,6 @@ Test(hgrid_build, invariants_on_forest, .timeout = 60)
 
 /* ---- part 3: nearest hits ---------------------------------------------------------- */
 
-/* Traces n rays with ops (built from s under desc) on `workers` workers. */
-static void trace(const struct tracer_ops *ops, const struct scene *s,
-                  const struct tracer_desc *desc, const struct ray *rays, struct hit *hits,
-                  uint32_t n, unsigned workers)
-{
-    struct err e = {0};
-    struct tracer *t = NULL;
-    struct build_stats bs;
-    cr_assert_eq(ops->build(s, desc, &t, &bs, &e), ERR_OK, "%s build: %s", ops->name, e.msg);
-    struct render_opts o = {0};
-    o.spe.workers = workers;
-    struct render_result res;
-    for (uint32_t i = 0; i < n; i++)
-        hits[i] = (struct hit){.t = -1.0f, .prim = 0xdeadbeefu};
-    cr_assert_eq(frame_trace(ops, t, s, rays, hits, n, &o, &res, &e), ERR_OK, "%s trace: %s",
-                 ops->name, e.msg);
-    render_result_free(&res);
-    ops->destroy(t);
-}
-
 static void log_ray(const char *who, const char *label, uint32_t i, const struct ray *r,
                     const struct hit *got, const struct hit *want, const char *want_who)
 {
@@ -773,10 +686,10 @@ static void check_rays(const char *label, const struct scene *s, const struct tr
         skipped += ex[i].ambiguous;
         hits += !ex[i].ambiguous && ex[i].h.prim != HIT_NONE;
     }
-    trace(&hgrid_tracer, s, desc, rays, hh, n, 2);
-    trace(&grid_tracer, s, desc, rays, hg, n, 2);
+    fixture_trace(&hgrid_tracer, s, desc, rays, hh, n, 2);
+    fixture_trace(&grid_tracer, s, desc, rays, hg, n, 2);
     struct tracer_desc none = {0};
-    trace(&embree_tracer, s, &none, rays, he, n, 2);
+    fixture_trace(&embree_tracer, s, &none, rays, he, n, 2);
     struct hgrid h = build_hgrid(s, desc);
     uint32_t bad_brute = 0, bad_grid = 0, bad_embree = 0, other = 0, past = 0;
     for (uint32_t i = 0; i < n; i++) {
@@ -985,12 +898,12 @@ Test(hgrid_trace, random_rays_far_from_origin, .timeout = 60)
  * corners; the same at sub-cell walls. */
 Test(hgrid_trace, rays_through_top_cell_edges_and_corners, .timeout = 60)
 {
-    struct scene *s = scene_begin("dense");
+    struct scene *s = fixture_scene_begin("dense");
     struct rng r = {21};
     add_bounds(s, 0.0f, 8.0f);
     float mid[3] = {4, 4, 4};
     add_soup(s, &r, 1200, mid, 8.0f, 0.12f);
-    scene_end(s);
+    fixture_scene_end(s);
     const struct tracer_desc descs[] = {{.grid_max_cells = 27, .hgrid_threshold = 2},
                                         {.grid_max_cells = 64, .hgrid_threshold = 2},
                                         {.grid_max_cells = 64, .hgrid_threshold = 2,
@@ -1141,10 +1054,10 @@ Test(hgrid_trace, secondary_rays_from_inside_dense_cells, .timeout = 60)
  * after the two. */
 Test(hgrid_trace, candidate_behind_a_big_triangle, .timeout = 30)
 {
-    struct scene *s = scene_begin("quad and small triangles");
+    struct scene *s = fixture_scene_begin("quad and small triangles");
     const float zq = 5.3f;
     float q0[3] = {0, 0, zq}, q1[3] = {10, 0, zq}, q2[3] = {10, 10, zq}, q3[3] = {0, 10, zq};
-    uint32_t qa = add_tri(s, q0, q1, q2), qb = add_tri(s, q0, q2, q3);
+    uint32_t qa = fixture_tri(s, q0, q1, q2), qb = fixture_tri(s, q0, q2, q3);
     add_bounds(s, 0.0f, 10.0f);
     const float ys[] = {0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.5f, 7.5f, 8.5f};
     const float xs[] = {1.5f, 2.2f, 3.4f, 4.6f, 6.3f, 7.5f, 8.5f, 9.4f};
@@ -1154,9 +1067,9 @@ Test(hgrid_trace, candidate_behind_a_big_triangle, .timeout = 30)
         float zr = 5.2f + 0.02f * (xs[k] - 0.5f);
         float a[3] = {xs[k], ys[k] - 0.3f, zr - 0.05f}, b[3] = {xs[k], ys[k] + 0.3f, zr - 0.05f},
               c[3] = {xs[k], ys[k], zr + 0.05f};
-        small[k] = add_tri(s, a, b, c);
+        small[k] = fixture_tri(s, a, b, c);
     }
-    scene_end(s);
+    fixture_scene_end(s);
     const struct tracer_desc descs[] = {{.grid_max_cells = 1, .hgrid_threshold = 1},
                                         {.grid_max_cells = 8, .hgrid_threshold = 1},
                                         {.grid_max_cells = 1, .hgrid_threshold = 1,
@@ -1195,7 +1108,7 @@ Test(hgrid_trace, candidate_behind_a_big_triangle, .timeout = 30)
             rays[n++] = mkray(o, d, t_far + 0.5f, INFINITY, RAY_SHADOW);
         }
         struct hit hits[ROWS * 8];
-        trace(&hgrid_tracer, s, &descs[di], rays, hits, n, 1);
+        fixture_trace(&hgrid_tracer, s, &descs[di], rays, hits, n, 1);
         int bad = 0;
         for (uint32_t i = 0; i < n; i++) {
             bool ok = want[i] == MISS   ? hits[i].prim == HIT_NONE
@@ -1227,7 +1140,7 @@ Test(hgrid_trace, candidate_behind_a_big_triangle, .timeout = 30)
  * clusters from all around, from inside them, along axes, shadow rays. */
 Test(hgrid_trace, all_triangles_of_a_top_cell_in_one_sub_cell, .timeout = 30)
 {
-    struct scene *s = scene_begin("clusters");
+    struct scene *s = fixture_scene_begin("clusters");
     struct rng r = {77};
     add_bounds(s, 0.0f, 8.0f);
     const float ca[3] = {4.25f, 0.25f, 4.25f}; /* top cell (1, 0, 1), sub-cell (0, 0, 0) */
@@ -1237,7 +1150,7 @@ Test(hgrid_trace, all_triangles_of_a_top_cell_in_one_sub_cell, .timeout = 30)
     uint32_t first_b = s->ntris;
     add_soup(s, &r, 40, cb, 0.3f, 0.3f);
     uint32_t end_b = s->ntris;
-    scene_end(s);
+    fixture_scene_end(s);
     const struct tracer_desc descs[] = {{.grid_max_cells = 8, .hgrid_threshold = 4},
                                         {.grid_max_cells = 8, .hgrid_threshold = 4,
                                          .watertight = true}};
@@ -1323,15 +1236,15 @@ Test(hgrid_trace, all_triangles_of_a_top_cell_in_one_sub_cell, .timeout = 30)
  * on the wall) are controls. */
 Test(hgrid_trace, zero_component_rays_just_past_a_top_cell_wall, .timeout = 30)
 {
-    struct scene *s = scene_begin("stack across a wall");
+    struct scene *s = fixture_scene_begin("stack across a wall");
     add_bounds(s, -3.7f, 3.6f);
     for (int i = 0; i < 8; i++) {
         float z = -3.0f + 0.8f * (float)i;
         float a[3] = {-2.5f, -2.5f, z}, b[3] = {2.5f, -2.5f, z + 0.05f},
               c[3] = {0.1f, 2.9f, z + 0.1f};
-        add_tri(s, a, b, c);
+        fixture_tri(s, a, b, c);
     }
-    scene_end(s);
+    fixture_scene_end(s);
     const struct tracer_desc desc = {.grid_max_cells = 8, .hgrid_threshold = 2};
     struct hgrid h = build_hgrid(s, &desc);
     struct grid_params p = h.top.p;
@@ -1365,8 +1278,8 @@ Test(hgrid_trace, zero_component_rays_just_past_a_top_cell_wall, .timeout = 30)
                  "the test lost its teeth (top grid lo %.9g, cell %.9g)",
                  (double)p.lo[0], (double)p.cell_size[0]);
     struct hit hh[MAXR], hg[MAXR];
-    trace(&hgrid_tracer, s, &desc, rays, hh, n, 1);
-    trace(&grid_tracer, s, &desc, rays, hg, n, 1);
+    fixture_trace(&hgrid_tracer, s, &desc, rays, hh, n, 1);
+    fixture_trace(&grid_tracer, s, &desc, rays, hg, n, 1);
     uint32_t lost = 0, lost_control = 0;
     for (uint32_t i = 0; i < n; i++) {
         cr_assert_neq(hg[i].prim, HIT_NONE, "the grid must hit the stack (ray %u)", i);
@@ -1400,15 +1313,15 @@ Test(hgrid_trace, sub_gridded_cell_whose_triangles_reach_no_sub_cell, .timeout =
     const struct tracer_desc desc = {.grid_max_cells = 27, .hgrid_threshold = 2};
     struct grid_params p;
     for (int pass = 0; pass < 2; pass++) {
-        struct scene *s = scene_begin("padding band");
+        struct scene *s = fixture_scene_begin("padding band");
         add_bounds(s, 0.0f, 8.0f);
         float x = pass ? top_wall(&p, 0, 1) - 0.5e-3f * p.cell_size[0] : 1.0f;
         for (uint32_t i = 0; i < NT; i++) {
             float y = 0.5f + 0.3f * (float)i;
             float a[3] = {x, y, 0.5f}, b[3] = {x, y + 0.2f, 0.5f}, c[3] = {x, y, 0.7f};
-            add_tri(s, a, b, c);
+            fixture_tri(s, a, b, c);
         }
-        scene_end(s);
+        fixture_scene_end(s);
         struct hgrid h = build_hgrid(s, &desc);
         if (pass == 0) {
             p = h.top.p;
@@ -1429,9 +1342,9 @@ Test(hgrid_trace, sub_gridded_cell_whose_triangles_reach_no_sub_cell, .timeout =
         struct ray rays[2] = {mkray(o, d, 0, INFINITY, RAY_PRIMARY),
                               mkray(o, d, 0, INFINITY, RAY_SHADOW)};
         struct hit hg[2];
-        trace(&grid_tracer, s, &desc, rays, hg, 2, 1);
+        fixture_trace(&grid_tracer, s, &desc, rays, hg, 2, 1);
         cr_assert_neq(hg[0].prim, HIT_NONE, "the grid must hit the triangle");
-        /* trace() asserts that frame_trace succeeds */
+        /* fixture_trace() asserts that frame_trace succeeds */
         check_rays("padding band", s, &desc, rays, 2, 0.0);
         scene_free(s);
     }
@@ -1439,34 +1352,15 @@ Test(hgrid_trace, sub_gridded_cell_whose_triangles_reach_no_sub_cell, .timeout =
 
 /* ---- part 4: images ---------------------------------------------------------------- */
 
-struct image {
-    float *px;
-    size_t bytes;
-    struct spe_counters c;
-};
-
-static struct image render_with(const struct tracer_ops *ops, struct tracer *t,
-                                const struct scene *s, const struct render_opts *o)
-{
-    struct render_result r;
-    struct err e = {0};
-    cr_assert_eq(frame_render(ops, t, s, o, &r, &e), ERR_OK, "%s render %ux%u, %u workers: %s",
-                 ops->name, o->tile_w, o->tile_h, o->spe.workers, e.msg);
-    struct image im = {r.frame, (size_t)r.width * r.height * 4 * sizeof(float), r.spe.sum};
-    r.frame = NULL;
-    render_result_free(&r);
-    return im;
-}
-
-static struct image render(const struct tracer_ops *ops, struct tracer *t, const struct scene *s,
-                           unsigned depth, unsigned workers, uint32_t tw, uint32_t th,
-                           enum dma_mode dma)
+static struct fixture_image render(const struct tracer_ops *ops, struct tracer *t,
+                                   const struct scene *s, unsigned depth, unsigned workers,
+                                   uint32_t tw, uint32_t th, enum dma_mode dma)
 {
     struct render_opts o = {.width = 160, .height = 128, .tile_w = tw, .tile_h = th};
     o.spe.workers = workers;
     o.spe.dma = dma;
     o.shade.max_depth = depth;
-    return render_with(ops, t, s, &o);
+    return fixture_render(ops, t, s, &o);
 }
 
 static struct tracer *build(const struct tracer_ops *ops, const struct scene *s,
@@ -1498,8 +1392,8 @@ static void same_image_case(const char *spec, const struct tracer_desc *d, unsig
     struct tracer *th = build(&hgrid_tracer, s, d, &bs);
     cr_log_info("%s: %s", spec, bs.detail);
     struct tracer *tg = build(&grid_tracer, s, d, &bs);
-    struct image ih = render(&hgrid_tracer, th, s, depth, 2, 32, 32, DMA_PREFETCH);
-    struct image ig = render(&grid_tracer, tg, s, depth, 2, 32, 32, DMA_PREFETCH);
+    struct fixture_image ih = render(&hgrid_tracer, th, s, depth, 2, 32, 32, DMA_PREFETCH);
+    struct fixture_image ig = render(&grid_tracer, tg, s, depth, 2, 32, 32, DMA_PREFETCH);
     cr_assert_gt(ih.c.subcells_stepped, 0, "%s: the hgrid must walk sub-grids", spec);
     cr_assert_eq(ih.c.rays, ig.c.rays, "%s: hgrid traced %llu rays, grid %llu", spec,
                  (unsigned long long)ih.c.rays, (unsigned long long)ig.c.rays);
@@ -1513,7 +1407,7 @@ static void same_image_case(const char *spec, const struct tracer_desc *d, unsig
     cr_assert_eq(differ, 0, "%s: %u of %u pixels differ between hgrid and grid", spec, differ,
                  npx);
     /* one worker, a row tile, DMA checking: the same image again */
-    struct image ic = render(&hgrid_tracer, th, s, depth, 1, 640, 2, DMA_CHECKING);
+    struct fixture_image ic = render(&hgrid_tracer, th, s, depth, 1, 640, 2, DMA_CHECKING);
     cr_assert_eq(memcmp(ic.px, ih.px, ih.bytes), 0,
                  "%s: 1 worker, 640x2 tiles, DMA checking: the image differs", spec);
     free(ic.px);
@@ -1559,8 +1453,8 @@ Test(hgrid_image, same_as_grid_with_secondary_rays_off_their_parent_sub_cell, .t
     struct build_stats bs;
     struct tracer *th = build(&hgrid_tracer, s, &d, &bs);
     struct tracer *tg = build(&grid_tracer, s, &d, &bs);
-    struct image ih = render_with(&hgrid_tracer, th, s, &o);
-    struct image ig = render_with(&grid_tracer, tg, s, &o);
+    struct fixture_image ih = fixture_render(&hgrid_tracer, th, s, &o);
+    struct fixture_image ig = fixture_render(&grid_tracer, tg, s, &o);
     cr_assert_gt(ih.c.direct_secondary_hits, 0, "secondary rays must start in loaded lists");
     cr_assert_eq(ih.c.rays, ig.c.rays, "hgrid traced %llu rays, grid %llu",
                  (unsigned long long)ih.c.rays, (unsigned long long)ig.c.rays);
@@ -1583,7 +1477,7 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
     struct tracer_desc d = {.grid_lambda = 0.5f, .hgrid_threshold = 4};
     struct build_stats bs;
     struct tracer *t = build(&hgrid_tracer, s, &d, &bs);
-    struct image ref = render(&hgrid_tracer, t, s, 5, 1, 32, 32, DMA_PREFETCH);
+    struct fixture_image ref = render(&hgrid_tracer, t, s, 5, 1, 32, 32, DMA_PREFETCH);
     cr_assert_gt(ref.c.rays_reflect, 0, "spherebox must spawn secondary rays");
     cr_assert_gt(ref.c.direct_secondary_hits, 0, "secondary rays must start in loaded lists");
     cr_assert_gt(ref.c.subcells_stepped, 0);
@@ -1595,8 +1489,8 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
                 {1, 640, 2, DMA_PREFETCH}, {2, 640, 2, DMA_PREFETCH}, {2, 32, 32, DMA_CHECKING},
                 {1, 8, 8, DMA_CHECKING},   {2, 640, 2, DMA_EAGER}};
     for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
-        struct image im = render(&hgrid_tracer, t, s, 5, runs[i].workers, runs[i].tw, runs[i].th,
-                                 runs[i].dma);
+        struct fixture_image im = render(&hgrid_tracer, t, s, 5, runs[i].workers, runs[i].tw,
+                                         runs[i].th, runs[i].dma);
         cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0,
                      "%u workers, %ux%u tiles, DMA %s: the image differs from 1 worker, 32x32",
                      runs[i].workers, runs[i].tw, runs[i].th, spe_dma_mode_name(runs[i].dma));
@@ -1612,7 +1506,7 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
     };
     for (size_t i = 0; i < sizeof sw / sizeof sw[0]; i++) {
         struct tracer *ts = build(&hgrid_tracer, s, &sw[i], &bs);
-        struct image im = render(&hgrid_tracer, ts, s, 5, 2, 32, 32, DMA_PREFETCH);
+        struct fixture_image im = render(&hgrid_tracer, ts, s, 5, 2, 32, 32, DMA_PREFETCH);
         cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "switch set %zu changes the image", i);
         if (sw[i].no_direct_secondary)
             cr_assert_eq(im.c.direct_secondary_hits, 0);

@@ -7,7 +7,6 @@
 #include <criterion/criterion.h>
 
 #include <dirent.h>
-#include <ftw.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,33 +15,10 @@
 #include <unistd.h>
 
 #include "harness/img.h"
+#include "tests/tmpdir.h"
 
 /* A texture shipped by Debian's assimp-testmodels (installed by make deps). */
 #define SPIDER_JPG "/usr/share/assimp/models/OBJ/SpiderTex.jpg"
-
-/* A fresh empty folder for one test (each test runs in its own process). */
-static void temp_dir(char *out, size_t size)
-{
-    snprintf(out, size, "/tmp/cellrt-test-img-XXXXXX");
-    cr_assert_not_null(mkdtemp(out), "mkdtemp failed");
-}
-
-static void path_in(char *out, size_t size, const char *dir, const char *name)
-{
-    int n = snprintf(out, size, "%s/%s", dir, name);
-    cr_assert(n > 0 && (size_t)n < size);
-}
-
-static int remove_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
-{
-    (void)st;
-    (void)flag;
-    (void)ftw;
-    return remove(path);
-}
-
-/* Removes a test's folder and everything in it. */
-static void remove_tree(const char *dir) { nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS); }
 
 /* Number of entries in dir besides . and .. (temporary files left behind?). */
 static int entries(const char *dir)
@@ -93,8 +69,8 @@ static float *ramp(uint32_t w, uint32_t h, uint32_t c)
 Test(img, png_round_trip_is_exact_on_the_8_bit_grid)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "ramp.png");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "ramp.png");
     const uint32_t w = 7, h = 5, c = 3;
     float *px = ramp(w, h, c);
     struct err e = {0};
@@ -110,14 +86,14 @@ Test(img, png_round_trip_is_exact_on_the_8_bit_grid)
     img_free(&im);
     cr_assert_null(im.pixels);
     free(px);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, png_clamps_rounds_and_writes_nan_as_zero)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "clamp.png");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "clamp.png");
     const float px[6] = {-0.5f, 1.5f, 0.5f, 100.0f / 255.0f + 0.3f / 255.0f, NAN, INFINITY};
     struct err e = {0};
     cr_assert_eq(img_write(path, px, 2, 1, 3, &e), ERR_OK, "%s", e.msg);
@@ -128,14 +104,14 @@ Test(img, png_clamps_rounds_and_writes_nan_as_zero)
         cr_assert_float_eq(im.pixels[i], want[i], 1e-6f, "value %d: %g, want %g", i,
                            (double)im.pixels[i], (double)want[i]);
     img_free(&im);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, exr_round_trip_keeps_floats_exactly)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "hdr.exr");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "hdr.exr");
     const float px[2 * 2 * 4] = {0.1234567f, -2.5f, 1e5f,    1e-7f, 3.0f,  0.0f,   -0.0f, 0.5f,
                                  1.0f / 3,   7.25f, -1e-3f, 2.0f,  65504, 1e-30f, 42.0f, 1.0f};
     struct err e = {0};
@@ -149,19 +125,19 @@ Test(img, exr_round_trip_keeps_floats_exactly)
         cr_assert_eq(im.pixels[i], px[i], "value %d: %.9g, wrote %.9g", i, (double)im.pixels[i],
                      (double)px[i]);
     img_free(&im);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "img");
     struct err e = {0};
     uint8_t *t = NULL;
     uint32_t w = 0, h = 0;
 
     const float grey[2] = {0.0f, 200.0f / 255.0f};
-    path_in(path, sizeof path, dir, "grey.png");
+    tmpdir_path(path, sizeof path, dir, "grey.png");
     cr_assert_eq(img_write(path, grey, 2, 1, 1, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(w, 2);
@@ -171,7 +147,7 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     free(t);
 
     const float rgb[6] = {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f};
-    path_in(path, sizeof path, dir, "rgb.png");
+    tmpdir_path(path, sizeof path, dir, "rgb.png");
     cr_assert_eq(img_write(path, rgb, 1, 2, 3, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(w, 1);
@@ -181,7 +157,7 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     free(t);
 
     const float rgba[4] = {0.0f, 1.0f, 0.0f, 51.0f / 255.0f};
-    path_in(path, sizeof path, dir, "rgba.png");
+    tmpdir_path(path, sizeof path, dir, "rgba.png");
     cr_assert_eq(img_write(path, rgba, 1, 1, 4, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     const uint8_t want_rgba[4] = {0, 255, 0, 51};
@@ -189,13 +165,13 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     free(t);
 
     const float grey_alpha[2] = {100.0f / 255.0f, 20.0f / 255.0f};
-    path_in(path, sizeof path, dir, "ga.png");
+    tmpdir_path(path, sizeof path, dir, "ga.png");
     cr_assert_eq(img_write(path, grey_alpha, 1, 1, 2, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     const uint8_t want_ga[4] = {100, 100, 100, 20};
     cr_assert_arr_eq(t, want_ga, 4);
     free(t);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, rgba8_from_memory_matches_the_file)
@@ -235,8 +211,8 @@ Test(img, rgba8_from_memory_matches_the_file)
 
     /* A PNG with alpha from memory: colours come back as stored, not premultiplied. */
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "alpha.png");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "alpha.png");
     const float rgba[8] = {1.0f, 0.5f, 0.0f, 0.2f, 0.0f, 0.0f, 1.0f, 1.0f};
     cr_assert_eq(img_write(path, rgba, 2, 1, 4, &e), ERR_OK, "%s", e.msg);
     bytes = read_bytes(path, &n);
@@ -248,7 +224,7 @@ Test(img, rgba8_from_memory_matches_the_file)
     cr_assert_arr_eq(from_mem, want, 8);
     free(from_mem);
     free(bytes);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 /* 4 x 4 RGB images: a ramp, and the same ramp with one value changed by delta. */
@@ -365,17 +341,17 @@ Test(img, difference_is_scaled_and_clamped)
 Test(img, unknown_extension_is_a_usage_error_naming_the_path)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "img");
     const float px[3] = {0.1f, 0.2f, 0.3f};
     struct err e = {0};
-    path_in(path, sizeof path, dir, "picture.notaformat");
+    tmpdir_path(path, sizeof path, dir, "picture.notaformat");
     cr_assert_eq(img_write(path, px, 1, 1, 3, &e), ERR_USAGE);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
-    path_in(path, sizeof path, dir, "no_extension");
+    tmpdir_path(path, sizeof path, dir, "no_extension");
     cr_assert_eq(img_write(path, px, 1, 1, 3, &e), ERR_USAGE);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     cr_assert_eq(entries(dir), 0);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, unwritable_places_are_io_errors_naming_the_path)
@@ -389,13 +365,13 @@ Test(img, unwritable_places_are_io_errors_naming_the_path)
     cr_assert_not_null(strstr(e.msg, "/nonexistent-cellrt-dir/x.png"), "%s", e.msg);
     /* A folder where the file should go: the rename fails, no temporary file stays. */
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "taken.png");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "taken.png");
     cr_assert_eq(mkdir(path, 0755), 0);
     cr_assert_eq(img_write(path, px, 1, 1, 3, &e), ERR_IO);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     cr_assert_eq(entries(dir), 1);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, bad_arguments_are_usage_errors)
@@ -411,8 +387,8 @@ Test(img, bad_arguments_are_usage_errors)
 Test(img, failed_write_leaves_the_existing_file_intact)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "keep.png");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "keep.png");
     float *old = ramp(3, 2, 3);
     struct err e = {0};
     cr_assert_eq(img_write(path, old, 3, 2, 3, &e), ERR_OK, "%s", e.msg);
@@ -434,14 +410,14 @@ Test(img, failed_write_leaves_the_existing_file_intact)
     free(before);
     free(after);
     free(old);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, rewrite_replaces_the_file_and_keeps_its_permissions)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
-    path_in(path, sizeof path, dir, "again.exr");
+    tmpdir_make(dir, sizeof dir, "img");
+    tmpdir_path(path, sizeof path, dir, "again.exr");
     const float one[1] = {1.0f}, two[1] = {2.0f};
     struct err e = {0};
     cr_assert_eq(img_write(path, one, 1, 1, 1, &e), ERR_OK, "%s", e.msg);
@@ -455,19 +431,19 @@ Test(img, rewrite_replaces_the_file_and_keeps_its_permissions)
     cr_assert_eq(im.pixels[0], 2.0f);
     img_free(&im);
     cr_assert_eq(entries(dir), 1);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(img, missing_and_garbage_files_are_input_errors_naming_them)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "img");
     struct img im;
     uint8_t *t = NULL;
     uint32_t w, h;
     struct err e = {0};
 
-    path_in(path, sizeof path, dir, "missing.png");
+    tmpdir_path(path, sizeof path, dir, "missing.png");
     cr_assert_eq(img_read(path, &im, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     cr_assert_null(im.pixels);
@@ -475,7 +451,7 @@ Test(img, missing_and_garbage_files_are_input_errors_naming_them)
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     cr_assert_null(t);
 
-    path_in(path, sizeof path, dir, "garbage.png");
+    tmpdir_path(path, sizeof path, dir, "garbage.png");
     const char junk[] = "this is not a PNG file, just some text pretending to be one";
     write_bytes(path, junk, sizeof junk);
     cr_assert_eq(img_read(path, &im, &e), ERR_INPUT);
@@ -483,14 +459,14 @@ Test(img, missing_and_garbage_files_are_input_errors_naming_them)
     cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
 
-    path_in(path, sizeof path, dir, "empty.exr");
+    tmpdir_path(path, sizeof path, dir, "empty.exr");
     write_bytes(path, "", 0);
     cr_assert_eq(img_read(path, &im, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
 
-    path_in(path, sizeof path, dir, "notes.txt");
+    tmpdir_path(path, sizeof path, dir, "notes.txt");
     write_bytes(path, junk, sizeof junk);
     cr_assert_eq(img_read(path, &im, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }

@@ -10,46 +10,22 @@
 #include <criterion/criterion.h>
 #include <criterion/redirect.h>
 
-#include <ftw.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 
 #include "harness/img.h"
 #include "scenes/scene.h"
+#include "tests/tmpdir.h"
 
 #define MODELS "/usr/share/assimp/models/"
-
-static void temp_dir(char *out, size_t size)
-{
-    snprintf(out, size, "/tmp/cellrt-test-mesh-XXXXXX");
-    cr_assert_not_null(mkdtemp(out), "mkdtemp failed");
-}
-
-static void path_in(char *out, size_t size, const char *dir, const char *name)
-{
-    int n = snprintf(out, size, "%s/%s", dir, name);
-    cr_assert(n > 0 && (size_t)n < size);
-}
-
-static int remove_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
-{
-    (void)st;
-    (void)flag;
-    (void)ftw;
-    return remove(path);
-}
-
-/* Removes a test's folder and everything in it. */
-static void remove_tree(const char *dir) { nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS); }
 
 static void write_text(const char *dir, const char *name, const char *text)
 {
     char path[256];
-    path_in(path, sizeof path, dir, name);
+    tmpdir_path(path, sizeof path, dir, name);
     FILE *f = fopen(path, "wb");
     cr_assert_not_null(f, "cannot create %s", path);
     fputs(text, f);
@@ -355,9 +331,9 @@ static const char *const gltf_scene =
 Test(mesh, node_transforms_camera_and_light)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_text(dir, "scene.gltf", gltf_scene);
-    path_in(path, sizeof path, dir, "scene.gltf");
+    tmpdir_path(path, sizeof path, dir, "scene.gltf");
     struct scene *s = load_ok(path);
     cr_assert_eq(s->ntris, 1);
     /* Mirrored in x and moved to z = -1. */
@@ -388,7 +364,7 @@ Test(mesh, node_transforms_camera_and_light)
     cr_assert_eq(s->lights[0].casts_shadows, 1);
     cr_assert(s->effects & EFFECT_SHADOWS);
     scene_free(s);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 static const char *const mats_mtl =
@@ -410,10 +386,10 @@ static const char *const mats_obj =
 Test(mesh, mtl_mapping, .init = cr_redirect_stderr)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_text(dir, "mats.mtl", mats_mtl);
     write_text(dir, "mats.obj", mats_obj);
-    path_in(path, sizeof path, dir, "mats.obj");
+    tmpdir_path(path, sizeof path, dir, "mats.obj");
     struct scene *s = load_ok(path);
     cr_assert_eq(s->ntris, 6);
     cr_assert_eq(s->nmaterials, 6);
@@ -457,7 +433,7 @@ Test(mesh, mtl_mapping, .init = cr_redirect_stderr)
     buf[n] = '\0';
     cr_assert_not_null(strstr(buf, "'inverted'"), "stderr: %s", buf);
     cr_assert_not_null(strstr(buf, "opacity 0"), "stderr: %s", buf);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 /* A 2 x 2 texture: top row red, green; bottom row blue, white. */
@@ -465,7 +441,7 @@ static void write_texture(const char *dir, const char *name)
 {
     const float px[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
     char path[256];
-    path_in(path, sizeof path, dir, name);
+    tmpdir_path(path, sizeof path, dir, name);
     struct err e = {0};
     cr_assert_eq(img_write(path, px, 2, 2, 3, &e), ERR_OK, "%s", e.msg);
 }
@@ -480,11 +456,11 @@ static const char *const quad_obj = "mtllib quad.mtl\n"
 Test(mesh, obj_texture_looks_right_side_up)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_texture(dir, "tex.png");
     write_text(dir, "quad.mtl", "newmtl tex\nKd 1 1 1\nmap_Kd tex.png\n");
     write_text(dir, "quad.obj", quad_obj);
-    path_in(path, sizeof path, dir, "quad.obj");
+    tmpdir_path(path, sizeof path, dir, "quad.obj");
     struct scene *s = load_ok(path);
     cr_assert_eq(s->ntris, 2);
     cr_assert_eq(s->ntextures, 1);
@@ -513,13 +489,13 @@ Test(mesh, obj_texture_looks_right_side_up)
                   (double)probe[i].y, (double)uv[0], (double)uv[1], c[0], c[1], c[2]);
     }
     scene_free(s);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(mesh, missing_texture_warns_and_leaves_the_material_untextured, .init = cr_redirect_stderr)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_texture(dir, "tex.png");
     /* "a" names a file that is not there; "b" names the existing tex.png by a
      * Windows path in another case, found by its file name. */
@@ -530,7 +506,7 @@ Test(mesh, missing_texture_warns_and_leaves_the_material_untextured, .init = cr_
                "mtllib quad.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
                "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
                "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n");
-    path_in(path, sizeof path, dir, "quad.obj");
+    tmpdir_path(path, sizeof path, dir, "quad.obj");
     struct scene *s = load_ok(path);
     cr_assert_eq(s->ntris, 2);
     cr_assert_eq(material_by_red(s, 0.2f)->texture, -1);
@@ -548,7 +524,7 @@ Test(mesh, missing_texture_warns_and_leaves_the_material_untextured, .init = cr_
     cr_assert_not_null(strstr(buf, "nothere.png"), "stderr: %s", buf);
     cr_assert_not_null(strstr(buf, "untextured"), "stderr: %s", buf);
     cr_assert_null(strstr(buf, "TEX.PNG"), "the found texture was warned about: %s", buf);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 /* ---- files that must be refused, cleanly ---- */
@@ -562,10 +538,10 @@ Test(mesh, gltf_with_infinite_vertices_is_refused)
 Test(mesh, obj_with_nan_or_huge_vertex_is_refused)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_text(dir, "nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nv 1 2 0\nv 0 2 0\n"
                                "f 1 2 3\nf 4 5 6\n");
-    path_in(path, sizeof path, dir, "nan.obj");
+    tmpdir_path(path, sizeof path, dir, "nan.obj");
     load_fails(path, ERR_INPUT, "non-finite");
     struct scene *s = NULL;
     struct err e = {0};
@@ -573,9 +549,9 @@ Test(mesh, obj_with_nan_or_huge_vertex_is_refused)
     cr_assert_not_null(strstr(e.msg, "triangle 1 vertex 0"), "%s", e.msg);
     /* 1e39 does not fit a float: infinity. */
     write_text(dir, "big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
-    path_in(path, sizeof path, dir, "big.obj");
+    tmpdir_path(path, sizeof path, dir, "big.obj");
     load_fails(path, ERR_INPUT, "non-finite");
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(mesh, assimp_invalid_files_are_clean_errors, .timeout = 60)
@@ -661,23 +637,23 @@ Test(mesh, missing_file_is_an_input_error_naming_it)
 Test(mesh, empty_folder_and_text_files_are_input_errors)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_text(dir, "zero.obj", "");
-    path_in(path, sizeof path, dir, "zero.obj");
+    tmpdir_path(path, sizeof path, dir, "zero.obj");
     load_fails(path, ERR_INPUT, "empty");
     load_fails(dir, ERR_INPUT, "not a regular file");
     write_text(dir, "notes.txt", "Shopping list:\n- milk\n- a better teapot\n");
-    path_in(path, sizeof path, dir, "notes.txt");
+    tmpdir_path(path, sizeof path, dir, "notes.txt");
     load_fails(path, ERR_INPUT, NULL);
     write_text(dir, "prose.obj", "This is not a mesh.\nNeither is this line.\n");
-    path_in(path, sizeof path, dir, "prose.obj");
+    tmpdir_path(path, sizeof path, dir, "prose.obj");
     load_fails(path, ERR_INPUT, NULL);
     /* scene_load() sends an existing file to the mesh loader. */
     struct scene *s = NULL;
     struct err e = {0};
     cr_assert_eq(scene_load(path, &s, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }
 
 Test(mesh, scene_load_takes_a_mesh_file)
@@ -723,10 +699,10 @@ Test(mesh, loading_is_deterministic)
 Test(mesh, non_finite_material_numbers_read_as_zero)
 {
     char dir[64], path[128];
-    temp_dir(dir, sizeof dir);
+    tmpdir_make(dir, sizeof dir, "mesh");
     write_text(dir, "m.mtl", "newmtl broken\nKd nan 0.5 -1\nKs inf 0.25 0\nNs nan\nNi nan\n");
     write_text(dir, "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl broken\nf 1 2 3\n");
-    path_in(path, sizeof path, dir, "m.obj");
+    tmpdir_path(path, sizeof path, dir, "m.obj");
     struct scene *s = load_ok(path);
     const struct material *m = &s->materials[0];
     cr_assert(near3(m->diffuse, 0.0f, 0.5f, 0.0f, 1e-6f), "Kd %g %g %g", (double)m->diffuse[0],
@@ -735,5 +711,5 @@ Test(mesh, non_finite_material_numbers_read_as_zero)
     cr_assert_float_eq(m->shininess, 32.0f, 1e-6f);
     cr_assert_eq(m->ior, 1.0f);
     scene_free(s);
-    remove_tree(dir);
+    tmpdir_remove(dir);
 }

@@ -8,42 +8,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-static const char *rtbench(void)
-{
-    const char *p = getenv("RTBENCH");
-    return p ? p : "build/rtbench";
-}
-
-/* Runs rtbench with args; returns the exit status, stdout in out, stderr in err. */
-static int run(const char *args, char *out, size_t out_size, char *errbuf, size_t err_size)
-{
-    char errfile[] = "/tmp/rtbench-test-XXXXXX";
-    int fd = mkstemp(errfile);
-    cr_assert(fd >= 0);
-    close(fd);
-    char cmd[2048];
-    snprintf(cmd, sizeof cmd, "%s %s 2>%s", rtbench(), args, errfile);
-    FILE *p = popen(cmd, "r");
-    cr_assert_not_null(p);
-    size_t n = fread(out, 1, out_size - 1, p);
-    out[n] = '\0';
-    int status = pclose(p);
-    FILE *f = fopen(errfile, "r");
-    n = f ? fread(errbuf, 1, err_size - 1, f) : 0;
-    errbuf[n] = '\0';
-    if (f)
-        fclose(f);
-    unlink(errfile);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+#include "tests/rtbench_run.h"
 
 static void expect_usage_error(const char *args, const char *needle)
 {
     static char out[1 << 16], err[1 << 14];
-    int rc = run(args, out, sizeof out, err, sizeof err);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
     cr_assert_eq(rc, 2, "rtbench %s: exit %d, expected 2 (stderr: %s)", args, rc, err);
     cr_assert(strstr(err, needle), "rtbench %s: stderr '%s' does not name '%s'", args, err,
               needle);
@@ -87,9 +59,9 @@ Test(rtbench, bad_mesh_files_exit_2_naming_the_file)
 Test(rtbench, render_json_has_the_contract_keys, .timeout = 120)
 {
     static char out[1 << 20], err[1 << 14];
-    int rc = run("render --scene spherebox --tracer embree --width 320 --height 256 --depth 9 "
-                 "--json",
-                 out, sizeof out, err, sizeof err);
+    int rc = rtbench_run("render --scene spherebox --tracer embree --width 320 --height 256 "
+                         "--depth 9 --json",
+                         out, sizeof out, err, sizeof err);
     cr_assert_eq(rc, 0, "exit %d: %s", rc, err);
     cJSON *j = cJSON_Parse(out);
     cr_assert_not_null(j, "stdout is not one JSON object: %.200s", out);
@@ -131,7 +103,7 @@ Test(rtbench, an_existing_image_survives_a_failed_render, .timeout = 60)
     static char out[1 << 16], err[1 << 14];
     char args[512];
     snprintf(args, sizeof args, "render --scene /nonexistent.obj --out %s", path);
-    cr_assert_eq(run(args, out, sizeof out, err, sizeof err), 2);
+    cr_assert_eq(rtbench_run(args, out, sizeof out, err, sizeof err), 2);
     FILE *f = fopen(path, "rb");
     char back[32] = {0};
     cr_assert_not_null(f);
@@ -144,7 +116,7 @@ Test(rtbench, an_existing_image_survives_a_failed_render, .timeout = 60)
 Test(rtbench, scenes_lists_the_three_scenes, .timeout = 120)
 {
     static char out[1 << 16], err[1 << 14];
-    cr_assert_eq(run("scenes --json", out, sizeof out, err, sizeof err), 0, "%s", err);
+    cr_assert_eq(rtbench_run("scenes --json", out, sizeof out, err, sizeof err), 0, "%s", err);
     cJSON *j = cJSON_Parse(out);
     cr_assert_not_null(j);
     cJSON *list = cJSON_GetObjectItem(j, "scenes");

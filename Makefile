@@ -143,8 +143,12 @@ figures: $(RTBENCH)
 figures-quick: $(RTBENCH)
 	$(RTBENCH) figures --quick --out $(BUILD)/results-quick
 
+# Undefined behaviour stops the test that meets it (so it fails), and leaks
+# inside Criterion itself are not ours (tests/lsan.supp).
 asan:
-	$(MAKE) BUILD=build/asan SAN=address,undefined OPT=-O1 test
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+	  $(MAKE) BUILD=build/asan SAN=address,undefined OPT=-O1 test
 
 # ThreadSanitizer. Criterion cannot start under gcc's TSan (its arena
 # collides with TSan's reservations, Criterion issue #274), so TSan runs a

@@ -203,7 +203,8 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         ok = h->subcells && h->subpackets;
     }
     if (ok) {
-        memcpy(h->subpackets, b.packets, b.npackets * sizeof *b.packets);
+        if (b.npackets) /* b.packets is NULL when no cell has a sub-grid */
+            memcpy(h->subpackets, b.packets, b.npackets * sizeof *b.packets);
         for (size_t i = 0; i < b.ncells; i++) {
             h->subcells[i] = b.cells[i];
             h->subcells[i].packets = ea_from_ptr(&h->subpackets[b.cells[i].packets]);

@@ -1,12 +1,12 @@
-# commit e460362; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T12:48:53Z
+# commit b7e548c; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T14:10:33Z
 # gnuplot -e "set terminal pngcairo; set output 'x.png'" ablations.gp
 datafile = 'results/ablations.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
-set multiplot title 'Ablations: speed-up from each optimisation (switch off -> on), 320x256, depth 9' font ',12'
+set multiplot title 'Ablations: speed-up from each optimisation (switch off -> on), 1280x1024, depth 9' font ',12'
 set style fill solid 0.85 border -1
-set boxwidth 0.25
+set boxwidth 0.19
 set grid ytics
 set xrange [-0.5:5.5]
 unset key
@@ -16,12 +16,12 @@ set origin 0.0000,0.5200
 set size 1.0000,0.4200
 set title 'measured on this CPU (median of paired rounds, bars min-max)'
 set ylabel 'speed-up (%)'
-plot datafile using (column('group')+(-1)*0.27):(column('switch_index')==0 ? column('speedup_pct') : NaN) with boxes lc rgb '#1f77b4' notitle, datafile using (column('group')+(-1)*0.27):(column('switch_index')==0 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, datafile using (column('group')+(0)*0.27):(column('switch_index')==1 ? column('speedup_pct') : NaN) with boxes lc rgb '#ff7f0e' notitle, datafile using (column('group')+(0)*0.27):(column('switch_index')==1 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, datafile using (column('group')+(1)*0.27):(column('switch_index')==2 ? column('speedup_pct') : NaN) with boxes lc rgb '#2ca02c' notitle, datafile using (column('group')+(1)*0.27):(column('switch_index')==2 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, 20 with lines dt 2 lc rgb '#1f77b4' notitle, 10 with lines dt 2 lc rgb '#ff7f0e' notitle, 7 with lines dt 3 lc rgb '#2ca02c' notitle, 1 with lines dt 3 lc rgb '#2ca02c' notitle
+plot datafile using (column('group')+(-0.32)):(column('switch_index')==0 ? column('speedup_pct') : NaN) with boxes lc rgb '#1f77b4' notitle, datafile using (column('group')+(-0.32)):(column('switch_index')==0 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, datafile using (column('group')+(-0.10)):(column('switch_index')==1 ? column('speedup_pct') : NaN) with boxes lc rgb '#ff7f0e' notitle, datafile using (column('group')+(-0.10)):(column('switch_index')==1 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, datafile using (column('group')+(0.10)):(column('switch_index')==2 ? column('speedup_pct') : NaN) with boxes lc rgb '#2ca02c' notitle, datafile using (column('group')+(0.10)):(column('switch_index')==2 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, datafile using (column('group')+(0.32)):(column('switch_index')==3 ? column('speedup_pct') : NaN) with boxes lc rgb '#9467bd' notitle, datafile using (column('group')+(0.32)):(column('switch_index')==3 ? column('speedup_pct_min') : NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) with vectors nohead lc rgb 'black' notitle, 20 with lines dt 2 lc rgb '#1f77b4' notitle, 10 with lines dt 2 lc rgb '#ff7f0e' notitle, 7 with lines dt 3 lc rgb '#2ca02c' notitle, 1 with lines dt 3 lc rgb '#2ca02c' notitle
 set origin 0.0000,0.1000
 set size 1.0000,0.4200
 set title 'modelled Cell time (cost model)'
 set ylabel 'modelled speed-up (%)'
-plot datafile using (column('group')+(-1)*0.27):(column('switch_index')==0 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#1f77b4' notitle, datafile using (column('group')+(0)*0.27):(column('switch_index')==1 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#ff7f0e' notitle, datafile using (column('group')+(1)*0.27):(column('switch_index')==2 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#2ca02c' notitle, 20 with lines dt 2 lc rgb '#1f77b4' notitle, 10 with lines dt 2 lc rgb '#ff7f0e' notitle, 7 with lines dt 3 lc rgb '#2ca02c' notitle, 1 with lines dt 3 lc rgb '#2ca02c' notitle
+plot datafile using (column('group')+(-0.32)):(column('switch_index')==0 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#1f77b4' notitle, datafile using (column('group')+(-0.10)):(column('switch_index')==1 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#ff7f0e' notitle, datafile using (column('group')+(0.10)):(column('switch_index')==2 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#2ca02c' notitle, datafile using (column('group')+(0.32)):(column('switch_index')==3 ? column('modelled_speedup_pct') : NaN) with boxes lc rgb '#9467bd' notitle, 20 with lines dt 2 lc rgb '#1f77b4' notitle, 10 with lines dt 2 lc rgb '#ff7f0e' notitle, 7 with lines dt 3 lc rgb '#2ca02c' notitle, 1 with lines dt 3 lc rgb '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0900
 set lmargin 0
@@ -40,6 +40,6 @@ unset offsets
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal font ',10' samplen 2
-plot '+' using (-1):(-1) with boxes lc rgb '#1f77b4' title 'micro-cache (3.5)', '+' using (-1):(-1) with boxes lc rgb '#ff7f0e' title 'loop unrolling (3.6)', '+' using (-1):(-1) with boxes lc rgb '#2ca02c' title 'direct secondary intersection (3.7)', '+' using (-1):(-1) with lines dt 2 lc rgb '#1f77b4' title 'paper: micro-cache about 20 %', '+' using (-1):(-1) with lines dt 2 lc rgb '#ff7f0e' title 'paper: unrolling about 10 %', '+' using (-1):(-1) with lines dt 3 lc rgb '#2ca02c' title 'paper: direct secondary 1-7 %', '+' using (-1):(-1):(0):(0) with vectors nohead lc rgb 'black' title 'min-max over rounds'
+plot '+' using (-1):(-1) with boxes lc rgb '#1f77b4' title 'micro-cache (3.5)', '+' using (-1):(-1) with boxes lc rgb '#ff7f0e' title 'loop unrolling (3.6)', '+' using (-1):(-1) with boxes lc rgb '#2ca02c' title 'direct secondary intersection (3.7)', '+' using (-1):(-1) with boxes lc rgb '#9467bd' title 'empty-block skipping (ours)', '+' using (-1):(-1) with lines dt 2 lc rgb '#1f77b4' title 'paper: micro-cache about 20 %', '+' using (-1):(-1) with lines dt 2 lc rgb '#ff7f0e' title 'paper: unrolling about 10 %', '+' using (-1):(-1) with lines dt 3 lc rgb '#2ca02c' title 'paper: direct secondary 1-7 %', '+' using (-1):(-1):(0):(0) with vectors nohead lc rgb 'black' title 'min-max over rounds'
 unset multiplot
 

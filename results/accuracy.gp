@@ -1,10 +1,10 @@
-# commit e460362; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T12:49:11Z
+# commit b7e548c; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T14:14:30Z
 # gnuplot -e "set terminal pngcairo; set output 'x.png'" accuracy.gp
 datafile = 'results/accuracy.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
-set multiplot layout 2,2 title 'Accuracy versus time: Uniform Grid, 320x256, against Embree at depth 16 with every ray' font ',12'
+set multiplot layout 2,2 title 'Accuracy versus time: Uniform Grid, 1280x1024, against Embree at depth 16 with every ray' font ',12'
 set grid
 set key font ',9'
 set title 'image error over depth (PSNR capped at 100 dB)'

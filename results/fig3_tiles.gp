@@ -1,17 +1,17 @@
-# commit e460362; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T12:48:20Z
+# commit b7e548c; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T14:03:25Z
 # gnuplot -e "set terminal pngcairo; set output 'x.png'" fig3_tiles.gp
 datafile = 'results/fig3_tiles.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
-set multiplot layout 2,1 title 'Fig. 3: eye, Uniform Grid, 640x512, depth 9'
+set multiplot layout 2,1 title 'Fig. 3: eye, Uniform Grid, 1280x1024, depth 9'
 set style fill solid 0.8 border -1
 set boxwidth 0.7
 set grid ytics
 set key top left horizontal
 set yrange [0:*]
 set offsets 0,0,graph 0.2,0
-set xrange [-0.6:8.6]
+set xrange [-0.6:9.6]
 set xtics rotate by -30 nomirror
 set xlabel 'tile width x height (pixels)'
 set title 'measured on this CPU: 2 workers (median, bars min-max)'

@@ -1,10 +1,10 @@
-# commit e460362; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T12:48:28Z
+# commit b7e548c; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T14:04:39Z
 # gnuplot -e "set terminal pngcairo; set output 'x.png'" fig6_build_render_tti.gp
 datafile = 'results/fig6_build_render_tti.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
-set multiplot title 'Fig. 6: 3 scenes x 5 tracers, 320x256, depth 9 (modelled: 6 SPEs)' font ',12'
+set multiplot title 'Fig. 6: 3 scenes x 5 tracers, 1280x1024, depth 9 (modelled: 6 SPEs)' font ',12'
 set style fill solid 0.85 border -1
 set boxwidth 0.15
 set logscale y

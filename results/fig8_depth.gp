@@ -1,10 +1,10 @@
-# commit e460362; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T12:48:41Z
+# commit b7e548c; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T14:07:09Z
 # gnuplot -e "set terminal pngcairo; set output 'x.png'" fig8_depth.gp
 datafile = 'results/fig8_depth.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
-set multiplot layout 1,2 title 'Fig. 8: spherebox, 320x256, render time over recursion depth'
+set multiplot layout 1,2 title 'Fig. 8: spherebox, 1280x1024, render time over recursion depth'
 set xlabel 'maximum recursion depth (0 = ray casting)'
 set xtics 1
 set xrange [-0.3:9.3]

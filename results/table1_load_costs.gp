@@ -1,10 +1,10 @@
-# commit e460362; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T12:48:41Z
+# commit b7e548c; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T14:07:10Z
 # gnuplot -e "set terminal pngcairo; set output 'x.png'" table1_load_costs.gp
 datafile = 'results/table1_load_costs.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
-set title 'Table 1: cost of one 8-byte load from main memory (AMD EPYC, 4 MiB buffer)'
+set title 'Table 1: cost of one 8-byte load from main memory (AMD EPYC, 256 MiB buffer)'
 set ylabel 'ns per load (log scale)'
 set logscale y
 set style fill solid 0.85 border -1

@@ -45,7 +45,12 @@ struct tracer_desc;
 #define HGRID_SUB 8                    /* sub-cells per axis */
 #define HGRID_SUBCELLS 512             /* HGRID_SUB^3 */
 #define HGRID_RANK_BLOCK 512           /* top cells per rank-table entry */
-#define HGRID_DEFAULT_THRESHOLD 24     /* triangles above which a cell holds a sub-grid */
+/* Triangles above which a cell holds a sub-grid. Measured (bench, 2 workers,
+ * depth 9, ratio to Embree): forest renders equally fast from 24 to 128
+ * (0.34-0.36; 0.29-0.31 at 4-16, 0.32 at 256) while the build halves from
+ * 24 to 96; on eye 96 beats 24 (render 0.61-0.63 against 0.57-0.59, build
+ * 40 against 235 ms). spherebox has no cell above 96 (max 66). */
+#define HGRID_DEFAULT_THRESHOLD 96
 
 /* A non-empty top cell: what its one line load brings (128 bytes). */
 struct hgrid_record {

@@ -184,7 +184,7 @@ static void add_soup(struct scene *s, struct rng *r, uint32_t n, const float c[3
 }
 
 /* Uneven density, what the hierarchy is for: a sparse soup over [off, off +
- * size]^3 and two dense clusters of small triangles. */
+ * size]^3 and three dense clusters of small triangles. */
 static struct scene *uneven(const char *name, float off, float size, uint64_t seed)
 {
     struct scene *s = fixture_scene_begin(name);
@@ -196,6 +196,10 @@ static struct scene *uneven(const char *name, float off, float size, uint64_t se
     add_soup(s, &r, 250, c1, 0.12f * size, 0.15f);
     float c2[3] = {off + 0.75f * size, off + 0.7f * size, off + 0.25f * size};
     add_soup(s, &r, 150, c2, 0.2f * size, 0.08f);
+    /* A tight cluster denser than the default threshold (96), so that the
+     * default configuration has sub-grids too. */
+    float c3[3] = {off + 0.2f * size, off + 0.8f * size, off + 0.8f * size};
+    add_soup(s, &r, 300, c3, 0.04f * size, 0.15f);
     fixture_scene_end(s);
     return s;
 }
@@ -881,6 +885,55 @@ Test(hgrid_trace, random_rays_outside_and_inside_dense_cells, .timeout = 60)
     random_case("uneven", 0.0f, 10.0f, 1, true);
 }
 
+/* Rays with one tiny direction component (a ulp or so of the coordinates,
+ * as between two points on one sub-cell wall) starting inside dense cells:
+ * their tMax and tDelta on that axis are ~1e6, so the cell entry must come
+ * from the walls, not from tMax - tDelta (a regression: the sub-grid walk
+ * once started behind the cell's exit and missed its triangles). */
+Test(hgrid_trace, tiny_direction_components_in_dense_cells, .timeout = 60)
+{
+    struct scene *s = uneven("uneven tiny components", 0.0f, 10.0f, 4);
+    const struct tracer_desc desc = {.grid_lambda = 0.5f, .hgrid_threshold = 2};
+    struct hgrid h = build_hgrid(s, &desc);
+    uint32_t *dense = malloc(h.top.p.ncells * sizeof *dense);
+    cr_assert_not_null(dense);
+    uint32_t ndense = dense_cells(&h, dense);
+    cr_assert_gt(ndense, 0);
+    enum { N = 2000 };
+    struct ray *rays = calloc(N, sizeof *rays);
+    cr_assert_not_null(rays);
+    struct rng r = {77};
+    for (uint32_t i = 0; i < N; i++) {
+        /* From inside a dense cell, or from the top-cell wall the tiny axis
+         * crosses (where tMax and tDelta on it nearly cancel), towards a
+         * point a few ulps off along that axis. */
+        float o[3], q[3], d[3];
+        int32_t xyz[3];
+        uint32_t c = dense[rng_below(&r, ndense)];
+        cell_xyz(&h.top.p, c, xyz);
+        for (int k = 0; k < 3; k++)
+            o[k] = rng_uniform(&r, top_wall(&h.top.p, k, xyz[k]), top_wall(&h.top.p, k, xyz[k] + 1));
+        point_in_dense_cell(&r, &h, dense, ndense, q);
+        uint32_t a = rng_below(&r, 3);
+        if (rng_below(&r, 4))
+            o[a] = top_wall(&h.top.p, (int)a, xyz[a] + (int32_t)rng_below(&r, 2));
+        q[a] = o[a];
+        for (uint32_t k = rng_below(&r, 3) + 1; k > 0; k--)
+            q[a] = nextafterf(q[a], rng_below(&r, 2) ? INFINITY : -INFINITY);
+        for (int k = 0; k < 3; k++)
+            d[k] = q[k] - o[k];
+        if (d[(a + 1) % 3] == 0 && d[(a + 2) % 3] == 0)
+            d[(a + 1) % 3] = 1;
+        rays[i] = i % 2 ? mkray(o, d, 1e-4f, 1.0f, RAY_SHADOW)
+                        : mkray(o, d, 1e-4f, INFINITY, RAY_REFLECT);
+    }
+    check_rays("uneven, tiny components", s, &desc, rays, N, 0.05);
+    free(rays);
+    free(dense);
+    hgrid_free(&h);
+    scene_free(s);
+}
+
 Test(hgrid_trace, random_rays_tiny_scale, .timeout = 60)
 {
     random_case("uneven 1e-3", -4e-4f, 1e-3f, 2, false);
@@ -1541,3 +1594,4 @@ Test(hgrid_image, full_forest_render_terminates, .timeout = 60)
     hgrid_tracer.destroy(t);
     scene_free(s);
 }
+

@@ -215,12 +215,20 @@ static inline void dda_enter(struct dda *d, const struct dda_grid *g, v4f org, v
     d->tmax = dda_boundaries(g, d, org, dir, d->inv);
 }
 
-/* Where the ray entered the current cell: the farthest of its near walls. */
-static inline float dda_entry(const struct dda *d)
+/* Where the ray entered the current cell: the farthest of its near walls,
+ * from the walls themselves. tMax - tDelta would cancel: for a tiny
+ * direction component both are huge (~1e6) and their difference is off by
+ * whole ulps (0.25 and more), enough to place the entry behind the cell's
+ * exit. A zero component has no near wall. */
+static inline float dda_entry(const struct dda_grid *g, const struct dda *d, v4f org, v4f dir)
 {
-    v4f near = v4f_sub(d->tmax, d->tdelta); /* NaN for a zero component: ignored below */
-    v4f m = v4f_max(v4f_max(near, v4f_rotxyz1(near)), v4f_rotxyz2(near));
-    return v4f_extract(m, 0);
+    v4i down = v4b_as_v4i(v4i_lt(d->step, v4i_zero()));
+    v4i near = v4i_add(d->cell, v4i_and(down, v4i_splat(1)));
+    v4f plane = v4f_madd(v4i_to_v4f(near), g->cell_size, g->lo);
+    v4f t = v4f_mul(v4f_sub(plane, org), d->inv);
+    t = v4f_select(v4f_eq(dir, v4f_zero()), v4f_splat(-INFINITY), t);
+    t = v4f_insert(t, 3, -INFINITY);
+    return v4f_hmax(t);
 }
 
 /* The distance at which the ray leaves the current cell. */

@@ -506,7 +506,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
                      &w->ctr->subcells_stepped);
     } else {
         /* Enter where the ray enters the top cell (or starts, if inside it). */
-        dda_enter(&sd, &sg, org, dir, dda_fmax(g->r.tmin, dda_entry(&l->d)));
+        dda_enter(&sd, &sg, org, dir, dda_fmax(g->r.tmin, dda_entry(&w->dg, &l->d, org, dir)));
         r = dda_walk(&sd, &sg, (const uint8_t *)rec->mask, limit, true,
                      &w->ctr->subcells_stepped);
     }

@@ -129,12 +129,17 @@ headers: | deps
 
 # Tests are run one binary at a time; a failing binary does not stop the rest.
 # Criterion runs every test in its own process, so a crash fails one test.
+# A leak report printed when a test's process exits does not change
+# Criterion's verdict, so under the sanitizers the output is searched too.
 TEST_FILTER ?=
+SAN_REPORT := $(if $(SAN),Sanitizer: detected memory leaks|ERROR: [A-Za-z]*Sanitizer|runtime error:)
 test: headers $(RTBENCH) $(TEST_BIN)
-	@failed=""; for t in $(filter $(if $(TEST_FILTER),%$(TEST_FILTER),%),$(TEST_BIN)); do \
+	@failed=""; log=$$(mktemp); for t in $(filter $(if $(TEST_FILTER),%$(TEST_FILTER),%),$(TEST_BIN)); do \
 	  echo "== $$t"; \
-	  RTBENCH=$(abspath $(RTBENCH)) $$t --jobs 2 || failed="$$failed $$(basename $$t)"; \
-	done; \
+	  { RTBENCH=$(abspath $(RTBENCH)) $$t --jobs 2; echo $$? > $$log.rc; } 2>&1 | tee $$log; \
+	  if [ "$$(cat $$log.rc)" != 0 ] || { [ -n "$(SAN_REPORT)" ] && grep -Eq "$(SAN_REPORT)" $$log; }; then \
+	    failed="$$failed $$(basename $$t)"; fi; \
+	done; rm -f $$log $$log.rc; \
 	if [ -n "$$failed" ]; then echo "FAILED:$$failed"; exit 1; fi; echo "all tests passed"
 
 figures: $(RTBENCH)
@@ -144,9 +149,12 @@ figures-quick: $(RTBENCH)
 	$(RTBENCH) figures --quick --out $(BUILD)/results-quick
 
 # Undefined behaviour stops the test that meets it (so it fails), and leaks
-# inside Criterion itself are not ours (tests/lsan.supp).
+# inside Criterion itself are not ours (tests/lsan.supp). Criterion is built
+# without frame pointers, so only the slow unwinder sees the runner frame the
+# suppression names (it costs the tests about half again in time).
 asan:
 	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ASAN_OPTIONS=fast_unwind_on_malloc=0 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  $(MAKE) BUILD=build/asan SAN=address,undefined OPT=-O1 test
 

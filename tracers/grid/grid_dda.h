@@ -92,8 +92,9 @@ static inline void dda_grid_blocks(struct dda_grid *g, const uint8_t *bbits, con
     g->jumps = jumps;
 }
 
-/* fminf and fmaxf without libm's call, for a first argument that is never
- * NaN: a NaN second argument gives a, as fminf/fmaxf do. */
+/* fminf and fmaxf without libm's call: a NaN second argument gives a, as
+ * fminf/fmaxf do, but a NaN first argument gives NaN (fminf would give b).
+ * dda_setup relies on that: a ray with a NaN tmin or tmax is refused. */
 static inline float dda_fmin(float a, float b) { return b < a ? b : a; }
 static inline float dda_fmax(float a, float b) { return b > a ? b : a; }
 
@@ -226,6 +227,8 @@ static inline float dda_entry(const struct dda_grid *g, const struct dda *d, v4f
     v4i near = v4i_add(d->cell, v4i_and(down, v4i_splat(1)));
     v4f plane = v4f_madd(v4i_to_v4f(near), g->cell_size, g->lo);
     v4f t = v4f_mul(v4f_sub(plane, org), d->inv);
+    /* 0 x inf (an origin on the wall, a denormal component): on the wall at 0. */
+    t = v4f_select(v4f_eq(t, t), t, v4f_zero());
     t = v4f_select(v4f_eq(dir, v4f_zero()), v4f_splat(-INFINITY), t);
     t = v4f_insert(t, 3, -INFINITY);
     return v4f_hmax(t);

@@ -545,8 +545,9 @@ static void iterate(struct grid_worker *w, unsigned n)
     for (unsigned i = n; i < PIPE_RAYS; i++)
         keys[i] = -1;
     /* 1. Traverse to the next non-empty cell; load its record line, once per
-     * cell in the iteration (the micro-cache). A lane's load is issued as
-     * soon as its walk ends, so that it overlaps the following lanes' walks. */
+     * cell in the iteration (the micro-cache). Lanes walk in pairs and a
+     * pair's loads are issued as soon as its walks end, so that they overlap
+     * the following pairs' walks. */
     enum dda_result res[PIPE_RAYS];
     int loads = 0;
     for (unsigned i = 0, walked = 0; i < n; i++) {

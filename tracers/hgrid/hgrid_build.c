@@ -203,7 +203,7 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         ok = h->subcells && h->subpackets;
     }
     if (ok) {
-        if (b.npackets) /* b.packets is NULL when no cell has a sub-grid */
+        if (b.npackets) /* with no packets b.packets may be NULL */
             memcpy(h->subpackets, b.packets, b.npackets * sizeof *b.packets);
         for (size_t i = 0; i < b.ncells; i++) {
             h->subcells[i] = b.cells[i];

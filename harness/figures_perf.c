@@ -513,10 +513,7 @@ enum err_status figures_fig6(struct figures_ctx *f, struct err *e)
             cJSON_AddItemToObject(o, "render_ms", stats_json(&c->render));
             cJSON_AddNumberToObject(o, "tti_ms", tti);
             cJSON_AddNumberToObject(o, "rays", (double)c->rays);
-            if (c->modelled_ms >= 0)
-                cJSON_AddNumberToObject(o, "modelled_cell_ms", c->modelled_ms);
-            else
-                cJSON_AddNullToObject(o, "modelled_cell_ms");
+            results_json_number_or_null(o, "modelled_cell_ms", c->modelled_ms);
             cJSON_AddStringToObject(o, "build_detail", c->detail);
             cJSON_AddItemToArray(rows, o);
         }
@@ -869,10 +866,7 @@ enum err_status figures_fig8(struct figures_ctx *f, struct err *e)
             cJSON_AddNumberToObject(o, "depth", d);
             cJSON_AddItemToObject(o, "render_ms", stats_json(&c->render));
             cJSON_AddNumberToObject(o, "rays", (double)c->rays);
-            if (c->modelled_ms >= 0)
-                cJSON_AddNumberToObject(o, "modelled_cell_ms", c->modelled_ms);
-            else
-                cJSON_AddNullToObject(o, "modelled_cell_ms");
+            results_json_number_or_null(o, "modelled_cell_ms", c->modelled_ms);
             if (c->lanes >= 0)
                 cJSON_AddNumberToObject(o, "lane_utilisation", c->lanes);
             cJSON_AddItemToArray(rows, o);

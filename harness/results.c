@@ -2,6 +2,7 @@
 #include "harness/results.h"
 
 #include <errno.h>
+#include <math.h>
 #include <spawn.h>
 #include <stdlib.h>
 #include <string.h>
@@ -84,6 +85,14 @@ enum err_status results_csv_open(struct results_file *rf, const char *dir, const
     provenance_line(&p, line, sizeof line);
     fprintf(rf->f, "# %s\n%s\n", line, header);
     return ERR_OK;
+}
+
+void results_json_number_or_null(cJSON *j, const char *key, double v)
+{
+    if (v >= 0.0 && isfinite(v))
+        cJSON_AddNumberToObject(j, key, v);
+    else
+        cJSON_AddNullToObject(j, key);
 }
 
 enum err_status results_json_write(const char *dir, const char *name, cJSON *j, struct err *e)

@@ -34,6 +34,11 @@ void results_abandon(struct results_file *rf);
 enum err_status results_csv_open(struct results_file *rf, const char *dir, const char *name,
                                  const char *header, struct err *e);
 
+/* Adds key: v to j, or key: null when v is negative or not finite (what
+ * this project's JSON says for a number that does not apply, e.g. the
+ * modelled time of Embree). */
+void results_json_number_or_null(cJSON *j, const char *key, double v);
+
 /* Writes j (pretty) to dir/name, adding a "provenance" member. */
 enum err_status results_json_write(const char *dir, const char *name, cJSON *j, struct err *e);
 

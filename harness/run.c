@@ -10,6 +10,7 @@
 #include "harness/img.h"
 #include "harness/provenance.h"
 #include "harness/registry.h"
+#include "harness/results.h"
 #include "scenes/scene.h"
 
 double run_now_ms(void) { return clock_now_ms(); }
@@ -142,14 +143,6 @@ cJSON *run_provenance_json(void)
     return j;
 }
 
-static void add_number_or_null(cJSON *j, const char *key, double v)
-{
-    if (v >= 0.0 && isfinite(v))
-        cJSON_AddNumberToObject(j, key, v);
-    else
-        cJSON_AddNullToObject(j, key);
-}
-
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r)
 {
@@ -192,10 +185,10 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
                                      : cJSON_CreateNull());
     cJSON_AddNumberToObject(j, "mrays_per_s",
                             r->render_ms > 0 ? (double)c->rays / r->render_ms / 1e3 : 0.0);
-    add_number_or_null(j, "modelled_cell_ms", r->modelled_cell_ms);
+    results_json_number_or_null(j, "modelled_cell_ms", r->modelled_cell_ms);
     cJSON_AddNumberToObject(j, "modelled_spes", r->spes);
-    add_number_or_null(j, "modelled_cycles", r->modelled_cycles);
-    add_number_or_null(j, "ls_high_water_bytes",
+    results_json_number_or_null(j, "modelled_cycles", r->modelled_cycles);
+    results_json_number_or_null(j, "ls_high_water_bytes",
                        s->ops->on_runtime ? (double)c->ls_high_water : -1.0);
     cJSON_AddNumberToObject(j, "build_bytes", (double)s->build.bytes);
     cJSON_AddStringToObject(j, "build_detail", s->build.detail);

@@ -160,10 +160,7 @@ static cJSON *sweep_json(const struct figures_ctx *f, const struct sweep *sw, co
         cJSON_AddStringToObject(o, "family", family(sw->shapes[i]));
         cJSON_AddNumberToObject(o, "tiles", p->ntiles);
         cJSON_AddItemToObject(o, "render_ms", stats_json(&p->render));
-        if (p->modelled_cell_ms >= 0)
-            cJSON_AddNumberToObject(o, "modelled_cell_ms", p->modelled_cell_ms);
-        else
-            cJSON_AddNullToObject(o, "modelled_cell_ms");
+        results_json_number_or_null(o, "modelled_cell_ms", p->modelled_cell_ms);
         cJSON_AddNumberToObject(o, "atomic_adds", (double)p->ctr.atomic_adds);
         cJSON_AddNumberToObject(o, "microcache_lookups", (double)p->ctr.microcache_lookups);
         cJSON_AddNumberToObject(o, "microcache_hits", (double)p->ctr.microcache_hits);

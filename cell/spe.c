@@ -18,7 +18,6 @@
 
 #define LS_BASE_ALIGN 4096u
 
-
 unsigned spe_default_workers(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);

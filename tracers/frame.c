@@ -14,7 +14,6 @@
 /* Largest image side accepted; a frame of 16384^2 RGBA floats is 4 GiB. */
 #define FRAME_MAX_SIDE 16384u
 
-
 void frame_opts_defaults(struct render_opts *o)
 {
     if (!o->width)

@@ -289,35 +289,62 @@ static inline int dda_skip_empty(struct dda *d, const struct dda_grid *g, v4f li
     return -1;
 }
 
+/* The moving part of a walk, held in locals (registers) while it steps: in
+ * struct dda it would be stored and reloaded every step, because the bit
+ * array's byte loads may alias it, which adds store-forwarding latency to
+ * the step's dependency chain. */
+struct dda_pos {
+    v4f tmax;
+    v4i cell;
+    int32_t index, bindex;
+};
+
+static inline __attribute__((always_inline)) struct dda_pos dda_pos_get(const struct dda *d)
+{
+    return (struct dda_pos){.tmax = d->tmax, .cell = d->cell, .index = d->index,
+                            .bindex = d->bindex};
+}
+
+static inline __attribute__((always_inline)) void dda_pos_put(struct dda *d, struct dda_pos p)
+{
+    d->tmax = p.tmax;
+    d->cell = p.cell;
+    d->index = p.index;
+    d->bindex = p.bindex;
+}
+
 /* One step of a walk that has not stopped: the axes to step are those whose
  * tMax is no larger than either other (two compares against the rotated
  * lanes, in parallel, as in Listing 1); the current cell holds the limit when
  * a stepped axis's tMax reaches it. On entering a block without triangles
  * the walk jumps across it. Returns the walk's end, or -1 to go on. */
-static inline __attribute__((always_inline)) int dda_step(struct dda *d, const struct dda_grid *g,
+static inline __attribute__((always_inline)) int dda_step(struct dda_pos *p, struct dda *d,
+                                                         const struct dda_grid *g,
                                                          const uint8_t *bits, v4f limit,
                                                          bool blocks)
 {
-    v4f t = d->tmax;
+    v4f t = p->tmax;
     v4b axis = v4b_and(v4f_le(t, v4f_rotxyz1(t)), v4f_le(t, v4f_rotxyz2(t)));
     if (v4b_any(v4b_and(axis, v4f_ge(t, limit))))
         return DDA_LIMIT;
-    d->tmax = v4f_add(t, v4f_and(d->tdelta, v4b_as_v4f(axis)));
-    d->cell = v4i_add(d->cell, v4i_and(d->step, v4b_as_v4i(axis)));
-    d->index += d->index_step[v4b_movemask(axis) & 7];
-    if (v4b_any(v4i_eq(d->cell, d->just_out)))
+    p->tmax = v4f_add(t, v4f_and(d->tdelta, v4b_as_v4f(axis)));
+    p->cell = v4i_add(p->cell, v4i_and(d->step, v4b_as_v4i(axis)));
+    p->index += d->index_step[v4b_movemask(axis) & 7];
+    if (v4b_any(v4i_eq(p->cell, d->just_out)))
         return DDA_OUT;
     if (blocks) {
-        int entered = v4b_movemask(v4b_and(axis, v4i_eq(v4i_and(d->cell, v4i_splat(DDA_BLOCK - 1)),
+        int entered = v4b_movemask(v4b_and(axis, v4i_eq(v4i_and(p->cell, v4i_splat(DDA_BLOCK - 1)),
                                                         d->block_entry))) & 7;
         if (entered) {
-            d->bindex += d->bindex_step[entered];
+            p->bindex += d->bindex_step[entered];
+            dda_pos_put(d, *p);
             int r = dda_skip_empty(d, g, limit);
+            *p = dda_pos_get(d);
             if (r >= 0)
                 return r;
         }
     }
-    return dda_bit(bits, d->index) ? DDA_FOUND : -1;
+    return dda_bit(bits, p->index) ? DDA_FOUND : -1;
 }
 
 /* How every walk starts: the current cell is tested unless it has been
@@ -351,16 +378,18 @@ static inline enum dda_result dda_walk(struct dda *d, const struct dda_grid *g,
     if (r >= 0)
         return (enum dda_result)r;
     uint64_t n = 0;
+    struct dda_pos p = dda_pos_get(d);
     /* Two loops, so that the common walk without block bits tests nothing
      * for them per step. */
     if (g->bbits)
         do
             n++;
-        while ((r = dda_step(d, g, bits, limit, true)) < 0);
+        while ((r = dda_step(&p, d, g, bits, limit, true)) < 0);
     else
         do
             n++;
-        while ((r = dda_step(d, g, bits, limit, false)) < 0);
+        while ((r = dda_step(&p, d, g, bits, limit, false)) < 0);
+    dda_pos_put(d, p);
     /* A stop at the limit did not step. */
     *steps += n - (r == DDA_LIMIT);
     return (enum dda_result)r;
@@ -374,11 +403,17 @@ static inline __attribute__((always_inline)) void dda_steps2(struct dda *a, stru
                                                            bool blocks)
 {
     uint64_t n = 0;
-    while (*xa < 0 && *xb < 0) {
-        *xa = dda_step(a, g, bits, la, blocks);
-        *xb = dda_step(b, g, bits, lb, blocks);
-        n += 2 - (*xa == DDA_LIMIT) - (*xb == DDA_LIMIT);
+    struct dda_pos pa = dda_pos_get(a), pb = dda_pos_get(b);
+    int ra = *xa, rb = *xb;
+    while (ra < 0 && rb < 0) {
+        ra = dda_step(&pa, a, g, bits, la, blocks);
+        rb = dda_step(&pb, b, g, bits, lb, blocks);
+        n += 2 - (ra == DDA_LIMIT) - (rb == DDA_LIMIT);
     }
+    dda_pos_put(a, pa);
+    dda_pos_put(b, pb);
+    *xa = ra;
+    *xb = rb;
     *steps += n;
 }
 

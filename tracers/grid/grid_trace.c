@@ -445,17 +445,31 @@ static unsigned walk_from(struct grid_worker *w, struct lane *L, unsigned n, uns
     return j + 1;
 }
 
-/* The micro-cache (§3.5): the first earlier lane of this iteration whose key
- * equals key, found with two 4-wide compares, or -1. keys[i] is -1 for lanes
- * that load nothing themselves. */
-static int microcache(struct grid_worker *w, const int32_t *keys, unsigned i, int32_t key)
+/* The micro-cache's keys (§3.5): one per lane of the iteration, in two
+ * 4-wide vectors, -1 for lanes that load nothing themselves. They are set
+ * with vector inserts: a scalar store followed by the vector load of the
+ * compare would stall store forwarding on every lookup. */
+struct mc_keys {
+    v4i v[2];
+};
+
+static inline void mc_reset(struct mc_keys *k) { k->v[0] = k->v[1] = v4i_splat(-1); }
+
+static inline void mc_set(struct mc_keys *k, unsigned i, int32_t key)
+{
+    k->v[i >> 2] = v4i_insert(k->v[i >> 2], (int)(i & 3), key);
+}
+
+/* The micro-cache: the first earlier lane of this iteration whose key
+ * equals key, found with two 4-wide compares, or -1. */
+static int microcache(struct grid_worker *w, const struct mc_keys *keys, unsigned i, int32_t key)
 {
     if (w->desc->no_microcache || i == 0)
         return -1;
     w->ctr->microcache_lookups++;
     v4i k = v4i_splat(key);
-    unsigned m = (unsigned)v4b_movemask(v4i_eq(v4i_load(&keys[0]), k)) |
-                 (unsigned)v4b_movemask(v4i_eq(v4i_load(&keys[4]), k)) << 4;
+    unsigned m = (unsigned)v4b_movemask(v4i_eq(keys->v[0], k)) |
+                 (unsigned)v4b_movemask(v4i_eq(keys->v[1], k)) << 4;
     m &= (1u << i) - 1;
     if (!m)
         return -1;
@@ -536,14 +550,13 @@ static void leave_cell(const struct lane *l)
 static void iterate(struct grid_worker *w, unsigned n)
 {
     struct lane *L = w->lane;
-    int32_t keys[PIPE_RAYS] __attribute__((aligned(16)));
+    struct mc_keys keys;
     for (unsigned i = 0; i < n; i++) {
         L[i].index = ring_pop(w);
         L[i].g = &w->pool[L[i].index];
         dda_load(&L[i].d, &w->dg, L[i].g);
     }
-    for (unsigned i = n; i < PIPE_RAYS; i++)
-        keys[i] = -1;
+    mc_reset(&keys);
     /* 1. Traverse to the next non-empty cell; load its record line, once per
      * cell in the iteration (the micro-cache). Lanes walk in pairs and a
      * pair's loads are issued as soon as its walks end, so that they overlap
@@ -554,16 +567,15 @@ static void iterate(struct grid_worker *w, unsigned n)
         if (i == walked)
             walked = walk_from(w, L, n, i, res);
         L[i].found = res[i] == DDA_FOUND;
-        keys[i] = -1;
         w->slot[i].key = -1;
         if (!L[i].found)
             continue;
         int32_t cell = L[i].d.index;
-        int j = microcache(w, keys, i, cell);
+        int j = microcache(w, &keys, i, cell);
         L[i].line = j >= 0 ? j : (int)i;
         if (j >= 0)
             continue;
-        keys[i] = cell;
+        mc_set(&keys, i, cell);
         ea_t at = w->hp ? w->hp->records + (ea_t)hgrid_rank(w->bits, w->ranks, (uint32_t)cell) *
                                                sizeof(struct hgrid_record)
                         : w->gp->cells + (ea_t)cell * sizeof(struct grid_cell);
@@ -575,19 +587,19 @@ static void iterate(struct grid_worker *w, unsigned n)
     /* 2. Resolve each cell to a triangle list; hgrid loads sub-cell records,
      * once per list in the iteration. */
     loads = 0;
+    mc_reset(&keys);
     for (unsigned i = 0; i < n; i++) {
-        keys[i] = -1;
         if (!L[i].found)
             continue;
         resolve(w, &L[i]);
         if (!L[i].resolved)
             continue;
         /* In the uniform grid the cell's line is its list: shared already. */
-        int j = w->hp ? microcache(w, keys, i, L[i].key) : (L[i].line == (int)i ? -1 : L[i].line);
+        int j = w->hp ? microcache(w, &keys, i, L[i].key) : (L[i].line == (int)i ? -1 : L[i].line);
         L[i].list = j >= 0 ? j : (int)i;
         if (j >= 0)
             continue;
-        keys[i] = L[i].key;
+        mc_set(&keys, i, L[i].key);
         if (L[i].sub >= 0) {
             atomic_getllar(w->spe, w->sub_lines + i * LS_LINE, L[i].sub_rec & ~(ea_t)(LS_LINE - 1));
             loads++;

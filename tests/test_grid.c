@@ -627,9 +627,23 @@ Test(grid_dda, nan_and_inf_rays_end)
     cr_assert_eq(fail, 0, "%d failures (see the log)", fail);
 }
 
-/* dda_walk2 is two dda_walk calls at once: same cells, same ends, same step
- * count, over a sparse bit array. */
-Test(grid_dda, walk2_equals_two_walks)
+/* What dda_walk_all reported in one round: each walk's end, and how often. */
+struct walk_report {
+    enum dda_result end[8];
+    int calls[8];
+};
+
+static void record_end(void *ctx, unsigned k, enum dda_result r)
+{
+    struct walk_report *rep = ctx;
+    rep->end[k] = r;
+    rep->calls[k]++;
+}
+
+/* dda_walk_all is n dda_walk calls, two in flight at a time: same cells,
+ * same ends, same step count, each walk reported exactly once per round,
+ * over a sparse bit array, with and without empty-block skipping. */
+Test(grid_dda, walk_all_equals_single_walks)
 {
     struct rng r = {777};
     float lo[3] = {-2, 1, 3}, hi[3] = {7, 5.5f, 9};
@@ -642,32 +656,38 @@ Test(grid_dda, walk2_equals_two_walks)
     uint64_t jumps = 0;
     struct dda_grid gb = g;
     dda_grid_blocks(&gb, bbits, bres, &jumps);
-    int mismatches = 0, step_mismatches = 0;
-    for (int pair = 0; pair < 400; pair++) {
-        /* half the pairs with empty-block skipping */
-        const struct dda_grid *gp = pair & 1 ? &gb : &g;
-        struct dda d1[2], d2[2];
+    int mismatches = 0, step_mismatches = 0, report_errors = 0, groups = 0;
+    for (int group = 0; group < 400; group++) {
+        /* half the groups with empty-block skipping; 1 to 8 walks each */
+        const struct dda_grid *gp = group & 1 ? &gb : &g;
+        unsigned n = 1 + rng_below(&r, 8);
+        struct dda d1[8], d2[8];
         memset(d1, 0, sizeof d1);
-        float t0[2], t1[2];
-        bool ok[2];
-        for (int j = 0; j < 2; j++) {
-            float o[3], d[3];
-            for (int a = 0; a < 3; a++)
-                o[a] = rng_uniform(&r, lo[a] - 3, hi[a] + 3);
-            rng_dir(&r, d);
-            if (rng_below(&r, 3) == 0)
-                d[rng_below(&r, 3)] = 0.0f;
-            ok[j] = dda_setup(&d1[j], gp, v4f_set(o[0], o[1], o[2], 0), v4f_set(d[0], d[1], d[2], 0),
-                              0, INFINITY, &t0[j], &t1[j]);
+        float t0[8], t1[8];
+        bool ok = true;
+        for (unsigned j = 0; j < n && ok; j++) {
+            /* a ray that meets the grid (most do within a few tries) */
+            ok = false;
+            for (int tries = 0; tries < 100 && !ok; tries++) {
+                float o[3], d[3];
+                for (int a = 0; a < 3; a++)
+                    o[a] = rng_uniform(&r, lo[a] - 3, hi[a] + 3);
+                rng_dir(&r, d);
+                if (rng_below(&r, 3) == 0)
+                    d[rng_below(&r, 3)] = 0.0f;
+                ok = dda_setup(&d1[j], gp, v4f_set(o[0], o[1], o[2], 0),
+                               v4f_set(d[0], d[1], d[2], 0), 0, INFINITY, &t0[j], &t1[j]);
+            }
             d2[j] = d1[j];
         }
-        if (!ok[0] || !ok[1])
+        if (!ok)
             continue;
+        groups++;
         /* one after the other */
-        int32_t seq1[2][64], n1[2] = {0, 0};
-        enum dda_result end1[2];
+        int32_t seq1[8][64], n1[8] = {0};
+        enum dda_result end1[8];
         uint64_t steps1 = 0, steps2 = 0;
-        for (int j = 0; j < 2; j++)
+        for (unsigned j = 0; j < n; j++)
             for (bool first = true;; first = false) {
                 enum dda_result x = dda_walk(&d1[j], gp, bits, t1[j], first, &steps1);
                 if (x != DDA_FOUND || n1[j] == 64) {
@@ -676,56 +696,64 @@ Test(grid_dda, walk2_equals_two_walks)
                 }
                 seq1[j][n1[j]++] = d1[j].index;
             }
-        /* together */
-        int32_t seq2[2][64], n2[2] = {0, 0};
-        enum dda_result end2[2] = {DDA_FOUND, DDA_FOUND};
-        bool first[2] = {true, true}, done[2] = {false, false};
-        while (!done[0] && !done[1]) {
-            enum dda_result ra, rb;
-            dda_walk2(&d2[0], &d2[1], gp, bits, t1[0], t1[1], first[0], first[1], &ra, &rb,
-                      &steps2);
-            enum dda_result rr[2] = {ra, rb};
-            for (int j = 0; j < 2; j++) {
+        /* together, round after round over the walks not yet ended */
+        int32_t seq2[8][64], n2[8] = {0};
+        enum dda_result end2[8];
+        bool first[8], done[8] = {false};
+        for (unsigned j = 0; j < n; j++)
+            first[j] = true;
+        for (;;) {
+            struct dda *d[8];
+            float limit[8];
+            bool test[8];
+            unsigned which[8], m = 0;
+            for (unsigned j = 0; j < n; j++)
+                if (!done[j]) {
+                    d[m] = &d2[j];
+                    limit[m] = t1[j];
+                    test[m] = first[j];
+                    which[m++] = j;
+                }
+            if (m == 0)
+                break;
+            struct walk_report rep = {0};
+            dda_walk_all(d, limit, test, m, gp, bits, &steps2, record_end, &rep);
+            for (unsigned k = 0; k < m; k++) {
+                unsigned j = which[k];
+                if (rep.calls[k] != 1 && report_errors++ < 6)
+                    cr_log_error("group %d: walk %u reported %d times in one round", group, k,
+                                 rep.calls[k]);
                 first[j] = false;
-                if (rr[j] != DDA_FOUND || n2[j] == 64) {
+                if (rep.end[k] != DDA_FOUND || n2[j] == 64) {
                     done[j] = true;
-                    end2[j] = rr[j];
+                    end2[j] = rep.end[k];
                 } else {
                     seq2[j][n2[j]++] = d2[j].index;
                 }
             }
         }
-        for (int j = 0; j < 2; j++)
-            while (!done[j]) {
-                enum dda_result x = dda_walk(&d2[j], gp, bits, t1[j], first[j], &steps2);
-                first[j] = false;
-                if (x != DDA_FOUND || n2[j] == 64) {
-                    done[j] = true;
-                    end2[j] = x;
-                } else {
-                    seq2[j][n2[j]++] = d2[j].index;
-                }
-            }
-        for (int j = 0; j < 2; j++)
+        for (unsigned j = 0; j < n; j++)
             if (n1[j] != n2[j] || end1[j] != end2[j] ||
                 memcmp(seq1[j], seq2[j], (size_t)n1[j] * sizeof seq1[j][0]) != 0) {
                 if (mismatches++ < 6)
-                    cr_log_error("pair %d, ray %d (%s): %d cells ending %d alone, %d cells "
-                                 "ending %d in dda_walk2", pair, j,
+                    cr_log_error("group %d, ray %u of %u (%s): %d cells ending %d alone, %d "
+                                 "cells ending %d in dda_walk_all", group, j, n,
                                  gp == &gb ? "block skipping" : "no block skipping", n1[j],
                                  (int)end1[j], n2[j], (int)end2[j]);
             }
         if (steps1 != steps2 && step_mismatches++ < 6)
-            cr_log_error("pair %d (%s): %llu cells stepped alone, %llu in dda_walk2", pair,
+            cr_log_error("group %d (%s): %llu cells stepped alone, %llu in dda_walk_all", group,
                          gp == &gb ? "block skipping" : "no block skipping",
                          (unsigned long long)steps1, (unsigned long long)steps2);
     }
+    cr_assert_gt(groups, 390, "the groups' rays must meet the grid (%d groups did)", groups);
     cr_assert_gt(jumps, 0, "some walks must jump empty blocks");
-    cr_assert_eq(mismatches, 0, "dda_walk2 stops in other cells than two dda_walk calls (%d "
-                 "walks)", mismatches);
+    cr_assert_eq(report_errors, 0, "dda_walk_all must report each walk once per round");
+    cr_assert_eq(mismatches, 0, "dda_walk_all stops in other cells than single dda_walk calls "
+                 "(%d walks)", mismatches);
     /* The cells stepped are counters the cost model and CI read. */
-    cr_assert_eq(step_mismatches, 0, "dda_walk2 counts other cells stepped than two dda_walk "
-                 "calls (%d pairs)", step_mismatches);
+    cr_assert_eq(step_mismatches, 0, "dda_walk_all counts other cells stepped than single "
+                 "dda_walk calls (%d groups)", step_mismatches);
 }
 
 /* ---- part 2: nearest hits against brute force and Embree ------------------- */

@@ -53,8 +53,7 @@ struct ray {
     uint8_t depth;   /* 0 for camera rays; shadow rays carry their parent's */
     uint8_t kind;    /* enum ray_kind */
     uint16_t pad0;
-    uint32_t user;   /* free for the tracer (e.g. the cell a secondary ray starts in) */
-    uint32_t pad1[2];
+    float user[3];   /* free for the tracer (the grid tracers keep 1 / dir here) */
 };
 
 #define HIT_NONE UINT32_MAX

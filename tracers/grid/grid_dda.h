@@ -21,6 +21,7 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "cell/simd.h"
 #include "tracers/grid/grid.h"
@@ -98,9 +99,14 @@ static inline void dda_grid_blocks(struct dda_grid *g, const uint8_t *bbits, con
 static inline float dda_fmin(float a, float b) { return b < a ? b : a; }
 static inline float dda_fmax(float a, float b) { return b > a ? b : a; }
 
+/* Bit index of a bit array (bit i of byte i / 8), read as the 32-bit
+ * little-endian word that holds it: a shorter test than a byte's. Bit
+ * arrays are therefore a whole number of words long. */
 static inline bool dda_bit(const uint8_t *bits, int32_t index)
 {
-    return (bits[(uint32_t)index >> 3] >> ((uint32_t)index & 7u)) & 1u;
+    uint32_t word;
+    memcpy(&word, bits + (((uint32_t)index >> 5) << 2), sizeof word);
+    return (word >> ((uint32_t)index & 31u)) & 1u;
 }
 
 /* The 8 sums of any subset of a vector's x, y, z lanes, subset bit i = lane
@@ -145,6 +151,10 @@ static inline void dda_direction(struct dda *d, const struct dda_grid *g, v4f di
 /* The block index of the current cell. */
 static inline void dda_block_index(struct dda *d, const struct dda_grid *g)
 {
+    if (!g->bbits) {
+        d->bindex = 0;
+        return;
+    }
     d->bindex = v4i_hsum(v4i_mullo(v4i_sra(d->cell, GRID_BLOCK_SHIFT), g->bstride));
 }
 
@@ -289,22 +299,28 @@ static inline int dda_skip_empty(struct dda *d, const struct dda_grid *g, v4f li
     return -1;
 }
 
-/* The moving part of a walk, held in locals (registers) while it steps: in
- * struct dda it would be stored and reloaded every step, because the bit
- * array's byte loads may alias it, which adds store-forwarding latency to
- * the step's dependency chain. */
+/* A walk's working set while it steps, held in locals (registers): the
+ * moving part, and copies of the direction terms a step reads. In struct
+ * dda the moving part would be stored and reloaded every step, because the
+ * bit array's byte loads may alias it, which adds store-forwarding latency
+ * to the step's dependency chain. */
 struct dda_pos {
     v4f tmax;
     v4i cell;
     int32_t index, bindex;
+    v4f tdelta;
+    v4i step, just_out;
+    v4i last; /* the last coordinate inside the grid in the step direction */
 };
 
 static inline __attribute__((always_inline)) struct dda_pos dda_pos_get(const struct dda *d)
 {
     return (struct dda_pos){.tmax = d->tmax, .cell = d->cell, .index = d->index,
-                            .bindex = d->bindex};
+                            .bindex = d->bindex, .tdelta = d->tdelta, .step = d->step,
+                            .just_out = d->just_out, .last = v4i_sub(d->just_out, d->step)};
 }
 
+/* Writes the moving part back. */
 static inline __attribute__((always_inline)) void dda_pos_put(struct dda *d, struct dda_pos p)
 {
     d->tmax = p.tmax;
@@ -325,13 +341,14 @@ static inline __attribute__((always_inline)) int dda_step(struct dda_pos *p, str
 {
     v4f t = p->tmax;
     v4b axis = v4b_and(v4f_le(t, v4f_rotxyz1(t)), v4f_le(t, v4f_rotxyz2(t)));
-    if (v4b_any(v4b_and(axis, v4f_ge(t, limit))))
-        return DDA_LIMIT;
-    p->tmax = v4f_add(t, v4f_and(d->tdelta, v4b_as_v4f(axis)));
-    p->cell = v4i_add(p->cell, v4i_and(d->step, v4b_as_v4i(axis)));
+    /* One branch for both ends: the limit is in this cell, or a step would
+     * leave the grid (the limit first). */
+    v4b at_limit = v4f_ge(t, limit);
+    if (v4b_any(v4b_and(axis, v4b_or(at_limit, v4i_eq(p->cell, p->last)))))
+        return v4b_any(v4b_and(axis, at_limit)) ? DDA_LIMIT : DDA_OUT;
+    p->tmax = v4f_add(t, v4f_and(p->tdelta, v4b_as_v4f(axis)));
+    p->cell = v4i_add(p->cell, v4i_and(p->step, v4b_as_v4i(axis)));
     p->index += d->index_step[v4b_movemask(axis) & 7];
-    if (v4b_any(v4i_eq(p->cell, d->just_out)))
-        return DDA_OUT;
     if (blocks) {
         int entered = v4b_movemask(v4b_and(axis, v4i_eq(v4i_and(p->cell, v4i_splat(DDA_BLOCK - 1)),
                                                         d->block_entry))) & 7;
@@ -408,8 +425,11 @@ static inline __attribute__((always_inline)) void dda_steps2(struct dda *a, stru
     while (ra < 0 && rb < 0) {
         ra = dda_step(&pa, a, g, bits, la, blocks);
         rb = dda_step(&pb, b, g, bits, lb, blocks);
-        n += 2 - (ra == DDA_LIMIT) - (rb == DDA_LIMIT);
+        n += 2;
     }
+    /* Only the last round can stop at a limit, which did not step. */
+    if (n)
+        n -= (uint64_t)(ra == DDA_LIMIT) + (uint64_t)(rb == DDA_LIMIT);
     dda_pos_put(a, pa);
     dda_pos_put(b, pb);
     *xa = ra;
@@ -417,24 +437,57 @@ static inline __attribute__((always_inline)) void dda_steps2(struct dda *a, stru
     *steps += n;
 }
 
-/* Two walks at once. Each step of a walk is one long dependency chain (the
- * SPU hid its latency by instruction scheduling, §3.3); on an out-of-order
- * CPU the other ray's chain fills the gaps (21 % faster on spherebox than one
- * walk after the other; four at once gained nothing more). Same steps, same
- * results as two dda_walk calls. */
-static inline void dda_walk2(struct dda *a, struct dda *b, const struct dda_grid *g,
-                             const uint8_t *bits, float limit_a, float limit_b, bool test_a,
-                             bool test_b, enum dda_result *ra, enum dda_result *rb, uint64_t *steps)
+/* Starts the next of the walks d[*next..n-1] that does not end at once;
+ * those that do are reported to ended(). Returns its index, or -1. */
+static inline __attribute__((always_inline)) int
+dda_start_next(struct dda *const *d, const float *limit, const bool *test_current, unsigned n,
+               unsigned *next, const struct dda_grid *g, const uint8_t *bits,
+               void (*ended)(void *, unsigned, enum dda_result), void *ctx)
 {
-    v4f la = v4f_splat(limit_a), lb = v4f_splat(limit_b);
-    int xa = dda_start(a, g, bits, la, test_a);
-    int xb = dda_start(b, g, bits, lb, test_b);
-    if (g->bbits)
-        dda_steps2(a, b, g, bits, la, lb, &xa, &xb, steps, true);
-    else
-        dda_steps2(a, b, g, bits, la, lb, &xa, &xb, steps, false);
-    *ra = xa < 0 ? dda_walk(a, g, bits, limit_a, false, steps) : (enum dda_result)xa;
-    *rb = xb < 0 ? dda_walk(b, g, bits, limit_b, false, steps) : (enum dda_result)xb;
+    while (*next < n) {
+        unsigned k = (*next)++;
+        int r = dda_start(d[k], g, bits, v4f_splat(limit[k]), test_current[k]);
+        if (r < 0)
+            return (int)k;
+        ended(ctx, k, (enum dda_result)r);
+    }
+    return -1;
+}
+
+/* Walks d[0..n-1] each to its next non-empty cell (as n dda_walk calls:
+ * same cells, same ends, same steps), two at a time, and calls
+ * ended(ctx, k, result) as each walk k ends, in the order they end. Each
+ * step of a walk is one long dependency chain (the SPU hid its latency by
+ * instruction scheduling, §3.3); on an out-of-order CPU the other walk's
+ * chain fills the gaps, so a walk that ends is replaced by the next at once:
+ * two chains stay in flight until the last walk. */
+static inline __attribute__((always_inline)) void
+dda_walk_all(struct dda *const *d, const float *limit, const bool *test_current, unsigned n,
+             const struct dda_grid *g, const uint8_t *bits, uint64_t *steps,
+             void (*ended)(void *, unsigned, enum dda_result), void *ctx)
+{
+    unsigned next = 0;
+    int a = dda_start_next(d, limit, test_current, n, &next, g, bits, ended, ctx);
+    int b = dda_start_next(d, limit, test_current, n, &next, g, bits, ended, ctx);
+    while (a >= 0 && b >= 0) {
+        int xa = -1, xb = -1;
+        v4f la = v4f_splat(limit[a]), lb = v4f_splat(limit[b]);
+        if (g->bbits)
+            dda_steps2(d[a], d[b], g, bits, la, lb, &xa, &xb, steps, true);
+        else
+            dda_steps2(d[a], d[b], g, bits, la, lb, &xa, &xb, steps, false);
+        if (xa >= 0) {
+            ended(ctx, (unsigned)a, (enum dda_result)xa);
+            a = dda_start_next(d, limit, test_current, n, &next, g, bits, ended, ctx);
+        }
+        if (xb >= 0) {
+            ended(ctx, (unsigned)b, (enum dda_result)xb);
+            b = dda_start_next(d, limit, test_current, n, &next, g, bits, ended, ctx);
+        }
+    }
+    int last = a >= 0 ? a : b;
+    if (last >= 0)
+        ended(ctx, (unsigned)last, dda_walk(d[last], g, bits, limit[last], false, steps));
 }
 
 #endif

@@ -238,9 +238,11 @@ static void dda_store(struct gray *g, const struct dda *d)
     v4i_store(g->cell, v4i_insert(d->cell, 3, d->index));
 }
 
+/* The walk of a ray from the ring; 1 / dir was kept at admission, so a
+ * reload makes no division. */
 static void dda_load(struct dda *d, const struct dda_grid *dg, const struct gray *g)
 {
-    dda_direction(d, dg, vec_of(g->r.dir));
+    dda_direction_inv(d, dg, vec_of(g->r.dir), vec_of(g->r.user));
     d->tmax = v4f_load(g->tmax);
     v4i c = v4i_load(g->cell);
     d->index = v4i_extract(c, 3);
@@ -268,6 +270,9 @@ static bool admit(struct grid_worker *w, struct gray *g, struct dda *d)
     }
     g->t1 = t1;
     dda_store(g, d);
+    float inv[4];
+    v4f_storeu(inv, d->inv);
+    memcpy(g->r.user, inv, sizeof g->r.user);
     return true;
 }
 
@@ -417,34 +422,6 @@ static void spawn(struct grid_worker *w, const struct ray *r, int parent_slot)
 
 /* --- one iteration ---------------------------------------------------------- */
 
-/* Walks lane i to its next non-empty top cell, together with the next lane
- * that needs a walk (two chains at once: dda_walk2); a lane inside a
- * sub-grid stays in its cell. Fills res from i on; returns the first lane
- * not yet walked. */
-static unsigned walk_from(struct grid_worker *w, struct lane *L, unsigned n, unsigned i,
-                          enum dda_result *res)
-{
-    if (L[i].g->state == RS_SUB) {
-        res[i] = DDA_FOUND;
-        return i + 1;
-    }
-    struct lane *a = &L[i];
-    float la = dda_fmin(a->g->t, a->g->t1);
-    unsigned j = i + 1;
-    while (j < n && L[j].g->state == RS_SUB)
-        res[j++] = DDA_FOUND;
-    if (j == n) {
-        res[i] = dda_walk(&a->d, &w->dg, w->bits, la, a->g->state == RS_UNTESTED,
-                          &w->ctr->cells_stepped);
-        return n;
-    }
-    struct lane *b = &L[j];
-    dda_walk2(&a->d, &b->d, &w->dg, w->bits, la, dda_fmin(b->g->t, b->g->t1),
-              a->g->state == RS_UNTESTED, b->g->state == RS_UNTESTED, &res[i], &res[j],
-              &w->ctr->cells_stepped);
-    return j + 1;
-}
-
 /* The micro-cache's keys (§3.5): one per lane of the iteration, in two
  * 4-wide vectors, -1 for lanes that load nothing themselves. They are set
  * with vector inserts: a scalar store followed by the vector load of the
@@ -460,17 +437,17 @@ static inline void mc_set(struct mc_keys *k, unsigned i, int32_t key)
     k->v[i >> 2] = v4i_insert(k->v[i >> 2], (int)(i & 3), key);
 }
 
-/* The micro-cache: the first earlier lane of this iteration whose key
- * equals key, found with two 4-wide compares, or -1. */
-static int microcache(struct grid_worker *w, const struct mc_keys *keys, unsigned i, int32_t key)
+/* The micro-cache: the lane of this iteration that already loads key,
+ * found with two 4-wide compares, or -1; nkeys lanes have set a key. */
+static int microcache(struct grid_worker *w, const struct mc_keys *keys, unsigned nkeys,
+                      int32_t key)
 {
-    if (w->desc->no_microcache || i == 0)
+    if (w->desc->no_microcache || nkeys == 0)
         return -1;
     w->ctr->microcache_lookups++;
     v4i k = v4i_splat(key);
     unsigned m = (unsigned)v4b_movemask(v4i_eq(keys->v[0], k)) |
                  (unsigned)v4b_movemask(v4i_eq(keys->v[1], k)) << 4;
-    m &= (1u << i) - 1;
     if (!m)
         return -1;
     w->ctr->microcache_hits++;
@@ -546,48 +523,91 @@ static void leave_cell(const struct lane *l)
     g->last_sub = (uint16_t)l->sub;
 }
 
+/* Step 1 of an iteration: the lanes' walks and their record-line loads. */
+struct walk_phase {
+    struct grid_worker *w;
+    struct mc_keys keys;
+    unsigned nkeys;
+    int loads;
+    uint8_t lane[PIPE_RAYS]; /* walk k is lane lane[k] */
+};
+
+/* A lane's walk has ended with r: if it stopped in a non-empty cell, the
+ * cell's record line is loaded, unless a lane of this iteration already
+ * loads it (the micro-cache). Called as each walk ends, so that the loads
+ * overlap the walks still going. */
+static void lane_walked(void *ctx, unsigned k, enum dda_result r)
+{
+    struct walk_phase *ph = ctx;
+    struct grid_worker *w = ph->w;
+    unsigned i = ph->lane[k];
+    struct lane *l = &w->lane[i];
+    l->found = r == DDA_FOUND;
+    if (!l->found)
+        return;
+    int32_t cell = l->d.index;
+    int j = microcache(w, &ph->keys, ph->nkeys, cell);
+    l->line = j >= 0 ? j : (int)i;
+    if (j >= 0)
+        return;
+    mc_set(&ph->keys, i, cell);
+    ph->nkeys++;
+    ea_t at = w->hp ? w->hp->records + (ea_t)hgrid_rank(w->bits, w->ranks, (uint32_t)cell) *
+                                           sizeof(struct hgrid_record)
+                    : w->gp->cells + (ea_t)cell * sizeof(struct grid_cell);
+    atomic_getllar(w->spe, w->lines + i * LS_LINE, at & ~(ea_t)(LS_LINE - 1));
+    ph->loads++;
+}
+
+/* Walks the n lanes to their next non-empty top cells, two at a time, and
+ * issues each one's record-line load as its walk ends; a lane inside a
+ * sub-grid stays in its cell. Returns the number of loads issued. */
+static int walk_lanes(struct grid_worker *w, unsigned n)
+{
+    struct walk_phase ph = {.w = w};
+    mc_reset(&ph.keys);
+    struct dda *d[PIPE_RAYS];
+    float limit[PIPE_RAYS];
+    bool test_current[PIPE_RAYS];
+    unsigned nwalks = 0;
+    for (unsigned i = 0; i < n; i++) {
+        struct lane *l = &w->lane[i];
+        w->slot[i].key = -1;
+        ph.lane[nwalks] = (uint8_t)i;
+        if (l->g->state == RS_SUB) {
+            lane_walked(&ph, nwalks, DDA_FOUND);
+            continue;
+        }
+        d[nwalks] = &l->d;
+        limit[nwalks] = dda_fmin(l->g->t, l->g->t1);
+        test_current[nwalks] = l->g->state == RS_UNTESTED;
+        nwalks++;
+    }
+    dda_walk_all(d, limit, test_current, nwalks, &w->dg, w->bits, &w->ctr->cells_stepped,
+                 lane_walked, &ph);
+    return ph.loads;
+}
+
 /* Runs n (1..PIPE_RAYS) rays from the ring through one pipeline iteration. */
 static void iterate(struct grid_worker *w, unsigned n)
 {
     struct lane *L = w->lane;
-    struct mc_keys keys;
     for (unsigned i = 0; i < n; i++) {
         L[i].index = ring_pop(w);
         L[i].g = &w->pool[L[i].index];
         dda_load(&L[i].d, &w->dg, L[i].g);
     }
-    mc_reset(&keys);
     /* 1. Traverse to the next non-empty cell; load its record line, once per
-     * cell in the iteration (the micro-cache). Lanes walk in pairs and a
-     * pair's loads are issued as soon as its walks end, so that they overlap
-     * the following pairs' walks. */
-    enum dda_result res[PIPE_RAYS];
-    int loads = 0;
-    for (unsigned i = 0, walked = 0; i < n; i++) {
-        if (i == walked)
-            walked = walk_from(w, L, n, i, res);
-        L[i].found = res[i] == DDA_FOUND;
-        w->slot[i].key = -1;
-        if (!L[i].found)
-            continue;
-        int32_t cell = L[i].d.index;
-        int j = microcache(w, &keys, i, cell);
-        L[i].line = j >= 0 ? j : (int)i;
-        if (j >= 0)
-            continue;
-        mc_set(&keys, i, cell);
-        ea_t at = w->hp ? w->hp->records + (ea_t)hgrid_rank(w->bits, w->ranks, (uint32_t)cell) *
-                                               sizeof(struct hgrid_record)
-                        : w->gp->cells + (ea_t)cell * sizeof(struct grid_cell);
-        atomic_getllar(w->spe, w->lines + i * LS_LINE, at & ~(ea_t)(LS_LINE - 1));
-        loads++;
-    }
+     * cell in the iteration (the micro-cache). */
+    int loads = walk_lanes(w, n);
     if (loads)
         atomic_wait(w->spe);
     /* 2. Resolve each cell to a triangle list; hgrid loads sub-cell records,
      * once per list in the iteration. */
     loads = 0;
+    struct mc_keys keys;
     mc_reset(&keys);
+    unsigned nkeys = 0;
     for (unsigned i = 0; i < n; i++) {
         if (!L[i].found)
             continue;
@@ -595,11 +615,13 @@ static void iterate(struct grid_worker *w, unsigned n)
         if (!L[i].resolved)
             continue;
         /* In the uniform grid the cell's line is its list: shared already. */
-        int j = w->hp ? microcache(w, &keys, i, L[i].key) : (L[i].line == (int)i ? -1 : L[i].line);
+        int j = w->hp ? microcache(w, &keys, nkeys, L[i].key)
+                      : (L[i].line == (int)i ? -1 : L[i].line);
         L[i].list = j >= 0 ? j : (int)i;
         if (j >= 0)
             continue;
         mc_set(&keys, i, L[i].key);
+        nkeys++;
         if (L[i].sub >= 0) {
             atomic_getllar(w->spe, w->sub_lines + i * LS_LINE, L[i].sub_rec & ~(ea_t)(LS_LINE - 1));
             loads++;

@@ -523,6 +523,35 @@ static void leave_cell(const struct lane *l)
     g->last_sub = (uint16_t)l->sub;
 }
 
+/* Step 4 of an iteration for one lane: its cell's triangles tested (when it
+ * has a list to visit); a ray whose candidate is not final goes back into
+ * the ring. Returns 1 if the ray is finished. */
+static int visit_lane(struct grid_worker *w, struct lane *l)
+{
+    struct gray *g = l->g;
+    if (!l->found)
+        return 1;
+    float exit = dda_exit(&l->d);
+    if (l->resolved) {
+        visit(w, g, (unsigned)l->list);
+        exit = l->exit;
+        if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= exit)
+            return 1;
+        leave_cell(l);
+    } else {
+        /* No sub-cell left on the ray in this cell: final if the candidate is in it. */
+        if (g->t <= exit)
+            return 1;
+        g->state = RS_DONE;
+    }
+    dda_store(g, &l->d);
+    if (dda_exit(&l->d) < g->t1 || g->state == RS_SUB) {
+        ring_push_index(w, l->index);
+        return 0;
+    }
+    return 1;
+}
+
 /* Step 1 of an iteration: the lanes' walks and their record-line loads. */
 struct walk_phase {
     struct grid_worker *w;
@@ -647,40 +676,20 @@ static void iterate(struct grid_worker *w, unsigned n)
         s->chunk = 0;
         s->loading = 1;
     }
-    /* 4. VisitVoxel: intersect; unfinished rays go back into the ring. */
+    /* 4. VisitVoxel: intersect; unfinished rays go back into the ring. A
+     * finished ray's shading record is requested at once, so that it loads
+     * while the other lanes are visited. */
+    int fetch = w->job->kind == JOB_RENDER;
     int done[PIPE_RAYS];
     for (unsigned i = 0; i < n; i++) {
-        struct lane *l = &L[i];
-        struct gray *g = l->g;
-        done[i] = 1;
-        if (!l->found)
-            continue;
-        float exit = dda_exit(&l->d);
-        if (l->resolved) {
-            visit(w, g, (unsigned)l->list);
-            exit = l->exit;
-            if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= exit)
-                continue;
-            leave_cell(l);
-        } else {
-            /* No sub-cell left on the ray in this cell: final if the candidate is in it. */
-            if (g->t <= exit)
-                continue;
-            g->state = RS_DONE;
-        }
-        dda_store(g, &l->d);
-        if (dda_exit(&l->d) < g->t1 || g->state == RS_SUB) {
-            ring_push_index(w, l->index);
-            done[i] = 0;
-        }
-    }
-    /* 5. Shade the finished rays; their shading records load meanwhile. */
-    int fetch = w->job->kind == JOB_RENDER;
-    for (unsigned i = 0; fetch && i < n; i++)
-        if (done[i] && L[i].g->prim != HIT_NONE && L[i].g->r.kind != RAY_SHADOW)
+        done[i] = visit_lane(w, &L[i]);
+        const struct gray *g = L[i].g;
+        if (done[i] && fetch && g->prim != HIT_NONE && g->r.kind != RAY_SHADOW)
             dma_get(w->spe, &w->recs[i],
-                    w->sc->shading + (ea_t)L[i].g->prim * sizeof(struct scene_shading),
+                    w->sc->shading + (ea_t)g->prim * sizeof(struct scene_shading),
                     sizeof(struct scene_shading), TAG_REC + i);
+    }
+    /* 5. Shade the finished rays. */
     for (unsigned i = 0; i < n; i++) {
         if (!done[i])
             continue;

@@ -124,7 +124,7 @@ headers: | deps
 	@mkdir -p $(BUILD)/headers
 	@for h in $(HEADERS); do \
 	  printf '#include "%s"\n' $$h > $(BUILD)/headers/check.c; \
-	  $(CC) $(CPPFLAGS) $(CFLAGS) -fsyntax-only $(BUILD)/headers/check.c || exit 1; \
+	  $(CC) $(CPPFLAGS) $(CFLAGS) -MF /dev/null -fsyntax-only $(BUILD)/headers/check.c || exit 1; \
 	done; echo "headers: $(words $(HEADERS)) headers compile on their own"
 
 # Tests are run one binary at a time; a failing binary does not stop the rest.

@@ -46,7 +46,6 @@
     X(packet_tests, "one-ray-against-four-triangle SIMD tests")                          \
     X(microcache_lookups, "micro-cache lookups (paper 3.5)")                             \
     X(microcache_hits, "micro-cache hits")                                               \
-    X(buffer_reuse_hits, "triangle lists found in a buffer an earlier iteration loaded (ours)") \
     X(direct_secondary_hits, "secondary rays resolved in their start cell (paper 3.7)")  \
     X(node_visits, "BIH nodes visited (per packet or ray)")                              \
     X(leaf_visits, "BIH leaves intersected")                                             \

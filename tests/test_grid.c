@@ -1962,25 +1962,6 @@ Test(grid_image, switches_keep_the_image)
     free(im.px);
     grid_tracer.destroy(ts);
 
-    struct tracer_desc dr = {.no_buffer_reuse = true};
-    struct tracer *tr = build_grid(s, &dr);
-    im = render(&grid_tracer, tr, s, 2, 32, 32, DMA_PREFETCH);
-    cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "no_buffer_reuse changes the image");
-    cr_assert_gt(ref.c.buffer_reuse_hits, 0, "buffer reuse must hit on spherebox");
-    cr_assert_eq(im.c.buffer_reuse_hits, 0, "no_buffer_reuse: %llu reuse hits",
-                 (unsigned long long)im.c.buffer_reuse_hits);
-    /* each reuse saves its list's line load and triangle DMA, nothing else */
-    cr_assert_eq(im.c.atomic_loads, ref.c.atomic_loads + ref.c.buffer_reuse_hits,
-                 "no_buffer_reuse: %llu line loads, not %llu + %llu reuses",
-                 (unsigned long long)im.c.atomic_loads, (unsigned long long)ref.c.atomic_loads,
-                 (unsigned long long)ref.c.buffer_reuse_hits);
-    cr_assert_gt(im.c.dma_gets, ref.c.dma_gets, "reused buffers need no triangle DMA");
-    cr_assert_eq(im.c.packet_tests, ref.c.packet_tests);
-    cr_assert_eq(im.c.microcache_hits, ref.c.microcache_hits);
-    cr_assert_eq(im.c.rays, ref.c.rays);
-    free(im.px);
-    grid_tracer.destroy(tr);
-
     struct tracer_desc db = {.block_skip = true};
     struct tracer *tb = build_grid(s, &db);
     im = render(&grid_tracer, tb, s, 2, 32, 32, DMA_PREFETCH);
@@ -1994,8 +1975,7 @@ Test(grid_image, switches_keep_the_image)
     grid_tracer.destroy(tb);
 
     struct tracer_desc dall = {.no_microcache = true, .no_unroll = true,
-                               .no_direct_secondary = true, .no_buffer_reuse = true,
-                               .block_skip = true};
+                               .no_direct_secondary = true, .block_skip = true};
     struct tracer *ta = build_grid(s, &dall);
     im = render(&grid_tracer, ta, s, 1, 8, 8, DMA_PREFETCH);
     cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "all switches off changes the image");

@@ -1556,7 +1556,6 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_microcache = true},
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_unroll = true},
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .block_skip = true},
-        {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_buffer_reuse = true},
     };
     for (size_t i = 0; i < sizeof sw / sizeof sw[0]; i++) {
         struct tracer *ts = build(&hgrid_tracer, s, &sw[i], &bs);
@@ -1566,11 +1565,6 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
             cr_assert_eq(im.c.direct_secondary_hits, 0);
         if (sw[i].no_microcache)
             cr_assert_eq(im.c.microcache_hits, 0);
-        if (sw[i].no_buffer_reuse) {
-            cr_assert_gt(ref.c.buffer_reuse_hits, 0, "buffer reuse must hit");
-            cr_assert_eq(im.c.buffer_reuse_hits, 0);
-            cr_assert_gt(im.c.dma_gets, ref.c.dma_gets, "reused buffers need no triangle DMA");
-        }
         free(im.px);
         hgrid_tracer.destroy(ts);
     }

@@ -82,10 +82,7 @@ struct gray {
 };
 _Static_assert(sizeof(struct gray) == 128, "two rays per 256 bytes of ring");
 
-/* A triangle buffer and the triangle list it holds. Its contents stay valid
- * after the iteration that loaded them, until the tile ends: a lane of a
- * later iteration that needs the same list uses it without a load (buffer
- * reuse, ours: the micro-cache of §3.5 across iterations). */
+/* A triangle buffer and the triangle list it holds. */
 struct slot {
     struct grid_packet *buf;   /* SLOT_PACKETS packets in local store */
     struct grid_cell list;     /* the list's record */
@@ -103,9 +100,7 @@ struct lane {
     int found;                 /* stopped in a non-empty top cell */
     int line;                  /* the lane whose line buffer holds that cell's record */
     int resolved;              /* has a triangle list to visit */
-    int list;                  /* the lane that loads it (itself, or an earlier one) */
-    int carry;                 /* the slot an earlier iteration left the list in, or -1 */
-    int slot;                  /* the slot whose buffer holds the list (lanes that load) */
+    int list;                  /* the slot whose buffer holds it */
     int32_t key;               /* the list (struct slot.key) */
     int32_t sub;               /* hgrid: the sub-cell, or -1 */
     struct grid_cell rec;      /* the list's record */
@@ -459,28 +454,6 @@ static int microcache(struct grid_worker *w, const struct mc_keys *keys, unsigne
     return __builtin_ctz(m);
 }
 
-/* The slot whose buffer an earlier iteration of this tile left list key in,
- * or -1 (buffer reuse). */
-static int carried(struct grid_worker *w, int32_t key)
-{
-    if (w->desc->no_buffer_reuse)
-        return -1;
-    for (int s = 0; s < PIPE_RAYS; s++)
-        if (w->slot[s].key == key) {
-            w->ctr->buffer_reuse_hits++;
-            return s;
-        }
-    return -1;
-}
-
-/* Forgets the buffers' lists: a tile's loads and counts do not depend on the
- * worker's past. */
-static void slots_forget(struct grid_worker *w)
-{
-    for (unsigned i = 0; i < PIPE_RAYS; i++)
-        w->slot[i].key = w->slot[i].cell = -1;
-}
-
 /* From a lane's top-cell record to the triangle list it visits next. For the
  * uniform grid that is the cell's list; for hgrid a plain cell's list, or the
  * sub-cell the ray's walk through the sub-grid stops in (whose record is then
@@ -494,9 +467,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
     l->sub = -1;
     l->exit = dda_exit(&l->d);
     if (!w->hp) {
-        l->rec = l->carry >= 0
-                     ? w->slot[l->carry].list
-                     : ((const struct grid_cell *)line)[(uint32_t)cell % (LS_LINE / sizeof l->rec)];
+        l->rec = ((const struct grid_cell *)line)[(uint32_t)cell % (LS_LINE / sizeof l->rec)];
         l->key = list_key(cell, -1);
         return;
     }
@@ -562,7 +533,7 @@ static int visit_lane(struct grid_worker *w, struct lane *l)
         return 1;
     float exit = dda_exit(&l->d);
     if (l->resolved) {
-        visit(w, g, (unsigned)w->lane[l->list].slot);
+        visit(w, g, (unsigned)l->list);
         exit = l->exit;
         if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= exit)
             return 1;
@@ -601,22 +572,15 @@ static void lane_walked(void *ctx, unsigned k, enum dda_result r)
     unsigned i = ph->lane[k];
     struct lane *l = &w->lane[i];
     l->found = r == DDA_FOUND;
-    l->carry = -1;
     if (!l->found)
         return;
     int32_t cell = l->d.index;
     int j = microcache(w, &ph->keys, ph->nkeys, cell);
     l->line = j >= 0 ? j : (int)i;
-    if (j >= 0) {
-        l->carry = w->lane[j].carry;
+    if (j >= 0)
         return;
-    }
     mc_set(&ph->keys, i, cell);
     ph->nkeys++;
-    /* In the uniform grid a cell's list is its record's: a buffer that holds
-     * it saves the line load too. */
-    if (!w->hp && (l->carry = carried(w, list_key(cell, -1))) >= 0)
-        return;
     ea_t at = w->hp ? w->hp->records + (ea_t)hgrid_rank(w->bits, w->ranks, (uint32_t)cell) *
                                            sizeof(struct hgrid_record)
                     : w->gp->cells + (ea_t)cell * sizeof(struct grid_cell);
@@ -637,6 +601,7 @@ static int walk_lanes(struct grid_worker *w, unsigned n)
     unsigned nwalks = 0;
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &w->lane[i];
+        w->slot[i].key = -1;
         ph.lane[nwalks] = (uint8_t)i;
         if (l->g->state == RS_SUB) {
             lane_walked(&ph, nwalks, DDA_FOUND);
@@ -686,8 +651,6 @@ static void iterate(struct grid_worker *w, unsigned n)
             continue;
         mc_set(&keys, i, L[i].key);
         nkeys++;
-        if (w->hp && (L[i].carry = carried(w, L[i].key)) >= 0)
-            continue;
         if (L[i].sub >= 0) {
             atomic_getllar(w->spe, w->sub_lines + i * LS_LINE, L[i].sub_rec & ~(ea_t)(LS_LINE - 1));
             loads++;
@@ -695,31 +658,21 @@ static void iterate(struct grid_worker *w, unsigned n)
     }
     if (loads)
         atomic_wait(w->spe);
-    /* 3. Issue the triangle DMAs, each list into its own buffer and tag: the
-     * lane's own slot unless a reused buffer holds on to it, else a free one. */
-    unsigned taken = 0;
-    for (unsigned i = 0; i < n; i++)
-        if (L[i].found && L[i].resolved && L[i].list == (int)i && L[i].carry >= 0) {
-            L[i].slot = L[i].carry;
-            taken |= 1u << L[i].carry;
-        }
+    /* 3. Issue the triangle DMAs, each list into its own buffer and tag. */
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &L[i];
-        if (!l->found || !l->resolved || l->list != (int)i || l->carry >= 0)
+        if (!l->found || !l->resolved || l->list != (int)i)
             continue;
         if (l->sub >= 0)
             l->rec = ((const struct grid_cell *)(w->sub_lines + i * LS_LINE))
                 [(l->sub_rec % LS_LINE) / sizeof l->rec];
-        unsigned si = taken & (1u << i) ? (unsigned)__builtin_ctz(~taken) : i;
-        taken |= 1u << si;
-        l->slot = (int)si;
-        struct slot *s = &w->slot[si];
+        struct slot *s = &w->slot[i];
         s->list = l->rec;
         s->key = l->key;
         s->cell = l->d.index;
         s->sub = l->sub;
         uint32_t np = s->list.npackets < SLOT_PACKETS ? s->list.npackets : SLOT_PACKETS;
-        dma_get(w->spe, s->buf, s->list.packets, np * (uint32_t)sizeof *s->buf, si);
+        dma_get(w->spe, s->buf, s->list.packets, np * (uint32_t)sizeof *s->buf, i);
         s->chunk = 0;
         s->loading = 1;
     }
@@ -745,7 +698,7 @@ static void iterate(struct grid_worker *w, unsigned n)
             dma_wait(w->spe, 1u << (TAG_REC + i));
             rec = &w->recs[i];
         }
-        int parent = L[i].found && L[i].resolved ? L[L[i].list].slot : -1;
+        int parent = L[i].found && L[i].resolved ? L[i].list : -1;
         deliver(w, L[i].g, rec, parent);
         ray_release(w, L[i].index);
     }
@@ -794,7 +747,6 @@ void grid_render_tile(void *worker, const struct tile *t)
     w->ctx.log = frame_tile_log(w->job, t);
     /* A cold cache per tile: a tile's counts do not depend on the worker's past. */
     swc_invalidate(w->cache);
-    slots_forget(w);
     shade_acc_clear(w->acc, t->w * t->h);
     uint32_t bw = t->h >= 2 ? 4 : 8, bh = t->h >= 2 ? 2 : 1;
     w->next_block = 0;
@@ -827,7 +779,6 @@ void grid_trace_rays(void *worker, const struct tile *chunk)
     struct grid_worker *w = worker;
     w->tile = *chunk;
     w->next_block = 0;
-    slots_forget(w);
     drain(w, batch_rays);
     if (spe_failed(w->spe))
         return;
@@ -951,7 +902,8 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
     }
     w->ctx = (struct shade_ctx){.sc = w->sc, .opts = &w->opts, .spe = spe, .cache = w->cache,
                                 .ctr = w->ctr};
-    slots_forget(w);
+    for (unsigned i = 0; i < PIPE_RAYS; i++)
+        w->slot[i].key = w->slot[i].cell = -1;
     for (unsigned i = 0; i < RING_RAYS; i++)
         w->free[i] = (uint16_t)(RING_RAYS - 1 - i);
     w->nfree = RING_RAYS;

@@ -346,7 +346,10 @@ static inline __attribute__((always_inline)) int dda_step(struct dda_pos *p, str
     v4b at_limit = v4f_ge(t, limit);
     if (v4b_any(v4b_and(axis, v4b_or(at_limit, v4i_eq(p->cell, p->last)))))
         return v4b_any(v4b_and(axis, at_limit)) ? DDA_LIMIT : DDA_OUT;
-    p->tmax = v4f_add(t, v4f_and(p->tdelta, v4b_as_v4f(axis)));
+    /* The sum is made on every lane, beside the compares, and then picked:
+     * the select is shorter than an and followed by the add on the chain
+     * that carries tMax from step to step. */
+    p->tmax = v4f_select(axis, v4f_add(t, p->tdelta), t);
     p->cell = v4i_add(p->cell, v4i_and(p->step, v4b_as_v4i(axis)));
     p->index += d->index_step[v4b_movemask(axis) & 7];
     if (blocks) {

@@ -459,11 +459,12 @@ dda_start_next(struct dda *const *d, const float *limit, const bool *test_curren
 
 /* Walks d[0..n-1] each to its next non-empty cell (as n dda_walk calls:
  * same cells, same ends, same steps), two at a time, and calls
- * ended(ctx, k, result) as each walk k ends, in the order they end. Each
+ * ended(ctx, k, result) as each walk k ends, in the order they end, so
+ * that the caller can issue each walk's load while the others go on. Each
  * step of a walk is one long dependency chain (the SPU hid its latency by
  * instruction scheduling, §3.3); on an out-of-order CPU the other walk's
- * chain fills the gaps, so a walk that ends is replaced by the next at once:
- * two chains stay in flight until the last walk. */
+ * chain fills the gaps. A walk that ends is replaced by the next at once;
+ * finishing its partner alone first measured the same on spherebox. */
 static inline __attribute__((always_inline)) void
 dda_walk_all(struct dda *const *d, const float *limit, const bool *test_current, unsigned n,
              const struct dda_grid *g, const uint8_t *bits, uint64_t *steps,

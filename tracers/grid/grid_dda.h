@@ -302,14 +302,14 @@ static inline int dda_skip_empty(struct dda *d, const struct dda_grid *g, v4f li
 /* A walk's working set while it steps, held in locals (registers): the
  * moving part, and copies of the direction terms a step reads. In struct
  * dda the moving part would be stored and reloaded every step, because the
- * bit array's byte loads may alias it, which adds store-forwarding latency
- * to the step's dependency chain. */
+ * bit array's loads may alias it, which adds store-forwarding latency to
+ * the step's dependency chain. */
 struct dda_pos {
     v4f tmax;
     v4i cell;
     int32_t index, bindex;
     v4f tdelta;
-    v4i step, just_out;
+    v4i step;
     v4i last; /* the last coordinate inside the grid in the step direction */
 };
 
@@ -317,7 +317,7 @@ static inline __attribute__((always_inline)) struct dda_pos dda_pos_get(const st
 {
     return (struct dda_pos){.tmax = d->tmax, .cell = d->cell, .index = d->index,
                             .bindex = d->bindex, .tdelta = d->tdelta, .step = d->step,
-                            .just_out = d->just_out, .last = v4i_sub(d->just_out, d->step)};
+                            .last = v4i_sub(d->just_out, d->step)};
 }
 
 /* Writes the moving part back. */

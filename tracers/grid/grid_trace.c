@@ -86,7 +86,6 @@ _Static_assert(sizeof(struct gray) == 128, "two rays per 256 bytes of ring");
 struct slot {
     struct grid_packet *buf;   /* SLOT_PACKETS packets in local store */
     struct grid_cell list;     /* the list's record */
-    int32_t key;               /* which list: cell * 513 + sub-cell (512 for a whole cell); -1 none */
     int32_t cell, sub;         /* the top cell, and the sub-cell or -1 */
     uint32_t chunk;            /* which SLOT_PACKETS-sized chunk of the list is in buf */
     int loading;               /* a DMA into buf is outstanding under tag = slot index */
@@ -101,7 +100,7 @@ struct lane {
     int line;                  /* the lane whose line buffer holds that cell's record */
     int resolved;              /* has a triangle list to visit */
     int list;                  /* the slot whose buffer holds it */
-    int32_t key;               /* the list (struct slot.key) */
+    int32_t key;               /* which list: list_key(cell, sub-cell) */
     int32_t sub;               /* hgrid: the sub-cell, or -1 */
     struct grid_cell rec;      /* the list's record */
     float exit;                /* where the visited (sub-)cell ends */
@@ -601,7 +600,6 @@ static int walk_lanes(struct grid_worker *w, unsigned n)
     unsigned nwalks = 0;
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &w->lane[i];
-        w->slot[i].key = -1;
         ph.lane[nwalks] = (uint8_t)i;
         if (l->g->state == RS_SUB) {
             lane_walked(&ph, nwalks, DDA_FOUND);
@@ -668,7 +666,6 @@ static void iterate(struct grid_worker *w, unsigned n)
                 [(l->sub_rec % LS_LINE) / sizeof l->rec];
         struct slot *s = &w->slot[i];
         s->list = l->rec;
-        s->key = l->key;
         s->cell = l->d.index;
         s->sub = l->sub;
         uint32_t np = s->list.npackets < SLOT_PACKETS ? s->list.npackets : SLOT_PACKETS;
@@ -903,7 +900,7 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
     w->ctx = (struct shade_ctx){.sc = w->sc, .opts = &w->opts, .spe = spe, .cache = w->cache,
                                 .ctr = w->ctr};
     for (unsigned i = 0; i < PIPE_RAYS; i++)
-        w->slot[i].key = w->slot[i].cell = -1;
+        w->slot[i].cell = -1;
     for (unsigned i = 0; i < RING_RAYS; i++)
         w->free[i] = (uint16_t)(RING_RAYS - 1 - i);
     w->nfree = RING_RAYS;

@@ -17,7 +17,7 @@
  *   dma_overlapped, atomic_exposed, atomic_overlapped: their counters;
  *   atomic_add     atomic_adds;
  *   cell_step      cells_stepped;      subcell_step  subcells_stepped;
- *   block_jump     block_jumps;
+ *   block_jump     block_jumps;        box_test      box_tests;
  *   packet_test    packet_tests (tracers count every 1-ray x 4-triangle SIMD
  *                  test there; tri_tests is informational, not charged);
  *   node_visit     node_visits;        ray_shade     rays (shadow rays too).
@@ -61,6 +61,9 @@
     X(block_jump, 48.0,                                                                       \
       "estimate: about twice a cell step: the block's exit distance, the crossings per axis "  \
       "and the new cell and block index, about 45 SIMD instructions")                          \
+    X(box_test, 24.0,                                                                         \
+      "estimate: the slab test of one ray against a cell's box (decode, two products and "    \
+      "the min/max reductions), about 22 SIMD instructions")                                   \
     X(packet_test, 48.0,                                                                      \
       "estimate: Moeller-Trumbore of 1 ray against 4 triangles is about 45 SIMD "             \
       "instructions on the SPU's even pipe at one per cycle, two packets per loop (§3.6)")     \
@@ -136,6 +139,7 @@ double cost_cycles(const struct cost_model *m, const struct spe_counters *c,
     b.cell_step = m->cell_step * (double)c->cells_stepped;
     b.subcell_step = m->subcell_step * (double)c->subcells_stepped;
     b.block_jump = m->block_jump * (double)c->block_jumps;
+    b.box_test = m->box_test * (double)c->box_tests;
     b.packet_test = m->packet_test * (double)c->packet_tests;
     b.node_visit = m->node_visit * (double)c->node_visits;
     b.ray_shade = m->ray_shade * (double)c->rays;

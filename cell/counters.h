@@ -42,6 +42,8 @@
     X(subcells_stepped, "sub-grid cells stepped (hgrid)")                                \
     X(block_jumps, "empty 8x8x8 blocks of cells crossed in one DDA jump")                \
     X(cells_visited, "non-empty cells whose triangles were intersected")                 \
+    X(box_tests, "rays tested against the box of a cell's triangles (ours)")              \
+    X(box_culls, "cell visits skipped: the ray missed the box of the cell's triangles")   \
     X(tri_tests, "ray-triangle tests (one ray against one triangle)")                    \
     X(packet_tests, "one-ray-against-four-triangle SIMD tests")                          \
     X(microcache_lookups, "micro-cache lookups (paper 3.5)")                             \

@@ -92,6 +92,8 @@
  *
  * ---- v4i ------------------------------------------------------------------
  * v4i_set(a,b,c,d) / v4i_splat(x) / v4i_zero()
+ * v4i_from_bytes(x)         {x & 255, x >> 8 & 255, x >> 16 & 255, x >> 24}: the
+ *                           bytes of x, little end first, zero-extended
  * v4i_load(p) / v4i_store(p, v)     16-byte aligned int32_t[4]
  * v4i_loadu(p) / v4i_storeu(p, v)   any alignment
  * v4i_add/sub(a, b)         wrapping

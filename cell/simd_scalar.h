@@ -251,6 +251,11 @@ static inline v4i v4f_floor_v4i(v4f a) { return v4f_to_v4i(v4f_floor(a)); }
 static inline v4i v4i_set(int32_t a, int32_t b, int32_t c, int32_t d) { v4i r = {{a, b, c, d}}; return r; }
 /* All lanes = x. */
 static inline v4i v4i_splat(int32_t x) { return v4i_set(x, x, x, x); }
+static inline v4i v4i_from_bytes(uint32_t x)
+{
+    return v4i_set((int32_t)(x & 255u), (int32_t)(x >> 8 & 255u), (int32_t)(x >> 16 & 255u),
+                   (int32_t)(x >> 24));
+}
 /* All lanes 0. */
 static inline v4i v4i_zero(void) { return v4i_splat(0); }
 /* Loads 4 int32 from a 16-byte aligned address. */

@@ -264,6 +264,7 @@ static inline v4i v4f_floor_v4i(v4f a) { return v4f_to_v4i(v4f_floor(a)); }
 static inline v4i v4i_set(int32_t a, int32_t b, int32_t c, int32_t d) { return v4i_wrap_(_mm_setr_epi32(a, b, c, d)); }
 /* All lanes = x. */
 static inline v4i v4i_splat(int32_t x) { return v4i_wrap_(_mm_set1_epi32(x)); }
+static inline v4i v4i_from_bytes(uint32_t x) { return v4i_wrap_(_mm_cvtepu8_epi32(_mm_cvtsi32_si128((int)x))); }
 /* All lanes 0. */
 static inline v4i v4i_zero(void) { return v4i_wrap_(_mm_setzero_si128()); }
 /* Loads 4 int32 from a 16-byte aligned address. */

@@ -18,7 +18,8 @@
 enum opt_id {
     OPT_SCENE, OPT_TRACER, OPT_WIDTH, OPT_HEIGHT, OPT_DEPTH, OPT_WORKERS, OPT_TILE, OPT_OUT,
     OPT_JSON, OPT_DMA, OPT_SPES, OPT_OFFSET, OPT_OFFSET_EPS, OPT_MIN_WEIGHT, OPT_DISABLE,
-    OPT_NO_MICROCACHE, OPT_NO_UNROLL, OPT_NO_DIRECT_SECONDARY, OPT_BLOCK_SKIP, OPT_WATERTIGHT, OPT_GRID_LAMBDA,
+    OPT_NO_MICROCACHE, OPT_NO_UNROLL, OPT_NO_DIRECT_SECONDARY, OPT_NO_CELL_BOXES, OPT_BLOCK_SKIP,
+    OPT_WATERTIGHT, OPT_GRID_LAMBDA,
     OPT_GRID_MAX_CELLS, OPT_HGRID_THRESHOLD, OPT_BIH_LEAF, OPT_REPEATS, OPT_WARMUP, OPT_QUICK,
     OPT_ONLY, OPT_TILES, OPT_VS, OPT_WORST, OPT_HELP,
 };
@@ -59,6 +60,8 @@ static const struct opt opts[] = {
      "grid: one triangle packet per loop iteration (paper 3.6)"},
     {"no-direct-secondary", OPT_NO_DIRECT_SECONDARY, NULL, CMD_TRACING,
      "grid: no direct intersection of secondary rays (paper 3.7)"},
+    {"no-cell-boxes", OPT_NO_CELL_BOXES, NULL, CMD_TRACING,
+     "grid: visit every non-empty cell, without the box of its triangles (ours, on by default)"},
     {"block-skip", OPT_BLOCK_SKIP, NULL, CMD_TRACING,
      "grid: jump across empty 8x8x8 blocks of cells (ours, off by default)"},
     {"watertight", OPT_WATERTIGHT, NULL, CMD_TRACING,
@@ -215,6 +218,7 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
     case OPT_NO_MICROCACHE: d->no_microcache = true; return ERR_OK;
     case OPT_NO_UNROLL: d->no_unroll = true; return ERR_OK;
     case OPT_NO_DIRECT_SECONDARY: d->no_direct_secondary = true; return ERR_OK;
+    case OPT_NO_CELL_BOXES: d->no_cell_boxes = true; return ERR_OK;
     case OPT_BLOCK_SKIP: d->block_skip = true; return ERR_OK;
     case OPT_WATERTIGHT: d->watertight = true; return ERR_OK;
     case OPT_GRID_LAMBDA: return parse_float(o->name, v, 0.01, 1000.0, &d->grid_lambda, e);

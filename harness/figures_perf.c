@@ -1139,19 +1139,21 @@ enum err_status figures_table1(struct figures_ctx *f, struct err *e)
 
 /* ---- Ablations ---------------------------------------------------------- */
 
-/* The paper's three optimisations (on by default: the run with the switch
- * is "off"), then ours (off by default: the run with the switch is "on";
- * no paper figure, 0). */
-#define NSWITCH 4
+/* The paper's three optimisations, then two of ours (no paper figure, 0).
+ * A switch on by default is "off" in the run that flips it; one off by
+ * default is "on" there. */
+#define NSWITCH 5
 #define NPAPER 3
 static const struct {
     const char *name, *title, *counter;
     double paper_pct; /* the paper's speed-up */
+    bool default_on;
 } switches[NSWITCH] = {
-    {"microcache", "micro-cache (3.5)", "microcache_hits", 20},
-    {"unroll", "loop unrolling (3.6)", "packet_tests", 10},
-    {"direct_secondary", "direct secondary intersection (3.7)", "direct_secondary_hits", 4},
-    {"block_skip", "empty-block skipping (ours)", "block_jumps", 0},
+    {"microcache", "micro-cache (3.5)", "microcache_hits", 20, true},
+    {"unroll", "loop unrolling (3.6)", "packet_tests", 10, true},
+    {"direct_secondary", "direct secondary intersection (3.7)", "direct_secondary_hits", 4, true},
+    {"block_skip", "empty-block skipping (ours)", "block_jumps", 0, false},
+    {"cell_boxes", "cell boxes (ours)", "box_culls", 0, true},
 };
 static const char *const ablation_tracers[2] = {"grid", "hgrid"};
 
@@ -1186,6 +1188,7 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                 d.no_unroll = d.no_unroll || v == 2;
                 d.no_direct_secondary = d.no_direct_secondary || v == 3;
                 d.block_skip = d.block_skip || v == 4;
+                d.no_cell_boxes = d.no_cell_boxes || v == 5;
                 st = run_setup_same_scene(&host, ablation_tracers[t], &d, &su[v], e);
                 figures_step(f, "build");
             }
@@ -1194,7 +1197,8 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
             memset(pts, 0, sizeof pts);
             for (unsigned v = 0; st == ERR_OK && v <= NSWITCH; v++) {
                 snprintf(labels[v], sizeof labels[v], "%s on %s, %s%s", ablation_tracers[t],
-                         figures_scenes[s], !v ? "defaults" : v > NPAPER ? "with " : "no ",
+                         figures_scenes[s], !v ? "defaults"
+                                            : switches[v - 1].default_on ? "no " : "with ",
                          v ? switches[v - 1].name : "");
                 pts[v].label = labels[v];
                 pts[v].setup = &su[v];
@@ -1205,8 +1209,9 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
             for (unsigned v = 1; st == ERR_OK && v <= NSWITCH; v++) {
                 struct ablation *a = &res[t][s][v - 1];
                 /* Which run has the optimisation on. */
-                const struct figures_point *on = v > NPAPER ? &pts[v] : &pts[0];
-                const struct figures_point *off = v > NPAPER ? &pts[0] : &pts[v];
+                bool flipped_off = switches[v - 1].default_on;
+                const struct figures_point *on = flipped_off ? &pts[0] : &pts[v];
+                const struct figures_point *off = flipped_off ? &pts[v] : &pts[0];
                 a->on = on->render;
                 a->off = off->render;
                 double pct[1024];
@@ -1235,11 +1240,11 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
             "modelled_on_cell_ms,modelled_off_cell_ms,modelled_speedup_pct,microcache_lookups_on,"
             "microcache_hits_on,packet_tests_on,packet_tests_off,direct_secondary_hits_on,"
             "atomic_loads_on,atomic_loads_off,dma_gets_on,dma_gets_off,block_jumps_on,"
-            "cells_stepped_on,cells_stepped_off",
+            "cells_stepped_on,cells_stepped_off,box_tests_on,box_culls_on",
             e);
     cJSON *j = figures_json(f, "ablations",
                             "speed-up of each optimisation (off -> on), depth 9: the paper's "
-                            "three and our empty-block skipping");
+                            "three, our empty-block skipping and our cell boxes");
     cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
     cJSON *rows = cJSON_AddArrayToObject(j, "rows");
     for (unsigned t = 0; st == ERR_OK && t < 2; t++)
@@ -1248,7 +1253,8 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                 const struct ablation *a = &res[t][s][w];
                 fprintf(csv.f,
                         "%s,%s,%s,%s,%u,%u,%.0f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%u,%.3f,%.3f,"
-                        "%.3f,%.3f,%.3f,%.3f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu\n",
+                        "%.3f,%.3f,%.3f,%.3f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
+                        "%llu,%llu\n",
                         ablation_tracers[t], figures_label(ablation_tracers[t]),
                         figures_scenes[s], switches[w].name, t * FIGURES_NSCENES + s, w,
                         switches[w].paper_pct, a->on.median, a->on.min, a->on.max,
@@ -1265,7 +1271,9 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                         (unsigned long long)a->c_off.dma_gets,
                         (unsigned long long)a->c_on.block_jumps,
                         (unsigned long long)a->c_on.cells_stepped,
-                        (unsigned long long)a->c_off.cells_stepped);
+                        (unsigned long long)a->c_off.cells_stepped,
+                        (unsigned long long)a->c_on.box_tests,
+                        (unsigned long long)a->c_on.box_culls);
                 cJSON *o = cJSON_CreateObject();
                 cJSON_AddStringToObject(o, "tracer", ablation_tracers[t]);
                 cJSON_AddStringToObject(o, "scene", figures_scenes[s]);
@@ -1286,14 +1294,15 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
     if (st == ERR_OK)
         st = results_json_write(f->dir, "ablations.json", j, e);
     cJSON_Delete(j);
-    static const char *const colours[NSWITCH] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"};
+    static const char *const colours[NSWITCH] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
+                                                 "#8c564b"};
     if (st == ERR_OK) {
         struct figures_text gp = {0};
         figures_cat(&gp,
                     FIGURES_GP_CSV
                     "set multiplot title 'Ablations: speed-up from each optimisation (switch "
                     "off -> on), %ux%u, depth %u' font ',12'\n"
-                    "set style fill solid 0.85 border -1\nset boxwidth 0.19\nset grid ytics\n"
+                    "set style fill solid 0.85 border -1\nset boxwidth 0.15\nset grid ytics\n"
                     "set xrange [-0.5:5.5]\nunset key\n"
                     "set xtics (\"spherebox\\nUniform Grid\" 0, \"eye\\nUniform Grid\" 1, "
                     "\"forest\\nUniform Grid\" 2, \"spherebox\\nHier. Grid\" 3, "
@@ -1313,14 +1322,14 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                             "%sdatafile using (column('group')+(%.2f)):"
                             "(column('switch_index')==%u ? column('%s') : NaN) with boxes lc "
                             "rgb '%s' notitle",
-                            w ? ", " : "", ((double)w - 1.5) * 0.21, w, col, colours[w]);
+                            w ? ", " : "", ((double)w - 2) * 0.17, w, col, colours[w]);
                 if (!p)
                     figures_cat(&gp,
                                 ", datafile using (column('group')+(%.2f)):"
                                 "(column('switch_index')==%u ? column('speedup_pct_min') : "
                                 "NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) "
                                 "with vectors nohead lc rgb 'black' notitle",
-                                ((double)w - 1.5) * 0.21, w);
+                                ((double)w - 2) * 0.17, w);
             }
             figures_cat(&gp,
                         ", 20 with lines dt 2 lc rgb '%s' notitle, 10 with lines dt 2 lc rgb "
@@ -1368,10 +1377,11 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
         report_quote(&r, "§3.6",
                      "This loop-unrolling showed an increase of performance of about 10%");
         report_quote(&r, "§3.7", "This optimization resulted in a speed-up of 1 to 7%.");
-        fprintf(r.f, "Each switch is turned off alone against the build with every "
-                     "optimisation on; the four builds of a scene and tracer are rendered in "
-                     "one run, interleaved, and the speed-up is the median over rounds of "
-                     "t(off) / t(on) - 1, with its min-max over rounds.\n\n");
+        fprintf(r.f, "Each switch is flipped alone against the defaults (the paper's three "
+                     "optimisations and our cell boxes on, our empty-block skipping off); the "
+                     "five builds of a scene and tracer are rendered in one run, interleaved, "
+                     "and the speed-up is the median over rounds of t(off) / t(on) - 1, with "
+                     "its min-max over rounds.\n\n");
         report_image(&r, "ablations.png", "Ablations");
         fprintf(r.f, "| tracer | scene | switch | on ms | off ms | speed-up %% [q1-q3] (min-max) | "
                      "modelled speed-up %% | counter (on) | atomic loads on / off |\n"
@@ -1392,11 +1402,18 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                     else if (w == 2)
                         snprintf(ctr, sizeof ctr, "direct secondary hits %llu",
                                  (unsigned long long)a->c_on.direct_secondary_hits);
-                    else
+                    else if (w == 3)
                         snprintf(ctr, sizeof ctr, "block jumps %llu; cells stepped %llu (off: %llu)",
                                  (unsigned long long)a->c_on.block_jumps,
                                  (unsigned long long)a->c_on.cells_stepped,
                                  (unsigned long long)a->c_off.cells_stepped);
+                    else
+                        snprintf(ctr, sizeof ctr,
+                                 "visits culled %llu of %llu; packet tests %llu (off: %llu)",
+                                 (unsigned long long)a->c_on.box_culls,
+                                 (unsigned long long)a->c_on.box_tests,
+                                 (unsigned long long)a->c_on.packet_tests,
+                                 (unsigned long long)a->c_off.packet_tests);
                     fprintf(r.f,
                             "| %s | %s | %s | %.1f | %.1f | %+.1f [%+.1f..%+.1f] (%+.1f..%+.1f) | "
                             "%+.1f | %s | %llu / %llu |\n",
@@ -1478,7 +1495,10 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                           "of the same 8-ray iteration already fetched; unrolling changes no "
                           "count (it only schedules two packet tests per loop) so its "
                           "modelled effect is nil by construction; direct intersection "
-                          "resolves secondary rays in their start cell. ");
+                          "resolves secondary rays in their start cell; a cell box culls "
+                          "the visits whose ray misses the box of the cell's triangles, "
+                          "saving their triangle DMA and packet tests but not the walk or "
+                          "the line load. ");
         if ((c[0].verdict == REPORT_NOT || c[0].verdict == REPORT_PARTLY) &&
             c[3].verdict == REPORT_HOLDS)
             figures_cat(&why, "On this CPU a line load that the micro-cache saves usually "

@@ -931,7 +931,7 @@ static struct ray *hard_rays(const struct grid_params *p, uint32_t n, uint64_t s
 }
 
 /* The configurations every soup is traced under: default, many cells, one
- * cell, a handful of cells, and watertight. */
+ * cell, a handful of cells, watertight, and without cell boxes. */
 static const struct tracer_desc CONFIGS[] = {
     {0},
     {.grid_lambda = 64.0f},
@@ -940,9 +940,11 @@ static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 24.0f, .watertight = true},
     {.grid_lambda = 24.0f, .no_unroll = true},
     {.grid_lambda = 64.0f, .block_skip = true},
+    {.grid_lambda = 64.0f, .no_cell_boxes = true},
 };
-static const char *const CONFIG_NAMES[] = {"default", "lambda 64", "1 cell", "8 cells",
-                                           "watertight", "no unroll", "block skip"};
+static const char *const CONFIG_NAMES[] = {"default",   "lambda 64",  "1 cell",
+                                           "8 cells",   "watertight", "no unroll",
+                                           "block skip", "no cell boxes"};
 #define NCONFIGS (sizeof CONFIGS / sizeof CONFIGS[0])
 
 static void soup_case(const char *name, float off, float size, uint64_t seed)
@@ -1974,8 +1976,28 @@ Test(grid_image, switches_keep_the_image)
     free(im.px);
     grid_tracer.destroy(tb);
 
+    struct tracer_desc dc = {.no_cell_boxes = true};
+    struct tracer *tc = build_grid(s, &dc);
+    im = render(&grid_tracer, tc, s, 2, 32, 32, DMA_PREFETCH);
+    cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "no_cell_boxes changes the image");
+    cr_assert_gt(ref.c.box_culls, 0, "cell boxes are on by default and must cull on spherebox");
+    cr_assert_eq(im.c.box_tests + im.c.box_culls, 0);
+    /* A culled visit loads and tests no triangles; the walks and line loads stay. */
+    cr_assert_lt(ref.c.packet_tests, im.c.packet_tests);
+    cr_assert_lt(ref.c.dma_gets, im.c.dma_gets);
+    cr_assert_eq(ref.c.cells_visited + ref.c.box_culls, im.c.cells_visited,
+                 "%llu visits and %llu culls with boxes, %llu visits without",
+                 (unsigned long long)ref.c.cells_visited, (unsigned long long)ref.c.box_culls,
+                 (unsigned long long)im.c.cells_visited);
+    cr_assert_eq(im.c.cells_stepped, ref.c.cells_stepped);
+    cr_assert_eq(im.c.atomic_loads, ref.c.atomic_loads);
+    cr_assert_eq(im.c.rays, ref.c.rays);
+    free(im.px);
+    grid_tracer.destroy(tc);
+
     struct tracer_desc dall = {.no_microcache = true, .no_unroll = true,
-                               .no_direct_secondary = true, .block_skip = true};
+                               .no_direct_secondary = true, .block_skip = true,
+                               .no_cell_boxes = true};
     struct tracer *ta = build_grid(s, &dall);
     im = render(&grid_tracer, ta, s, 1, 8, 8, DMA_PREFETCH);
     cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "all switches off changes the image");

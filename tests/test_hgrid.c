@@ -32,6 +32,7 @@
 #include <criterion/criterion.h>
 #include <criterion/logging.h>
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -303,6 +304,40 @@ static void sub_box(const struct grid_params *p, uint32_t c, uint32_t k, double 
     }
 }
 
+/* Checks a list record's box code (grid.h) against its n triangles prims,
+ * in the cell [lo, hi]: along each axis the part of every triangle's range
+ * inside the cell lies in the decoded box, and the box reaches no further
+ * than that hull grown by the margin and one sixteenth (rounding outwards).
+ * Returns the failures. */
+static int check_box(const struct grid_cell *rec, const struct scene *s, const uint32_t *prims,
+                     const double lo[3], const double hi[3], const char *what)
+{
+    int fail = 0;
+    for (int a = 0; a < 3; a++) {
+        double size = hi[a] - lo[a], in = hi[a], out = lo[a];
+        for (uint32_t i = 0; i < rec->ntris; i++) {
+            const struct scene_tri *t = &s->tris[prims[i]];
+            double tl = fmin(t->v[0][a], fmin(t->v[1][a], t->v[2][a]));
+            double th = fmax(t->v[0][a], fmax(t->v[1][a], t->v[2][a]));
+            in = fmin(in, fmin(fmax(tl, lo[a]), hi[a]));
+            out = fmax(out, fmax(fmin(th, hi[a]), lo[a]));
+        }
+        uint32_t q = rec->box >> (8 * a) & 255u;
+        double blo = lo[a] + (double)(q & 15u) * size / GRID_BOX_STEPS;
+        double bhi = lo[a] + (double)((q >> 4) + 1) * size / GRID_BOX_STEPS;
+        double ulps = 16.0 * (double)FLT_EPSILON * fmax(fabs(lo[a]), fabs(hi[a]));
+        double slack = ((double)GRID_BOX_MARGIN + 1.0 / GRID_BOX_STEPS) * size + ulps;
+        if ((q & 15u) > q >> 4 || blo > in + ulps || bhi < out - ulps ||
+            blo < in - slack || bhi > out + slack) {
+            cr_log_error("%s: axis %d: box [%.9g, %.9g] (code 0x%06x) for triangles over "
+                         "[%.9g, %.9g] in the cell [%.9g, %.9g]",
+                         what, a, blo, bhi, rec->box, in, out, lo[a], hi[a]);
+            fail++;
+        }
+    }
+    return fail;
+}
+
 /* Checks a list record's packets: ceil(n / 4) packets, n lanes holding
  * distinct triangles of s exactly as grid_pack writes them, the rest padding
  * that can never hit. Writes the triangles to out; returns the failures. */
@@ -310,16 +345,12 @@ static int check_list(const struct grid_cell *rec, const struct scene *s, bool w
                       uint32_t *out, const char *what)
 {
     int fail = 0;
-    if (rec->npackets != (rec->ntris + 3) / 4) {
-        cr_log_error("%s: %u triangles in %u packets", what, rec->ntris, rec->npackets);
-        return 1;
-    }
     const struct grid_packet *pk = ea_host_ptr(rec->packets);
     if (rec->ntris && (!pk || (uintptr_t)pk % 16)) {
         cr_log_error("%s: packets at %p", what, (const void *)pk);
         return 1;
     }
-    for (uint32_t l = 0; l < rec->npackets * 4; l++) {
+    for (uint32_t l = 0; l < grid_cell_npackets(rec) * 4; l++) {
         const struct grid_packet *q = &pk[l / 4];
         int k = (int)(l % 4);
         uint32_t t = q->prim[k];
@@ -367,6 +398,7 @@ static bool listed(const uint32_t *list, uint32_t n, uint32_t t)
 struct build_seen {
     uint32_t plain, subgridded, at_threshold;
     uint64_t required, subrefs;
+    uint64_t tight_boxes; /* cell and sub-cell boxes smaller than their cell */
 };
 
 /* Every invariant of hgrid.h's layout for s built under desc; returns the
@@ -439,6 +471,17 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
         snprintf(what, sizeof what, "%s, top cell %u", label, c);
         /* the top grid's list, from the independent build */
         fail += check_list(&g.cells[c], s, desc->watertight, top, what);
+        {
+            double lo[3], hi[3];
+            int32_t xyz[3];
+            cell_xyz(p, c, xyz);
+            for (int a = 0; a < 3; a++) {
+                lo[a] = top_wall(p, a, xyz[a]);
+                hi[a] = top_wall(p, a, xyz[a] + 1);
+            }
+            fail += check_box(&g.cells[c], s, top, lo, hi, what);
+            seen->tight_boxes += g.cells[c].box != GRID_BOX_FULL;
+        }
         if (n <= h.hp.threshold) {
             seen->plain++;
             seen->at_threshold += n == h.hp.threshold;
@@ -447,10 +490,11 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
                 zero &= rec->mask[w] == 0;
             if (!zero || rec->nsub || rec->subcells)
                 BFAIL("plain cell %u (%u triangles) has a sub-grid mask or sub-cells", c, n);
-            struct grid_cell plain = {.ntris = rec->ntris, .npackets = rec->npackets,
-                                      .packets = rec->packets};
-            if (rec->packets != h.top.cells[c].packets || rec->npackets != h.top.cells[c].npackets)
-                BFAIL("plain cell %u does not keep the top grid's packets", c);
+            struct grid_cell plain = {.ntris = rec->ntris, .box = rec->box, .packets = rec->packets};
+            if (rec->packets != h.top.cells[c].packets ||
+                rec->npackets != grid_cell_npackets(&h.top.cells[c]) ||
+                rec->box != h.top.cells[c].box)
+                BFAIL("plain cell %u does not keep the top grid's packets and box", c);
             fail += check_list(&plain, s, desc->watertight, sub, what);
             for (uint32_t i = 0; i < n; i++)
                 if (!listed(top, n, sub[i]))
@@ -483,6 +527,9 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
             fail += check_list(sc, s, desc->watertight, sub, what);
             seen->subrefs += sc->ntris;
             double lo[3], hi[3];
+            sub_box(p, c, k, 0.0, lo, hi);
+            fail += check_box(sc, s, sub, lo, hi, what);
+            seen->tight_boxes += sc->box != GRID_BOX_FULL;
             /* Sub-cells are padded by the top cell's padding: GRID_CELL_PAD of a
              * top cell, HGRID_SUB times that of a sub-cell (three times it here). */
             sub_box(p, c, k, 3.0 * (double)GRID_CELL_PAD * HGRID_SUB, lo, hi);
@@ -590,12 +637,16 @@ Test(hgrid_build, invariants_on_an_uneven_scene, .timeout = 60)
         struct build_seen seen;
         int fail = check_build(s, &descs[i], label, &seen);
         cr_log_info("%s: %u plain and %u sub-gridded cells (%u at the threshold), %llu "
-                    "sub-cell references, %llu (triangle, sub-cell) crossings checked",
+                    "sub-cell references, %llu (triangle, sub-cell) crossings checked, %llu "
+                    "boxes smaller than their cell",
                     label, seen.plain, seen.subgridded, seen.at_threshold,
-                    (unsigned long long)seen.subrefs, (unsigned long long)seen.required);
+                    (unsigned long long)seen.subrefs, (unsigned long long)seen.required,
+                    (unsigned long long)seen.tight_boxes);
         cr_assert_eq(fail, 0, "%s: %d build invariants fail (see the log)", label, fail);
         cr_assert_gt(seen.subgridded, 0, "%s: the test needs sub-gridded cells", label);
         cr_assert_gt(seen.required, 0);
+        cr_assert_gt(seen.tight_boxes, 0, "%s: some cell boxes must be smaller than the cell",
+                     label);
         if (descs[i].grid_max_cells != 1)
             cr_assert_gt(seen.plain, 0, "%s: the test needs plain cells too", label);
     }
@@ -855,11 +906,13 @@ static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 4.0f, .hgrid_threshold = 2},
     {.grid_lambda = 4.0f, .hgrid_threshold = 2, .block_skip = true},
     {.grid_lambda = 0},
+    {.grid_lambda = 0.5f, .hgrid_threshold = 2, .no_cell_boxes = true},
 };
 static const char *const CONFIG_NAMES[] = {
-    "lambda 0.5, threshold 2", "lambda 1, threshold 4",     "1 top cell",
-    "8 top cells",             "watertight",                "no unroll, no micro-cache",
-    "lambda 4, threshold 2",   "lambda 4, block skip",      "default"};
+    "lambda 0.5, threshold 2", "lambda 1, threshold 4", "1 top cell",
+    "8 top cells",             "watertight",            "no unroll, no micro-cache",
+    "lambda 4, threshold 2",   "lambda 4, block skip",  "default",
+    "lambda 0.5, threshold 2, no cell boxes"};
 #define NCONFIGS (sizeof CONFIGS / sizeof CONFIGS[0])
 
 /* Every configuration, or (all = false, for the other scales) the ones
@@ -1556,7 +1609,9 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_microcache = true},
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_unroll = true},
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .block_skip = true},
+        {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_cell_boxes = true},
     };
+    cr_assert_gt(ref.c.box_culls, 0, "cell boxes are on by default and must cull here");
     for (size_t i = 0; i < sizeof sw / sizeof sw[0]; i++) {
         struct tracer *ts = build(&hgrid_tracer, s, &sw[i], &bs);
         struct fixture_image im = render(&hgrid_tracer, ts, s, 5, 2, 32, 32, DMA_PREFETCH);
@@ -1565,6 +1620,11 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
             cr_assert_eq(im.c.direct_secondary_hits, 0);
         if (sw[i].no_microcache)
             cr_assert_eq(im.c.microcache_hits, 0);
+        if (sw[i].no_cell_boxes) {
+            cr_assert_eq(im.c.box_tests, 0);
+            cr_assert_lt(ref.c.packet_tests, im.c.packet_tests);
+            cr_assert_leq(ref.c.subcells_stepped, im.c.subcells_stepped);
+        }
         free(im.px);
         hgrid_tracer.destroy(ts);
     }

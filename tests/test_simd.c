@@ -575,6 +575,7 @@ Test(simd, integers)
     expect_i(v4i_min(v4i_set(INT32_MIN, 5, -1, 0), v4i_set(INT32_MAX, 4, 1, 0)), INT32_MIN, 4, -1, 0, "min");
     expect_i(v4i_max(v4i_set(INT32_MIN, 5, -1, 0), v4i_set(INT32_MAX, 4, 1, 0)), INT32_MAX, 5, 1, 0, "max");
     expect_i(v4i_clamp(v4i_set(-5, 3, 99, INT32_MIN), v4i_zero(), v4i_splat(10)), 0, 3, 10, 0, "clamp");
+    expect_i(v4i_from_bytes(0xff80f001u), 1, 0xf0, 0x80, 0xff, "from_bytes: zero-extended, low byte first");
     v4i a = v4i_set(-8, 1, INT32_MIN, 0x40000000);
     expect_i(v4i_sra(a, 1), -4, 0, -1073741824, 0x20000000, "sra 1");
     expect_i(v4i_srl(a, 28), 15, 0, 8, 4, "srl 28");

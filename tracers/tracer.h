@@ -38,6 +38,8 @@ struct tracer_desc {
     bool no_microcache;       /* §3.5 */
     bool no_unroll;           /* §3.6: two triangle packets per loop iteration */
     bool no_direct_secondary; /* §3.7 */
+    bool no_cell_boxes;       /* grid, hgrid: no culling by the box of a cell's triangles (ours;
+                                 on by default; off is the paper's VisitVoxel) */
     bool block_skip;          /* grid, hgrid: jump across empty 8x8x8 blocks (ours; off by default:
                                  the paper's DDA, which steps every empty cell) */
     bool watertight;          /* watertight ray-triangle test instead of Möller-Trumbore */

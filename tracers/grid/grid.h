@@ -41,10 +41,26 @@ struct build_stats;
 
 /* A cell's record: what the line load of §3.4 fetches (16 bytes). */
 struct grid_cell {
-    uint32_t ntris;    /* triangles in the cell */
-    uint32_t npackets; /* packets of four: ceil(ntris / 4) */
-    ea_t packets;      /* the first of them (0 when empty) */
+    uint32_t ntris;    /* triangles in the cell, in ceil(ntris / 4) packets */
+    uint32_t box;      /* the box of its triangles inside the cell (a box code, below) */
+    ea_t packets;      /* the first packet (0 when empty) */
 };
+
+static inline uint32_t grid_cell_npackets(const struct grid_cell *c) { return (c->ntris + 3) / 4; }
+
+/* Cell boxes (ours, beyond the paper; --no-cell-boxes turns them off): a
+ * cell's record carries the bounding box of its triangles clipped to the
+ * cell, in sixteenths of the cell per axis, so that a ray which misses it
+ * is not intersected with the cell's triangles and its triangle DMA is not
+ * made. The record line brings the box for free. A box code holds in byte
+ * a (a = x, y, z) lo in the low and hi in the high nibble: the box spans
+ * [lo, hi + 1] sixteenths of the cell along axis a. The build pads it
+ * (GRID_BOX_MARGIN of the cell and a few ulps of the coordinates), rounds
+ * it outwards and clamps it to the cell; the ray's test widens it by the
+ * margin again, so that rounding never culls a triangle the ray reaches. */
+#define GRID_BOX_STEPS 16
+#define GRID_BOX_MARGIN (1.0f / 64.0f)
+#define GRID_BOX_FULL 0x00f0f0f0u /* the whole cell */
 
 /* Four triangles, structure of arrays (160 bytes): for the Möller-Trumbore
  * test v0 and the edges e1 = v1 - v0, e2 = v2 - v0; for the watertight test
@@ -100,6 +116,11 @@ int grid_tri_box_overlap(const float centre[3], const float half[3], const float
 /* Writes triangle t of s into lane k of packet p (v0 and edges, or the
  * three vertices for the watertight test). */
 void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, bool watertight);
+
+/* The box code (above) of the triangles in packets p[0..npackets-1]
+ * (padding lanes skipped) inside the cell at lo of the given size. */
+uint32_t grid_box_code(const struct scene *s, const struct grid_packet *p, uint32_t npackets,
+                       const float lo[3], const float size[3]);
 
 /* Makes lane k of p a triangle that can never be hit: collapsed to one point
  * outside the grid (a zero determinant in either test). */

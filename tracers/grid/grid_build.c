@@ -135,6 +135,36 @@ void grid_pad_lane(struct grid_packet *p, int k, const struct grid_params *gp)
     p->prim[k] = HIT_NONE;
 }
 
+uint32_t grid_box_code(const struct scene *s, const struct grid_packet *p, uint32_t npackets,
+                       const float lo[3], const float size[3])
+{
+    float blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t i = 0; i < npackets; i++)
+        for (int k = 0; k < 4; k++) {
+            if (p[i].prim[k] == HIT_NONE)
+                continue;
+            const struct scene_tri *t = &s->tris[p[i].prim[k]];
+            for (int a = 0; a < 3; a++) {
+                blo[a] = fminf(blo[a], fminf(t->v[0][a], fminf(t->v[1][a], t->v[2][a])));
+                bhi[a] = fmaxf(bhi[a], fmaxf(t->v[0][a], fmaxf(t->v[1][a], t->v[2][a])));
+            }
+        }
+    if (!(blo[0] <= bhi[0]))
+        return GRID_BOX_FULL;
+    uint32_t code = 0;
+    for (int a = 0; a < 3; a++) {
+        float margin = GRID_BOX_MARGIN * size[a] +
+                       8.0f * FLT_EPSILON * fmaxf(fabsf(lo[a]), fabsf(lo[a] + size[a]));
+        float steps = (float)GRID_BOX_STEPS, top = steps - 1.0f;
+        /* Clamped to the cell: a triangle that reached it through the
+         * insertion padding gets the slab at the face it lies beyond. */
+        float fl = fminf(fmaxf(floorf((blo[a] - margin - lo[a]) / size[a] * steps), 0.0f), top);
+        float fh = fminf(fmaxf(ceilf((bhi[a] + margin - lo[a]) / size[a] * steps) - 1.0f, fl), top);
+        code |= ((uint32_t)fl | (uint32_t)fh << 4) << (8 * a);
+    }
+    return code;
+}
+
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
                            struct err *e)
 {
@@ -264,7 +294,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     uint64_t next = 0;
     for (uint32_t c = 0; c < ncells; c++) {
         uint32_t n = count[c], np = (n + 3) / 4;
-        g->cells[c] = (struct grid_cell){.ntris = n, .npackets = np,
+        g->cells[c] = (struct grid_cell){.ntris = n,
                                          .packets = n ? ea_from_ptr(&g->packets[next]) : 0};
         fill[c] = (uint32_t)(next * 4); /* first lane of the cell's packets */
         if (n) {
@@ -286,6 +316,17 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     for (size_t i = 0; i < refs.n; i++) {
         uint32_t lane = fill[refs.r[i].cell]++;
         grid_pack(&g->packets[lane / 4], (int)(lane % 4), s, refs.r[i].tri, watertight);
+    }
+    for (uint32_t c = 0; c < ncells; c++) {
+        if (!count[c])
+            continue;
+        uint32_t x = c % (uint32_t)res[0], y = (c / (uint32_t)res[0]) % (uint32_t)res[1],
+                 z = c / ((uint32_t)res[0] * (uint32_t)res[1]);
+        float clo[3] = {g->p.lo[0] + (float)x * cs.x, g->p.lo[1] + (float)y * cs.y,
+                        g->p.lo[2] + (float)z * cs.z};
+        float size[3] = {cs.x, cs.y, cs.z};
+        g->cells[c].box = grid_box_code(s, ea_host_ptr(g->cells[c].packets),
+                                        grid_cell_npackets(&g->cells[c]), clo, size);
     }
     g->npackets = npackets;
     g->refs = refs.n;

@@ -91,6 +91,26 @@ struct slot {
     int loading;               /* a DMA into buf is outstanding under tag = slot index */
 };
 
+/* A box test's terms for one level of cells (the top grid, or a sub-grid):
+ * a box code's step, a sixteenth of a cell; the widening pad, GRID_BOX_MARGIN
+ * of a cell and some ulps of the grid's coordinates, so that a box side on
+ * a cell wall never lies an ulp inside a ray that runs in the wall (the
+ * build clamps the box to the cell); and step + pad. */
+struct box_level {
+    v4f step, pad, step_pad;
+};
+
+static struct box_level box_level_of(const struct dda_grid *g, v4f cell_size)
+{
+    v4f extent = v4f_max(v4f_abs(g->lo), v4f_abs(g->hi));
+    float big = v4f_hmax(v4f_insert(extent, 3, 0.0f));
+    struct box_level k;
+    k.step = v4f_mul(cell_size, v4f_splat(1.0f / GRID_BOX_STEPS));
+    k.pad = v4f_madd(cell_size, v4f_splat(GRID_BOX_MARGIN), v4f_splat(big * 0x1p-20f));
+    k.step_pad = v4f_add(k.step, k.pad);
+    return k;
+}
+
 /* One ray of the current iteration. */
 struct lane {
     struct gray *g;            /* in the pool */
@@ -105,6 +125,8 @@ struct lane {
     struct grid_cell rec;      /* the list's record */
     float exit;                /* where the visited (sub-)cell ends */
     ea_t sub_rec;              /* hgrid: the sub-cell record's address */
+    v4f sub_lo;                /* hgrid: the sub-cell's corner, for its box */
+    int culled;                /* hgrid: the ray misses the sub-cell's box (not visited) */
 };
 
 struct grid_worker {
@@ -112,6 +134,8 @@ struct grid_worker {
     const struct job *job;
     const struct tracer_desc *desc;
     struct spe_counters *ctr;
+    bool boxes;                /* cull visits by the cells' boxes (grid.h) */
+    struct box_level box_top, box_sub;
     struct grid_params *gp;    /* local store */
     struct hgrid_params *hp;   /* local store; NULL for the uniform grid */
     uint32_t *ranks;           /* local store: hgrid's rank table */
@@ -321,11 +345,17 @@ static void intersect_packets(struct grid_worker *w, struct gray *g, const struc
     }
 }
 
+/* The packets of a list that chunk c (one buffer's worth) holds. */
+static uint32_t chunk_packets(const struct grid_cell *list, uint32_t c)
+{
+    uint32_t left = grid_cell_npackets(list) - c * SLOT_PACKETS;
+    return left < SLOT_PACKETS ? left : SLOT_PACKETS;
+}
+
 /* Loads chunk c of slot s's cell into its buffer, synchronously. */
 static void load_chunk(struct grid_worker *w, struct slot *s, unsigned tag, uint32_t c)
 {
-    uint32_t first = c * SLOT_PACKETS;
-    uint32_t n = s->list.npackets - first < SLOT_PACKETS ? s->list.npackets - first : SLOT_PACKETS;
+    uint32_t first = c * SLOT_PACKETS, n = chunk_packets(&s->list, c);
     dma_get(w->spe, s->buf, s->list.packets + (ea_t)first * sizeof *s->buf,
             n * (uint32_t)sizeof *s->buf, tag);
     dma_wait(w->spe, 1u << tag);
@@ -340,15 +370,12 @@ static void visit(struct grid_worker *w, struct gray *g, unsigned si)
         dma_wait(w->spe, 1u << si);
         s->loading = 0;
     }
-    uint32_t nchunks = (s->list.npackets + SLOT_PACKETS - 1) / SLOT_PACKETS;
+    uint32_t nchunks = (grid_cell_npackets(&s->list) + SLOT_PACKETS - 1) / SLOT_PACKETS;
     for (uint32_t c = 0; c < nchunks; c++) {
         /* The buffer holds the last chunk used; a big cell reloads the others. */
         if (s->chunk != c)
             load_chunk(w, s, si, c);
-        uint32_t first = c * SLOT_PACKETS;
-        uint32_t n = s->list.npackets - first < SLOT_PACKETS ? s->list.npackets - first
-                                                             : SLOT_PACKETS;
-        intersect_packets(w, g, s->buf, n);
+        intersect_packets(w, g, s->buf, chunk_packets(&s->list, c));
         /* A shadow ray needs any hit, not the nearest. */
         if (g->r.kind == RAY_SHADOW && g->prim != HIT_NONE)
             break;
@@ -399,7 +426,7 @@ static void spawn(struct grid_worker *w, const struct ray *r, int parent_slot)
     const struct slot *s = parent_slot >= 0 ? &w->slot[parent_slot] : NULL;
     /* Only a list that fits in one buffer is all there. */
     if (s && !w->desc->no_direct_secondary && s->cell == d.index &&
-        s->list.npackets <= SLOT_PACKETS && s->chunk == 0) {
+        grid_cell_npackets(&s->list) <= SLOT_PACKETS && s->chunk == 0) {
         int start_here = s->sub < 0;
         struct dda sd;
         float t0, t1;
@@ -410,7 +437,7 @@ static void spawn(struct grid_worker *w, const struct ray *r, int parent_slot)
                          sd.index == s->sub;
         }
         if (start_here) {
-            intersect_packets(w, &g, s->buf, s->list.npackets);
+            intersect_packets(w, &g, s->buf, grid_cell_npackets(&s->list));
             w->ctr->direct_secondary_hits++;
             g.state = s->sub < 0 ? RS_DONE : RS_SUB;
             g.last_sub = (uint16_t)(s->sub < 0 ? 0 : s->sub);
@@ -453,6 +480,31 @@ static int microcache(struct grid_worker *w, const struct mc_keys *keys, unsigne
     return __builtin_ctz(m);
 }
 
+/* Cell boxes (grid.h): true if the ray's part from tmin to t1 misses box
+ * code `box` of the cell (or sub-cell) at corner lo; inv = 1 / dir. A zero
+ * direction component has an infinite 1 / dir: its slab gives -inf..inf or
+ * an empty range, and 0 x inf (the origin on the slab's plane) is NaN, which
+ * the min and max below turn into "no bound". */
+static inline bool misses_box(struct grid_worker *w, const struct gray *g, v4f inv, uint32_t box,
+                              v4f lo, const struct box_level *k, float t1)
+{
+    w->ctr->box_tests++;
+    v4i b = v4i_from_bytes(box);
+    v4f blo = v4f_madd(v4i_to_v4f(v4i_and(b, v4i_splat(15))), k->step, v4f_sub(lo, k->pad));
+    v4f bhi = v4f_madd(v4i_to_v4f(v4i_srl(b, 4)), k->step, v4f_add(lo, k->step_pad));
+    v4f org = v4f_load(g->r.org);
+    v4f ta = v4f_mul(v4f_sub(blo, org), inv), tb = v4f_mul(v4f_sub(bhi, org), inv);
+    v4f inf = v4f_splat(INFINITY), ninf = v4f_splat(-INFINITY);
+    v4f tn = v4f_min(v4f_max(ta, ninf), v4f_max(tb, ninf));
+    v4f tf = v4f_max(v4f_min(ta, inf), v4f_min(tb, inf));
+    float near = v4f_hmax(v4f_insert(tn, 3, g->r.tmin));
+    float far = v4f_hmin(v4f_insert(tf, 3, t1));
+    /* The slack covers the rounding of the slab distances. */
+    bool miss = near > far + 0x1p-16f * fabsf(far);
+    w->ctr->box_culls += miss;
+    return miss;
+}
+
 /* From a lane's top-cell record to the triangle list it visits next. For the
  * uniform grid that is the cell's list; for hgrid a plain cell's list, or the
  * sub-cell the ray's walk through the sub-grid stops in (whose record is then
@@ -465,15 +517,23 @@ static void resolve(struct grid_worker *w, struct lane *l)
     l->resolved = 1;
     l->sub = -1;
     l->exit = dda_exit(&l->d);
-    if (!w->hp) {
+    const struct hgrid_record *rec = (const struct hgrid_record *)line;
+    if (!w->hp)
         l->rec = ((const struct grid_cell *)line)[(uint32_t)cell % (LS_LINE / sizeof l->rec)];
+    /* A ray that misses the box of the cell's triangles has nothing to
+     * visit in it (the record is kept: a lane sharing the line may need it). */
+    if (w->boxes && misses_box(w, l->g, l->d.inv, w->hp ? rec->box : l->rec.box,
+                               v4f_madd(v4i_to_v4f(l->d.cell), w->dg.cell_size, w->dg.lo),
+                               &w->box_top, dda_fmin(l->exit, l->g->t))) {
+        l->resolved = 0;
+        return;
+    }
+    if (!w->hp) {
         l->key = list_key(cell, -1);
         return;
     }
-    const struct hgrid_record *rec = (const struct hgrid_record *)line;
     if (!rec->nsub) {
-        l->rec = (struct grid_cell){.ntris = rec->ntris, .npackets = rec->npackets,
-                                    .packets = rec->packets};
+        l->rec = (struct grid_cell){.ntris = rec->ntris, .box = rec->box, .packets = rec->packets};
         l->key = list_key(cell, -1);
         return;
     }
@@ -506,6 +566,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
     }
     l->sub = sd.index;
     l->exit = dda_exit(&sd);
+    l->sub_lo = v4f_madd(v4i_to_v4f(sd.cell), sg.cell_size, sg.lo);
     l->key = list_key(cell, l->sub);
     l->sub_rec = rec->subcells + (ea_t)hgrid_subrank(rec->mask, (uint32_t)l->sub) * sizeof l->rec;
 }
@@ -532,7 +593,8 @@ static int visit_lane(struct grid_worker *w, struct lane *l)
         return 1;
     float exit = dda_exit(&l->d);
     if (l->resolved) {
-        visit(w, g, (unsigned)l->list);
+        if (!l->culled)
+            visit(w, g, (unsigned)l->list);
         exit = l->exit;
         if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= exit)
             return 1;
@@ -636,6 +698,7 @@ static void iterate(struct grid_worker *w, unsigned n)
     mc_reset(&keys);
     unsigned nkeys = 0;
     for (unsigned i = 0; i < n; i++) {
+        L[i].culled = 0;
         if (!L[i].found)
             continue;
         resolve(w, &L[i]);
@@ -656,20 +719,33 @@ static void iterate(struct grid_worker *w, unsigned n)
     }
     if (loads)
         atomic_wait(w->spe);
-    /* 3. Issue the triangle DMAs, each list into its own buffer and tag. */
+    /* 3. Sub-cell records are in: a ray that misses its sub-cell's box
+     * visits nothing there. Then the triangle DMAs of the lists some lane
+     * visits, each into its own buffer and tag (lane i's list into slot i). */
+    bool visited[PIPE_RAYS] = {false};
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &L[i];
-        if (!l->found || !l->resolved || l->list != (int)i)
+        if (!l->found || !l->resolved)
             continue;
-        if (l->sub >= 0)
-            l->rec = ((const struct grid_cell *)(w->sub_lines + i * LS_LINE))
+        if (l->sub >= 0) {
+            l->rec = ((const struct grid_cell *)(w->sub_lines + (unsigned)l->list * LS_LINE))
                 [(l->sub_rec % LS_LINE) / sizeof l->rec];
+            l->culled = w->boxes &&
+                        misses_box(w, l->g, l->d.inv, l->rec.box, l->sub_lo, &w->box_sub,
+                                   dda_fmin(l->exit, l->g->t));
+        }
+        visited[l->list] |= !l->culled;
+    }
+    for (unsigned i = 0; i < n; i++) {
+        struct lane *l = &L[i];
+        if (!visited[i])
+            continue;
         struct slot *s = &w->slot[i];
         s->list = l->rec;
         s->cell = l->d.index;
         s->sub = l->sub;
-        uint32_t np = s->list.npackets < SLOT_PACKETS ? s->list.npackets : SLOT_PACKETS;
-        dma_get(w->spe, s->buf, s->list.packets, np * (uint32_t)sizeof *s->buf, i);
+        uint32_t bytes = chunk_packets(&s->list, 0) * (uint32_t)sizeof *s->buf;
+        dma_get(w->spe, s->buf, s->list.packets, bytes, i);
         s->chunk = 0;
         s->loading = 1;
     }
@@ -695,7 +771,7 @@ static void iterate(struct grid_worker *w, unsigned n)
             dma_wait(w->spe, 1u << (TAG_REC + i));
             rec = &w->recs[i];
         }
-        int parent = L[i].found && L[i].resolved ? L[i].list : -1;
+        int parent = L[i].found && L[i].resolved && !L[i].culled ? L[i].list : -1;
         deliver(w, L[i].g, rec, parent);
         ray_release(w, L[i].index);
     }
@@ -827,6 +903,7 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
     w->spe = spe;
     w->job = job;
     w->desc = desc;
+    w->boxes = !desc->no_cell_boxes;
     w->ctr = spe_counters(spe);
     w->spill = ea_from_ptr(spill);
     w->opts = job->shade;
@@ -893,6 +970,8 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
     }
     fetch(spe, w->sc, ea_from_ptr(&job->sc), sizeof *w->sc);
     w->dg = dda_grid_make(w->gp->lo, w->gp->hi, w->gp->res);
+    w->box_top = box_level_of(&w->dg, w->dg.cell_size);
+    w->box_sub = box_level_of(&w->dg, v4f_mul(w->dg.cell_size, v4f_splat(1.0f / HGRID_SUB)));
     if (w->bbits) {
         fetch(spe, w->bbits, w->gp->bbits, w->gp->bbits_bytes);
         dda_grid_blocks(&w->dg, w->bbits, w->gp->bres, &w->ctr->block_jumps);

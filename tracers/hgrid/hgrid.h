@@ -23,7 +23,8 @@
  *   80..83  ntris     triangles in the top cell
  *   84..87  npackets  plain cell: packets; sub-grid: 0
  *   88..91  nsub      sub-grid: non-empty sub-cells; plain cell: 0
- *   92..127 unused
+ *   92..95  box       the box code of the cell's triangles (grid.h)
+ *   96..127 unused
  * A sub-cell's record sits at subcells + 16 * (its rank among the mask's set
  * bits): everything needed to walk the sub-grid comes in the one line, and
  * the sub-cell's triangles take one more line load (its record) and their
@@ -60,7 +61,8 @@ struct hgrid_record {
     uint32_t ntris;
     uint32_t npackets;
     uint32_t nsub;
-    uint32_t pad[9];
+    uint32_t box;
+    uint32_t pad[8];
 };
 
 /* What a worker needs besides struct grid_params. */

@@ -54,7 +54,7 @@ static uint32_t cell_prims(const struct grid *g, uint32_t c, uint32_t *out)
     const struct grid_cell *rec = &g->cells[c];
     const struct grid_packet *p = ea_host_ptr(rec->packets);
     uint32_t n = 0;
-    for (uint32_t i = 0; i < rec->npackets; i++)
+    for (uint32_t i = 0; i < grid_cell_npackets(rec); i++)
         for (int k = 0; k < 4; k++)
             if (p[i].prim[k] != HIT_NONE)
                 out[n++] = p[i].prim[k];
@@ -123,6 +123,7 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
     rec->subcells = (ea_t)b->ncells; /* an index until the array is final */
     uint64_t first_packet[HGRID_SUBCELLS];
     uint32_t lane_of[HGRID_SUBCELLS];
+    size_t record_of[HGRID_SUBCELLS];
     for (uint32_t k = 0; k < HGRID_SUBCELLS; k++) {
         if (!count[k])
             continue;
@@ -132,8 +133,8 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
         if (!grow((void **)&b->cells, &b->cap_cells, b->ncells + 1, sizeof *b->cells) ||
             !grow((void **)&b->packets, &b->cap_packets, b->npackets + np, sizeof *b->packets))
             return 0;
-        b->cells[b->ncells++] = (struct grid_cell){.ntris = count[k], .npackets = np,
-                                                   .packets = (ea_t)b->npackets};
+        record_of[k] = b->ncells;
+        b->cells[b->ncells++] = (struct grid_cell){.ntris = count[k], .packets = (ea_t)b->npackets};
         first_packet[k] = b->npackets;
         lane_of[k] = 0;
         for (uint32_t l = count[k]; l < np * 4; l++)
@@ -144,7 +145,27 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
         uint32_t k = b->sub_of[r], l = lane_of[k]++;
         grid_pack(&b->packets[first_packet[k] + l / 4], (int)(l % 4), s, b->tri_of[r], watertight);
     }
+    for (uint32_t k = 0; k < HGRID_SUBCELLS; k++) {
+        if (!count[k])
+            continue;
+        uint32_t kc[3] = {k % HGRID_SUB, (k / HGRID_SUB) % HGRID_SUB, k / (HGRID_SUB * HGRID_SUB)};
+        float slo[3];
+        for (int a = 0; a < 3; a++)
+            slo[a] = lo[a] + (float)kc[a] * cs[a];
+        struct grid_cell *sc = &b->cells[record_of[k]];
+        sc->box = grid_box_code(s, &b->packets[first_packet[k]], grid_cell_npackets(sc), slo, cs);
+    }
     return 1;
+}
+
+/* The record of a top cell without a sub-grid: the top grid's list. */
+static void plain_record(struct hgrid_record *rec, const struct grid_cell *gc)
+{
+    memset(rec, 0, sizeof *rec);
+    rec->packets = gc->packets;
+    rec->ntris = gc->ntris;
+    rec->npackets = grid_cell_npackets(gc);
+    rec->box = gc->box;
 }
 
 enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *desc,
@@ -174,10 +195,7 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
             continue;
         struct hgrid_record *rec = &h->records[r++];
         if (gc->ntris <= threshold) {
-            memset(rec, 0, sizeof *rec);
-            rec->packets = gc->packets;
-            rec->ntris = gc->ntris;
-            rec->npackets = gc->npackets;
+            plain_record(rec, gc);
             continue;
         }
         uint32_t n = cell_prims(g, c, prims);
@@ -188,12 +206,10 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
              * sub-grid would give the walk nothing to visit; keep the list. */
             b.ncells = cells_before;
             b.npackets = packets_before;
-            memset(rec, 0, sizeof *rec);
-            rec->packets = gc->packets;
-            rec->ntris = gc->ntris;
-            rec->npackets = gc->npackets;
+            plain_record(rec, gc);
             continue;
         }
+        rec->box = gc->box;
         h->nsubgrids++;
         h->subrefs += b.nrefs;
     }

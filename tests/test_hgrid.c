@@ -304,15 +304,46 @@ static void sub_box(const struct grid_params *p, uint32_t c, uint32_t k, double 
     }
 }
 
-/* Checks a list record's box code (grid.h) against its n triangles prims,
- * in the cell [lo, hi]: along each axis the part of every triangle's range
- * inside the cell lies in the decoded box, and the box reaches no further
- * than that hull grown by the margin and one sixteenth (rounding outwards).
- * Returns the failures. */
+/* Checks a list record's box code (grid.h) against its triangles prims in
+ * the cell [lo, hi]: every point of a triangle inside the cell (sampled on
+ * a barycentric lattice, vertices and edges included) lies in the decoded
+ * box, and along each axis the box reaches no further than the hull of the
+ * triangles' ranges inside the cell grown by the margin and one sixteenth
+ * (the rounding outwards). Returns the failures. */
 static int check_box(const struct grid_cell *rec, const struct scene *s, const uint32_t *prims,
                      const double lo[3], const double hi[3], const char *what)
 {
     int fail = 0;
+    double blo[3], bhi[3], ulps[3];
+    for (int a = 0; a < 3; a++) {
+        uint32_t q = rec->box >> (8 * a) & 255u;
+        double size = hi[a] - lo[a];
+        blo[a] = lo[a] + (double)(q & 15u) * size / GRID_BOX_STEPS;
+        bhi[a] = lo[a] + (double)((q >> 4) + 1) * size / GRID_BOX_STEPS;
+        ulps[a] = 16.0 * (double)FLT_EPSILON * fmax(fabs(lo[a]), fabs(hi[a]));
+    }
+    enum { LATTICE = 16 };
+    for (uint32_t i = 0; i < rec->ntris && !fail; i++) {
+        const struct scene_tri *t = &s->tris[prims[i]];
+        for (int u = 0; u <= LATTICE && !fail; u++)
+            for (int v = 0; v <= LATTICE - u && !fail; v++) {
+                double p[3], fu = (double)u / LATTICE, fv = (double)v / LATTICE;
+                bool inside = true, in_box = true;
+                for (int a = 0; a < 3; a++) {
+                    double v0 = t->v[0][a], v1 = t->v[1][a], v2 = t->v[2][a];
+                    p[a] = v0 + fu * (v1 - v0) + fv * (v2 - v0);
+                    inside &= p[a] >= lo[a] && p[a] <= hi[a];
+                    in_box &= p[a] >= blo[a] - ulps[a] && p[a] <= bhi[a] + ulps[a];
+                }
+                if (inside && !in_box) {
+                    cr_log_error("%s: prim %u's point (%.9g %.9g %.9g) in the cell lies outside "
+                                 "its box [%.9g %.9g %.9g] - [%.9g %.9g %.9g] (code 0x%06x)",
+                                 what, prims[i], p[0], p[1], p[2], blo[0], blo[1], blo[2],
+                                 bhi[0], bhi[1], bhi[2], rec->box);
+                    fail++;
+                }
+            }
+    }
     for (int a = 0; a < 3; a++) {
         double size = hi[a] - lo[a], in = hi[a], out = lo[a];
         for (uint32_t i = 0; i < rec->ntris; i++) {
@@ -323,15 +354,11 @@ static int check_box(const struct grid_cell *rec, const struct scene *s, const u
             out = fmax(out, fmax(fmin(th, hi[a]), lo[a]));
         }
         uint32_t q = rec->box >> (8 * a) & 255u;
-        double blo = lo[a] + (double)(q & 15u) * size / GRID_BOX_STEPS;
-        double bhi = lo[a] + (double)((q >> 4) + 1) * size / GRID_BOX_STEPS;
-        double ulps = 16.0 * (double)FLT_EPSILON * fmax(fabs(lo[a]), fabs(hi[a]));
-        double slack = ((double)GRID_BOX_MARGIN + 1.0 / GRID_BOX_STEPS) * size + ulps;
-        if ((q & 15u) > q >> 4 || blo > in + ulps || bhi < out - ulps ||
-            blo < in - slack || bhi > out + slack) {
+        double slack = ((double)GRID_BOX_MARGIN + 1.0 / GRID_BOX_STEPS) * size + ulps[a];
+        if ((q & 15u) > q >> 4 || blo[a] < in - slack || bhi[a] > out + slack) {
             cr_log_error("%s: axis %d: box [%.9g, %.9g] (code 0x%06x) for triangles over "
                          "[%.9g, %.9g] in the cell [%.9g, %.9g]",
-                         what, a, blo, bhi, rec->box, in, out, lo[a], hi[a]);
+                         what, a, blo[a], bhi[a], rec->box, in, out, lo[a], hi[a]);
             fail++;
         }
     }

@@ -49,15 +49,16 @@ struct grid_cell {
 static inline uint32_t grid_cell_npackets(const struct grid_cell *c) { return (c->ntris + 3) / 4; }
 
 /* Cell boxes (ours, beyond the paper; --no-cell-boxes turns them off): a
- * cell's record carries the bounding box of its triangles clipped to the
- * cell, in sixteenths of the cell per axis, so that a ray which misses it
- * is not intersected with the cell's triangles and its triangle DMA is not
- * made. The record line brings the box for free. A box code holds in byte
- * a (a = x, y, z) lo in the low and hi in the high nibble: the box spans
- * [lo, hi + 1] sixteenths of the cell along axis a. The build pads it
- * (GRID_BOX_MARGIN of the cell and a few ulps of the coordinates), rounds
- * it outwards and clamps it to the cell; the ray's test widens it by the
- * margin again, so that rounding never culls a triangle the ray reaches. */
+ * cell's record carries the bounding box of its triangles' parts inside the
+ * cell (each triangle clipped to the cell, so a slanted one adds only what
+ * lies there), in sixteenths of the cell per axis. A ray that misses it is
+ * not intersected with the cell's triangles and their DMA is not made; the
+ * record line brings the box for free. A box code holds in byte a (a = x,
+ * y, z) lo in the low and hi in the high nibble: the box spans [lo, hi + 1]
+ * sixteenths of the cell along axis a. The build pads it (GRID_BOX_MARGIN of
+ * the cell and a few ulps of the coordinates), rounds it outwards and clamps
+ * it to the cell; the ray's test widens it by the margin again, so that
+ * rounding never culls a triangle the ray reaches. */
 #define GRID_BOX_STEPS 16
 #define GRID_BOX_MARGIN (1.0f / 64.0f)
 #define GRID_BOX_FULL 0x00f0f0f0u /* the whole cell */

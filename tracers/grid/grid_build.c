@@ -135,20 +135,70 @@ void grid_pad_lane(struct grid_packet *p, int k, const struct grid_params *gp)
     p->prim[k] = HIT_NONE;
 }
 
+/* Widens [lo, hi] (per axis) to hold the part of triangle t inside the box
+ * [clo, chi]: the triangle clipped against the box's six planes
+ * (Sutherland-Hodgman, in double). A slanted triangle's part in a cell is
+ * much smaller than its bounds there. A triangle that only touches the box
+ * (nothing left after clipping) adds its bounds clamped to the box. */
+static void add_clipped(const struct scene_tri *t, const double clo[3], const double chi[3],
+                        float lo[3], float hi[3])
+{
+    const float(*v)[3] = t->v;
+    double poly[2][9][3];
+    int n = 3, cur = 0;
+    for (int i = 0; i < 3; i++)
+        for (int a = 0; a < 3; a++)
+            poly[0][i][a] = v[i][a];
+    for (int plane = 0; plane < 6 && n > 0; plane++) {
+        int a = plane / 2;
+        double sgn = plane % 2 ? -1.0 : 1.0, at = plane % 2 ? chi[a] : clo[a];
+        double(*in)[3] = poly[cur];
+        double(*out)[3] = poly[!cur];
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            const double *p = in[i], *q = in[(i + 1) % n];
+            double dp = sgn * (p[a] - at), dq = sgn * (q[a] - at);
+            if (dp >= 0)
+                memcpy(out[m++], p, sizeof out[0]);
+            if ((dp >= 0) != (dq >= 0)) {
+                double f = dp / (dp - dq);
+                for (int b = 0; b < 3; b++)
+                    out[m][b] = p[b] + f * (q[b] - p[b]);
+                out[m++][a] = at;
+            }
+        }
+        n = m;
+        cur = !cur;
+    }
+    for (int a = 0; a < 3; a++) {
+        double l = INFINITY, h = -INFINITY;
+        for (int i = 0; i < n; i++) {
+            l = fmin(l, poly[cur][i][a]);
+            h = fmax(h, poly[cur][i][a]);
+        }
+        if (n == 0) {
+            l = fmin(fmax(fmin(v[0][a], fmin(v[1][a], v[2][a])), clo[a]), chi[a]);
+            h = fmax(fmin(fmax(v[0][a], fmax(v[1][a], v[2][a])), chi[a]), clo[a]);
+        }
+        lo[a] = fminf(lo[a], (float)l);
+        hi[a] = fmaxf(hi[a], (float)h);
+    }
+}
+
 uint32_t grid_box_code(const struct scene *s, const struct grid_packet *p, uint32_t npackets,
                        const float lo[3], const float size[3])
 {
     float blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    /* The cell as triangles were inserted into it: padded. */
+    double clo[3], chi[3];
+    for (int a = 0; a < 3; a++) {
+        clo[a] = (double)lo[a] - (double)(GRID_CELL_PAD * size[a]);
+        chi[a] = (double)lo[a] + (double)size[a] + (double)(GRID_CELL_PAD * size[a]);
+    }
     for (uint32_t i = 0; i < npackets; i++)
-        for (int k = 0; k < 4; k++) {
-            if (p[i].prim[k] == HIT_NONE)
-                continue;
-            const struct scene_tri *t = &s->tris[p[i].prim[k]];
-            for (int a = 0; a < 3; a++) {
-                blo[a] = fminf(blo[a], fminf(t->v[0][a], fminf(t->v[1][a], t->v[2][a])));
-                bhi[a] = fmaxf(bhi[a], fmaxf(t->v[0][a], fmaxf(t->v[1][a], t->v[2][a])));
-            }
-        }
+        for (int k = 0; k < 4; k++)
+            if (p[i].prim[k] != HIT_NONE)
+                add_clipped(&s->tris[p[i].prim[k]], clo, chi, blo, bhi);
     if (!(blo[0] <= bhi[0]))
         return GRID_BOX_FULL;
     uint32_t code = 0;

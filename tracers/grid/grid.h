@@ -50,8 +50,8 @@ static inline uint32_t grid_cell_npackets(const struct grid_cell *c) { return (c
 
 /* Cell boxes (ours, beyond the paper; --no-cell-boxes turns them off): a
  * cell's record carries the bounding box of its triangles' parts inside the
- * cell (each triangle clipped to the cell, so a slanted one adds only what
- * lies there), in sixteenths of the cell per axis. A ray that misses it is
+ * cell (each bounded by its plane within the cell, so a slanted one adds
+ * little more than what lies there), in sixteenths of the cell per axis. A ray that misses it is
  * not intersected with the cell's triangles and their DMA is not made; the
  * record line brings the box for free. A box code holds in byte a (a = x,
  * y, z) lo in the low and hi in the high nibble: the box spans [lo, hi + 1]
@@ -119,8 +119,9 @@ int grid_tri_box_overlap(const float centre[3], const float half[3], const float
 void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, bool watertight);
 
 /* The box code (above) of the triangles in packets p[0..npackets-1]
- * (padding lanes skipped) inside the cell at lo of the given size. */
-uint32_t grid_box_code(const struct scene *s, const struct grid_packet *p, uint32_t npackets,
+ * (padding lanes skipped; packed for the watertight test or not) inside the
+ * cell at lo of the given size. */
+uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool watertight,
                        const float lo[3], const float size[3]);
 
 /* Makes lane k of p a triangle that can never be hit: collapsed to one point

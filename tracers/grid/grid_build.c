@@ -135,81 +135,92 @@ void grid_pad_lane(struct grid_packet *p, int k, const struct grid_params *gp)
     p->prim[k] = HIT_NONE;
 }
 
-/* Widens [lo, hi] (per axis) to hold the part of triangle t inside the box
- * [clo, chi]: the triangle clipped against the box's six planes
- * (Sutherland-Hodgman, in double). A slanted triangle's part in a cell is
- * much smaller than its bounds there. A triangle that only touches the box
- * (nothing left after clipping) adds its bounds clamped to the box. */
-static void add_clipped(const struct scene_tri *t, const double clo[3], const double chi[3],
-                        float lo[3], float hi[3])
+/* min and max of numbers that are never NaN, without libm's calls. */
+static inline double min_d(double a, double b) { return b < a ? b : a; }
+static inline double max_d(double a, double b) { return b > a ? b : a; }
+
+/* Widens [lo, hi] (per axis) to hold the part of triangle v inside the box
+ * [clo, chi]. That part lies in the triangle's bounds clamped to the box,
+ * and in its plane: along each axis the plane spans, over the clamped
+ * bounds of the other two, a range its corners give. For a slanted
+ * triangle (terrain, a sphere's patch) that range is much smaller than the
+ * bounds; a plane almost parallel to the axis bounds nothing. A triangle
+ * that only touches the box adds its bounds clamped to the box. */
+static void add_part_in_box(double v[3][3], const double clo[3], const double chi[3],
+                            double lo[3], double hi[3])
 {
-    const float(*v)[3] = t->v;
-    double poly[2][9][3];
-    int n = 3, cur = 0;
-    for (int i = 0; i < 3; i++)
-        for (int a = 0; a < 3; a++)
-            poly[0][i][a] = v[i][a];
-    for (int plane = 0; plane < 6 && n > 0; plane++) {
-        int a = plane / 2;
-        double sgn = plane % 2 ? -1.0 : 1.0, at = plane % 2 ? chi[a] : clo[a];
-        double(*in)[3] = poly[cur];
-        double(*out)[3] = poly[!cur];
-        int m = 0;
-        for (int i = 0; i < n; i++) {
-            const double *p = in[i], *q = in[(i + 1) % n];
-            double dp = sgn * (p[a] - at), dq = sgn * (q[a] - at);
-            if (dp >= 0)
-                memcpy(out[m++], p, sizeof out[0]);
-            if ((dp >= 0) != (dq >= 0)) {
-                double f = dp / (dp - dq);
-                for (int b = 0; b < 3; b++)
-                    out[m][b] = p[b] + f * (q[b] - p[b]);
-                out[m++][a] = at;
+    double b0[3], b1[3];
+    for (int a = 0; a < 3; a++) {
+        double l = min_d(v[0][a], min_d(v[1][a], v[2][a]));
+        double h = max_d(v[0][a], max_d(v[1][a], v[2][a]));
+        b0[a] = min_d(max_d(l, clo[a]), chi[a]);
+        b1[a] = max_d(min_d(h, chi[a]), clo[a]);
+    }
+    double e1[3], e2[3];
+    for (int a = 0; a < 3; a++) {
+        e1[a] = v[1][a] - v[0][a];
+        e2[a] = v[2][a] - v[0][a];
+    }
+    double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                   e1[0] * e2[1] - e1[1] * e2[0]};
+    double d = n[0] * v[0][0] + n[1] * v[0][1] + n[2] * v[0][2];
+    double big = max_d(fabs(n[0]), max_d(fabs(n[1]), fabs(n[2])));
+    for (int a = 0; a < 3; a++) {
+        int b = (a + 1) % 3, c = (a + 2) % 3;
+        double l = b0[a], h = b1[a];
+        if (fabs(n[a]) > 1e-3 * big) {
+            /* x_a = (d - n_b x_b - n_c x_c) / n_a over the other axes' ranges */
+            double rb = max_d(n[b] * b0[b], n[b] * b1[b]), sb = min_d(n[b] * b0[b], n[b] * b1[b]);
+            double rc = max_d(n[c] * b0[c], n[c] * b1[c]), sc = min_d(n[c] * b0[c], n[c] * b1[c]);
+            double p = (d - rb - rc) / n[a], q = (d - sb - sc) / n[a];
+            l = max_d(l, min_d(p, q));
+            h = min_d(h, max_d(p, q));
+            if (l > h) { /* rounding, or a touch: keep the clamped bounds */
+                l = b0[a];
+                h = b1[a];
             }
         }
-        n = m;
-        cur = !cur;
-    }
-    for (int a = 0; a < 3; a++) {
-        double l = INFINITY, h = -INFINITY;
-        for (int i = 0; i < n; i++) {
-            l = fmin(l, poly[cur][i][a]);
-            h = fmax(h, poly[cur][i][a]);
-        }
-        if (n == 0) {
-            l = fmin(fmax(fmin(v[0][a], fmin(v[1][a], v[2][a])), clo[a]), chi[a]);
-            h = fmax(fmin(fmax(v[0][a], fmax(v[1][a], v[2][a])), chi[a]), clo[a]);
-        }
-        lo[a] = fminf(lo[a], (float)l);
-        hi[a] = fmaxf(hi[a], (float)h);
+        lo[a] = min_d(lo[a], l);
+        hi[a] = max_d(hi[a], h);
     }
 }
 
-uint32_t grid_box_code(const struct scene *s, const struct grid_packet *p, uint32_t npackets,
+uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool watertight,
                        const float lo[3], const float size[3])
 {
-    float blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
     /* The cell as triangles were inserted into it: padded. */
     double clo[3], chi[3];
     for (int a = 0; a < 3; a++) {
         clo[a] = (double)lo[a] - (double)(GRID_CELL_PAD * size[a]);
         chi[a] = (double)lo[a] + (double)size[a] + (double)(GRID_CELL_PAD * size[a]);
     }
+    /* The vertices from the packets (read in order, unlike the scene's). */
     for (uint32_t i = 0; i < npackets; i++)
-        for (int k = 0; k < 4; k++)
-            if (p[i].prim[k] != HIT_NONE)
-                add_clipped(&s->tris[p[i].prim[k]], clo, chi, blo, bhi);
+        for (int k = 0; k < 4; k++) {
+            if (p[i].prim[k] == HIT_NONE)
+                continue;
+            double v[3][3];
+            for (int a = 0; a < 3; a++) {
+                double v0 = p[i].v0[a][k], e1 = p[i].e1[a][k], e2 = p[i].e2[a][k];
+                v[0][a] = v0;
+                v[1][a] = watertight ? e1 : v0 + e1;
+                v[2][a] = watertight ? e2 : v0 + e2;
+            }
+            add_part_in_box(v, clo, chi, blo, bhi);
+        }
     if (!(blo[0] <= bhi[0]))
         return GRID_BOX_FULL;
     uint32_t code = 0;
     for (int a = 0; a < 3; a++) {
-        float margin = GRID_BOX_MARGIN * size[a] +
-                       8.0f * FLT_EPSILON * fmaxf(fabsf(lo[a]), fabsf(lo[a] + size[a]));
-        float steps = (float)GRID_BOX_STEPS, top = steps - 1.0f;
+        double l = lo[a], w = size[a];
+        double margin = (double)GRID_BOX_MARGIN * w +
+                        8.0 * (double)FLT_EPSILON * max_d(fabs(l), fabs(l + w));
+        double steps = GRID_BOX_STEPS, top = steps - 1.0;
         /* Clamped to the cell: a triangle that reached it through the
          * insertion padding gets the slab at the face it lies beyond. */
-        float fl = fminf(fmaxf(floorf((blo[a] - margin - lo[a]) / size[a] * steps), 0.0f), top);
-        float fh = fminf(fmaxf(ceilf((bhi[a] + margin - lo[a]) / size[a] * steps) - 1.0f, fl), top);
+        double fl = min_d(max_d(floor((blo[a] - margin - l) / w * steps), 0.0), top);
+        double fh = min_d(max_d(ceil((bhi[a] + margin - l) / w * steps) - 1.0, fl), top);
         code |= ((uint32_t)fl | (uint32_t)fh << 4) << (8 * a);
     }
     return code;
@@ -375,8 +386,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
         float clo[3] = {g->p.lo[0] + (float)x * cs.x, g->p.lo[1] + (float)y * cs.y,
                         g->p.lo[2] + (float)z * cs.z};
         float size[3] = {cs.x, cs.y, cs.z};
-        g->cells[c].box = grid_box_code(s, ea_host_ptr(g->cells[c].packets),
-                                        grid_cell_npackets(&g->cells[c]), clo, size);
+        g->cells[c].box = grid_box_code(ea_host_ptr(g->cells[c].packets),
+                                        grid_cell_npackets(&g->cells[c]), watertight, clo, size);
     }
     g->npackets = npackets;
     g->refs = refs.n;

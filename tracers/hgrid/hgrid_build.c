@@ -153,7 +153,8 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
         for (int a = 0; a < 3; a++)
             slo[a] = lo[a] + (float)kc[a] * cs[a];
         struct grid_cell *sc = &b->cells[record_of[k]];
-        sc->box = grid_box_code(s, &b->packets[first_packet[k]], grid_cell_npackets(sc), slo, cs);
+        sc->box = grid_box_code(&b->packets[first_packet[k]], grid_cell_npackets(sc), watertight,
+                                slo, cs);
     }
     return 1;
 }

@@ -50,7 +50,9 @@ struct tracer_desc;
  * depth 9, ratio to Embree): forest renders equally fast from 24 to 128
  * (0.34-0.36; 0.29-0.31 at 4-16, 0.32 at 256) while the build halves from
  * 24 to 96; on eye 96 beats 24 (render 0.61-0.63 against 0.57-0.59, build
- * 40 against 235 ms). spherebox has no cell above 96 (max 66). */
+ * 40 against 235 ms). spherebox has no cell above 96 (max 66). With cell
+ * boxes (grid.h) forest at 640x512 rendered alike at 48, 96 and 192
+ * (0.35-0.40 in two rounds), so the default stayed. */
 #define HGRID_DEFAULT_THRESHOLD 96
 
 /* A non-empty top cell: what its one line load brings (128 bytes). */

@@ -126,6 +126,7 @@ struct lane {
     float exit;                /* where the visited (sub-)cell ends */
     ea_t sub_rec;              /* hgrid: the sub-cell record's address */
     v4f sub_lo;                /* hgrid: the sub-cell's corner, for its box */
+    bool misses_cell;          /* the ray misses the box of the cell's triangles */
     int culled;                /* hgrid: the ray misses the sub-cell's box (not visited) */
 };
 
@@ -505,36 +506,48 @@ static inline bool misses_box(struct grid_worker *w, const struct gray *g, v4f i
     return miss;
 }
 
+/* Step 2's first part for a lane that found a cell: where the cell ends,
+ * the uniform grid's record, and whether the ray misses the box of the
+ * cell's triangles. Made for every lane before any is resolved, so that the
+ * tests' latencies overlap instead of each one stalling the branch that
+ * reads it (half the tests cull, so that branch is a coin toss). */
+static void test_cell(struct grid_worker *w, struct lane *l)
+{
+    const uint8_t *line = w->lines + (unsigned)l->line * LS_LINE;
+    l->exit = dda_exit(&l->d);
+    uint32_t box;
+    if (w->hp) {
+        box = ((const struct hgrid_record *)line)->box;
+    } else {
+        l->rec = ((const struct grid_cell *)line)[(uint32_t)l->d.index % (LS_LINE / sizeof l->rec)];
+        box = l->rec.box;
+    }
+    l->misses_cell = w->boxes &&
+                     misses_box(w, l->g, l->d.inv, box,
+                                v4f_madd(v4i_to_v4f(l->d.cell), w->dg.cell_size, w->dg.lo),
+                                &w->box_top, dda_fmin(l->exit, l->g->t));
+}
+
 /* From a lane's top-cell record to the triangle list it visits next. For the
  * uniform grid that is the cell's list; for hgrid a plain cell's list, or the
  * sub-cell the ray's walk through the sub-grid stops in (whose record is then
- * still to load: l->sub_rec). Sets l->resolved to 0 when the ray meets no
- * non-empty sub-cell in this cell. */
+ * still to load: l->sub_rec). Sets l->resolved to 0 when the ray misses
+ * the cell's box (test_cell) or meets no non-empty sub-cell in this cell. */
 static void resolve(struct grid_worker *w, struct lane *l)
 {
-    const uint8_t *line = w->lines + (unsigned)l->line * LS_LINE;
+    const struct hgrid_record *rec =
+        (const struct hgrid_record *)(w->lines + (unsigned)l->line * LS_LINE);
     int32_t cell = l->d.index;
-    l->resolved = 1;
-    l->sub = -1;
-    l->exit = dda_exit(&l->d);
-    const struct hgrid_record *rec = (const struct hgrid_record *)line;
-    if (!w->hp)
-        l->rec = ((const struct grid_cell *)line)[(uint32_t)cell % (LS_LINE / sizeof l->rec)];
     /* A ray that misses the box of the cell's triangles has nothing to
-     * visit in it (the record is kept: a lane sharing the line may need it). */
-    if (w->boxes && misses_box(w, l->g, l->d.inv, w->hp ? rec->box : l->rec.box,
-                               v4f_madd(v4i_to_v4f(l->d.cell), w->dg.cell_size, w->dg.lo),
-                               &w->box_top, dda_fmin(l->exit, l->g->t))) {
-        l->resolved = 0;
+     * visit in it (the record is kept: a lane sharing the line may need
+     * it). The uniform grid's outcome is data, not a branch. */
+    l->resolved = !l->misses_cell;
+    l->sub = -1;
+    l->key = list_key(cell, -1);
+    if (!w->hp || l->misses_cell)
         return;
-    }
-    if (!w->hp) {
-        l->key = list_key(cell, -1);
-        return;
-    }
     if (!rec->nsub) {
         l->rec = (struct grid_cell){.ntris = rec->ntris, .box = rec->box, .packets = rec->packets};
-        l->key = list_key(cell, -1);
         return;
     }
     struct gray *g = l->g;
@@ -699,14 +712,25 @@ static void iterate(struct grid_worker *w, unsigned n)
     unsigned nkeys = 0;
     for (unsigned i = 0; i < n; i++) {
         L[i].culled = 0;
+        L[i].resolved = 0;
+        L[i].sub = -1;
+        L[i].list = (int)i;
+        if (L[i].found)
+            test_cell(w, &L[i]);
+    }
+    for (unsigned i = 0; i < n; i++) {
         if (!L[i].found)
             continue;
         resolve(w, &L[i]);
+        /* In the uniform grid the cell's line is its list: shared already
+         * (whether this lane visits it or not). */
+        if (!w->hp) {
+            L[i].list = L[i].line;
+            continue;
+        }
         if (!L[i].resolved)
             continue;
-        /* In the uniform grid the cell's line is its list: shared already. */
-        int j = w->hp ? microcache(w, &keys, nkeys, L[i].key)
-                      : (L[i].line == (int)i ? -1 : L[i].line);
+        int j = microcache(w, &keys, nkeys, L[i].key);
         L[i].list = j >= 0 ? j : (int)i;
         if (j >= 0)
             continue;
@@ -725,16 +749,16 @@ static void iterate(struct grid_worker *w, unsigned n)
     bool visited[PIPE_RAYS] = {false};
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &L[i];
-        if (!l->found || !l->resolved)
-            continue;
-        if (l->sub >= 0) {
+        if (l->sub >= 0) { /* hgrid: found and resolved in a sub-cell */
             l->rec = ((const struct grid_cell *)(w->sub_lines + (unsigned)l->list * LS_LINE))
                 [(l->sub_rec % LS_LINE) / sizeof l->rec];
             l->culled = w->boxes &&
                         misses_box(w, l->g, l->d.inv, l->rec.box, l->sub_lo, &w->box_sub,
                                    dda_fmin(l->exit, l->g->t));
         }
-        visited[l->list] |= !l->culled;
+        /* Branch-free: about half the lanes of an iteration may be culled,
+         * at random, which a branch would mispredict. */
+        visited[l->list] |= l->found & l->resolved & !l->culled;
     }
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &L[i];

@@ -604,20 +604,13 @@ static int visit_lane(struct grid_worker *w, struct lane *l)
     struct gray *g = l->g;
     if (!l->found)
         return 1;
-    float exit = dda_exit(&l->d);
-    if (l->resolved) {
-        if (!l->culled)
-            visit(w, g, (unsigned)l->list);
-        exit = l->exit;
-        if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= exit)
-            return 1;
-        leave_cell(l);
-    } else {
-        /* No sub-cell left on the ray in this cell: final if the candidate is in it. */
-        if (g->t <= exit)
-            return 1;
-        g->state = RS_DONE;
-    }
+    if (l->resolved && !l->culled)
+        visit(w, g, (unsigned)l->list);
+    /* l->exit ends the (sub-)cell visited, or culled, or the top cell when
+     * nothing in it was left to visit (no sub-cell: leave_cell steps on). */
+    if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= l->exit)
+        return 1;
+    leave_cell(l);
     dda_store(g, &l->d);
     if (dda_exit(&l->d) < g->t1 || g->state == RS_SUB) {
         ring_push_index(w, l->index);

@@ -61,7 +61,7 @@ static const struct opt opts[] = {
     {"no-direct-secondary", OPT_NO_DIRECT_SECONDARY, NULL, CMD_TRACING,
      "grid: no direct intersection of secondary rays (paper 3.7)"},
     {"no-cell-boxes", OPT_NO_CELL_BOXES, NULL, CMD_TRACING,
-     "grid: visit every non-empty cell, without the box of its triangles (ours, on by default)"},
+     "grid: no cell boxes (ours, on by default): test every non-empty cell's triangles"},
     {"block-skip", OPT_BLOCK_SKIP, NULL, CMD_TRACING,
      "grid: jump across empty 8x8x8 blocks of cells (ours, off by default)"},
     {"watertight", OPT_WATERTIGHT, NULL, CMD_TRACING,

@@ -135,6 +135,14 @@ void grid_pad_lane(struct grid_packet *p, int k, const struct grid_params *gp)
     p->prim[k] = HIT_NONE;
 }
 
+/* The coordinates of cell c of a grid of res cells per axis. */
+static void cell_xyz(uint32_t c, const int32_t res[3], uint32_t xyz[3])
+{
+    xyz[0] = c % (uint32_t)res[0];
+    xyz[1] = (c / (uint32_t)res[0]) % (uint32_t)res[1];
+    xyz[2] = c / ((uint32_t)res[0] * (uint32_t)res[1]);
+}
+
 /* min and max of numbers that are never NaN, without libm's calls. */
 static inline double min_d(double a, double b) { return b < a ? b : a; }
 static inline double max_d(double a, double b) { return b > a ? b : a; }
@@ -189,7 +197,9 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
                        const float lo[3], const float size[3])
 {
     double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    /* The cell as triangles were inserted into it: padded. */
+    /* The cell padded as the uniform grid inserts into it (a sub-grid pads
+     * its sub-cells more; what lies beyond this padding ends in the clamp
+     * to the cell below, as it would anyway). */
     double clo[3], chi[3];
     for (int a = 0; a < 3; a++) {
         clo[a] = (double)lo[a] - (double)(GRID_CELL_PAD * size[a]);
@@ -360,10 +370,11 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
         fill[c] = (uint32_t)(next * 4); /* first lane of the cell's packets */
         if (n) {
             g->bits[c >> 3] |= (uint8_t)(1u << (c & 7));
-            uint32_t x = c % (uint32_t)res[0], y = (c / (uint32_t)res[0]) % (uint32_t)res[1],
-                     z = c / ((uint32_t)res[0] * (uint32_t)res[1]);
-            uint32_t b = x / GRID_BLOCK + (uint32_t)g->p.bres[0] *
-                                              (y / GRID_BLOCK + (uint32_t)g->p.bres[1] * (z / GRID_BLOCK));
+            uint32_t xyz[3];
+            cell_xyz(c, res, xyz);
+            uint32_t b = xyz[0] / GRID_BLOCK +
+                         (uint32_t)g->p.bres[0] *
+                             (xyz[1] / GRID_BLOCK + (uint32_t)g->p.bres[1] * (xyz[2] / GRID_BLOCK));
             g->bbits[b >> 3] |= (uint8_t)(1u << (b & 7));
             g->nonempty++;
             if (n > g->max_tris)
@@ -381,11 +392,11 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     for (uint32_t c = 0; c < ncells; c++) {
         if (!count[c])
             continue;
-        uint32_t x = c % (uint32_t)res[0], y = (c / (uint32_t)res[0]) % (uint32_t)res[1],
-                 z = c / ((uint32_t)res[0] * (uint32_t)res[1]);
-        float clo[3] = {g->p.lo[0] + (float)x * cs.x, g->p.lo[1] + (float)y * cs.y,
-                        g->p.lo[2] + (float)z * cs.z};
-        float size[3] = {cs.x, cs.y, cs.z};
+        uint32_t xyz[3];
+        cell_xyz(c, res, xyz);
+        float size[3] = {cs.x, cs.y, cs.z}, clo[3];
+        for (int a = 0; a < 3; a++)
+            clo[a] = g->p.lo[a] + (float)xyz[a] * size[a];
         g->cells[c].box = grid_box_code(ea_host_ptr(g->cells[c].packets),
                                         grid_cell_npackets(&g->cells[c]), watertight, clo, size);
     }

@@ -127,7 +127,7 @@ struct lane {
     ea_t sub_rec;              /* hgrid: the sub-cell record's address */
     v4f sub_lo;                /* hgrid: the sub-cell's corner, for its box */
     bool misses_cell;          /* the ray misses the box of the cell's triangles */
-    int culled;                /* hgrid: the ray misses the sub-cell's box (not visited) */
+    bool misses_sub;           /* hgrid: the ray misses the sub-cell's box (not visited) */
 };
 
 struct grid_worker {
@@ -542,8 +542,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
      * visit in it (the record is kept: a lane sharing the line may need
      * it). The uniform grid's outcome is data, not a branch. */
     l->resolved = !l->misses_cell;
-    l->sub = -1;
-    l->key = list_key(cell, -1);
+    l->key = list_key(cell, -1); /* l->sub is -1 from step 2's reset */
     if (!w->hp || l->misses_cell)
         return;
     if (!rec->nsub) {
@@ -604,7 +603,7 @@ static int visit_lane(struct grid_worker *w, struct lane *l)
     struct gray *g = l->g;
     if (!l->found)
         return 1;
-    if (l->resolved && !l->culled)
+    if (l->resolved && !l->misses_sub)
         visit(w, g, (unsigned)l->list);
     /* l->exit ends the (sub-)cell visited, or culled, or the top cell when
      * nothing in it was left to visit (no sub-cell: leave_cell steps on). */
@@ -704,7 +703,7 @@ static void iterate(struct grid_worker *w, unsigned n)
     mc_reset(&keys);
     unsigned nkeys = 0;
     for (unsigned i = 0; i < n; i++) {
-        L[i].culled = 0;
+        L[i].misses_sub = false;
         L[i].resolved = 0;
         L[i].sub = -1;
         L[i].list = (int)i;
@@ -745,13 +744,13 @@ static void iterate(struct grid_worker *w, unsigned n)
         if (l->sub >= 0) { /* hgrid: found and resolved in a sub-cell */
             l->rec = ((const struct grid_cell *)(w->sub_lines + (unsigned)l->list * LS_LINE))
                 [(l->sub_rec % LS_LINE) / sizeof l->rec];
-            l->culled = w->boxes &&
+            l->misses_sub = w->boxes &&
                         misses_box(w, l->g, l->d.inv, l->rec.box, l->sub_lo, &w->box_sub,
                                    dda_fmin(l->exit, l->g->t));
         }
         /* Branch-free: about half the lanes of an iteration may be culled,
          * at random, which a branch would mispredict. */
-        visited[l->list] |= l->found & l->resolved & !l->culled;
+        visited[l->list] |= l->found & l->resolved & !l->misses_sub;
     }
     for (unsigned i = 0; i < n; i++) {
         struct lane *l = &L[i];
@@ -788,7 +787,7 @@ static void iterate(struct grid_worker *w, unsigned n)
             dma_wait(w->spe, 1u << (TAG_REC + i));
             rec = &w->recs[i];
         }
-        int parent = L[i].found && L[i].resolved && !L[i].culled ? L[i].list : -1;
+        int parent = L[i].found && L[i].resolved && !L[i].misses_sub ? L[i].list : -1;
         deliver(w, L[i].g, rec, parent);
         ray_release(w, L[i].index);
     }

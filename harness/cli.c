@@ -18,7 +18,8 @@
 enum opt_id {
     OPT_SCENE, OPT_TRACER, OPT_WIDTH, OPT_HEIGHT, OPT_DEPTH, OPT_WORKERS, OPT_TILE, OPT_OUT,
     OPT_JSON, OPT_DMA, OPT_SPES, OPT_OFFSET, OPT_OFFSET_EPS, OPT_MIN_WEIGHT, OPT_DISABLE,
-    OPT_NO_MICROCACHE, OPT_NO_UNROLL, OPT_NO_DIRECT_SECONDARY, OPT_NO_CELL_BOXES, OPT_BLOCK_SKIP,
+    OPT_NO_MICROCACHE, OPT_NO_UNROLL, OPT_NO_DIRECT_SECONDARY, OPT_NO_CELL_BOXES, OPT_NO_GROUP_BOXES, OPT_NO_WALK_ON,
+    OPT_BLOCK_SKIP,
     OPT_WATERTIGHT, OPT_GRID_LAMBDA,
     OPT_GRID_MAX_CELLS, OPT_HGRID_THRESHOLD, OPT_BIH_LEAF, OPT_REPEATS, OPT_WARMUP, OPT_QUICK,
     OPT_ONLY, OPT_TILES, OPT_VS, OPT_WORST, OPT_HELP,
@@ -62,6 +63,11 @@ static const struct opt opts[] = {
      "grid: no direct intersection of secondary rays (paper 3.7)"},
     {"no-cell-boxes", OPT_NO_CELL_BOXES, NULL, CMD_TRACING,
      "grid: no cell boxes (ours, on by default): test every non-empty cell's triangles"},
+    {"no-group-boxes", OPT_NO_GROUP_BOXES, NULL, CMD_TRACING,
+     "grid: no group boxes (ours, on by default): test every packet of a long triangle list"},
+    {"no-walk-on", OPT_NO_WALK_ON, NULL, CMD_TRACING,
+     "grid: no walk-on (ours, on by default): a ray with nothing to test in its cell waits a "
+     "pipeline iteration"},
     {"block-skip", OPT_BLOCK_SKIP, NULL, CMD_TRACING,
      "grid: jump across empty 8x8x8 blocks of cells (ours, off by default)"},
     {"watertight", OPT_WATERTIGHT, NULL, CMD_TRACING,
@@ -219,6 +225,8 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
     case OPT_NO_UNROLL: d->no_unroll = true; return ERR_OK;
     case OPT_NO_DIRECT_SECONDARY: d->no_direct_secondary = true; return ERR_OK;
     case OPT_NO_CELL_BOXES: d->no_cell_boxes = true; return ERR_OK;
+    case OPT_NO_GROUP_BOXES: d->no_group_boxes = true; return ERR_OK;
+    case OPT_NO_WALK_ON: d->no_walk_on = true; return ERR_OK;
     case OPT_BLOCK_SKIP: d->block_skip = true; return ERR_OK;
     case OPT_WATERTIGHT: d->watertight = true; return ERR_OK;
     case OPT_GRID_LAMBDA: return parse_float(o->name, v, 0.01, 1000.0, &d->grid_lambda, e);

@@ -17,7 +17,7 @@
  *   dma_overlapped, atomic_exposed, atomic_overlapped: their counters;
  *   atomic_add     atomic_adds;
  *   cell_step      cells_stepped;      subcell_step  subcells_stepped;
- *   block_jump     block_jumps;        box_test      box_tests + group_tests;
+ *   block_jump     block_jumps;        box_test      box_tests;
  *   packet_test    packet_tests (tracers count every 1-ray x 4-triangle SIMD
  *                  test there; tri_tests is informational, not charged);
  *   node_visit     node_visits;        ray_shade     rays (shadow rays too).
@@ -139,7 +139,7 @@ double cost_cycles(const struct cost_model *m, const struct spe_counters *c,
     b.cell_step = m->cell_step * (double)c->cells_stepped;
     b.subcell_step = m->subcell_step * (double)c->subcells_stepped;
     b.block_jump = m->block_jump * (double)c->block_jumps;
-    b.box_test = m->box_test * (double)(c->box_tests + c->group_tests);
+    b.box_test = m->box_test * (double)c->box_tests;
     b.packet_test = m->packet_test * (double)c->packet_tests;
     b.node_visit = m->node_visit * (double)c->node_visits;
     b.ray_shade = m->ray_shade * (double)c->rays;

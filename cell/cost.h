@@ -26,7 +26,7 @@
     X(cell_step, "grid cell step of the SIMD DDA")                             \
     X(subcell_step, "sub-grid cell step")                                      \
     X(block_jump, "DDA jump across an empty 8x8x8 block of cells")             \
-    X(box_test, "ray against a cell's or a packet group's box")                \
+    X(box_test, "ray against the box of a cell's triangles")                   \
     X(packet_test, "one ray against four triangles (SIMD)")                    \
     X(node_visit, "BIH node visit")                                            \
     X(ray_shade, "shading one ray result and spawning its children")

@@ -44,8 +44,6 @@
     X(cells_visited, "non-empty cells whose triangles were intersected")                 \
     X(box_tests, "rays tested against the box of a cell's triangles (ours)")              \
     X(box_culls, "cell visits skipped: the ray missed the box of the cell's triangles")   \
-    X(group_tests, "rays tested against the box of a group of a cell's packets (ours)")   \
-    X(group_culls, "packet groups skipped: the ray missed their box")                    \
     X(walk_ons, "lanes that walked on past a cell with nothing to test, in the same iteration (ours)") \
     X(tri_tests, "ray-triangle tests (one ray against one triangle)")                    \
     X(packet_tests, "one-ray-against-four-triangle SIMD tests")                          \

@@ -18,7 +18,7 @@
 enum opt_id {
     OPT_SCENE, OPT_TRACER, OPT_WIDTH, OPT_HEIGHT, OPT_DEPTH, OPT_WORKERS, OPT_TILE, OPT_OUT,
     OPT_JSON, OPT_DMA, OPT_SPES, OPT_OFFSET, OPT_OFFSET_EPS, OPT_MIN_WEIGHT, OPT_DISABLE,
-    OPT_NO_MICROCACHE, OPT_NO_UNROLL, OPT_NO_DIRECT_SECONDARY, OPT_NO_CELL_BOXES, OPT_NO_GROUP_BOXES, OPT_NO_WALK_ON,
+    OPT_NO_MICROCACHE, OPT_NO_UNROLL, OPT_NO_DIRECT_SECONDARY, OPT_NO_CELL_BOXES, OPT_NO_WALK_ON,
     OPT_BLOCK_SKIP,
     OPT_WATERTIGHT, OPT_GRID_LAMBDA,
     OPT_GRID_MAX_CELLS, OPT_HGRID_THRESHOLD, OPT_BIH_LEAF, OPT_REPEATS, OPT_WARMUP, OPT_QUICK,
@@ -63,8 +63,6 @@ static const struct opt opts[] = {
      "grid: no direct intersection of secondary rays (paper 3.7)"},
     {"no-cell-boxes", OPT_NO_CELL_BOXES, NULL, CMD_TRACING,
      "grid: no cell boxes (ours, on by default): test every non-empty cell's triangles"},
-    {"no-group-boxes", OPT_NO_GROUP_BOXES, NULL, CMD_TRACING,
-     "grid: no group boxes (ours, on by default): test every packet of a long triangle list"},
     {"no-walk-on", OPT_NO_WALK_ON, NULL, CMD_TRACING,
      "grid: no walk-on (ours, on by default): a ray with nothing to test in its cell waits a "
      "pipeline iteration"},
@@ -225,7 +223,6 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
     case OPT_NO_UNROLL: d->no_unroll = true; return ERR_OK;
     case OPT_NO_DIRECT_SECONDARY: d->no_direct_secondary = true; return ERR_OK;
     case OPT_NO_CELL_BOXES: d->no_cell_boxes = true; return ERR_OK;
-    case OPT_NO_GROUP_BOXES: d->no_group_boxes = true; return ERR_OK;
     case OPT_NO_WALK_ON: d->no_walk_on = true; return ERR_OK;
     case OPT_BLOCK_SKIP: d->block_skip = true; return ERR_OK;
     case OPT_WATERTIGHT: d->watertight = true; return ERR_OK;

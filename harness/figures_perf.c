@@ -1139,10 +1139,10 @@ enum err_status figures_table1(struct figures_ctx *f, struct err *e)
 
 /* ---- Ablations ---------------------------------------------------------- */
 
-/* The paper's three optimisations, then four of ours (no paper figure, 0).
+/* The paper's three optimisations, then three of ours (no paper figure, 0).
  * A switch on by default is "off" in the run that flips it; one off by
  * default is "on" there. */
-#define NSWITCH 7
+#define NSWITCH 6
 #define NPAPER 3
 static const struct {
     const char *name, *title, *counter;
@@ -1154,7 +1154,6 @@ static const struct {
     {"direct_secondary", "direct secondary intersection (3.7)", "direct_secondary_hits", 4, true},
     {"block_skip", "empty-block skipping (ours)", "block_jumps", 0, false},
     {"cell_boxes", "cell boxes (ours)", "box_culls", 0, true},
-    {"group_boxes", "group boxes (ours)", "group_culls", 0, true},
     {"walk_on", "walk-on (ours)", "walk_ons", 0, true},
 };
 static const char *const ablation_tracers[2] = {"grid", "hgrid"};
@@ -1191,8 +1190,7 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                 d.no_direct_secondary = d.no_direct_secondary || v == 3;
                 d.block_skip = d.block_skip || v == 4;
                 d.no_cell_boxes = d.no_cell_boxes || v == 5;
-                d.no_group_boxes = d.no_group_boxes || v == 6;
-                d.no_walk_on = d.no_walk_on || v == 7;
+                d.no_walk_on = d.no_walk_on || v == 6;
                 st = run_setup_same_scene(&host, ablation_tracers[t], &d, &su[v], e);
                 figures_step(f, "build");
             }

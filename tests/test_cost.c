@@ -69,9 +69,6 @@ Test(cost, cycles_for_a_known_count_vector)
     c.block_jumps = 10;
     c.box_tests = 5;
     c.box_culls = 3; /* informational: the test is charged */
-    c.group_tests = 2; /* charged as box tests */
-    c.group_culls = 1;
-    c.walk_ons = 4;    /* informational: the walk's steps and loads are charged */
     c.packet_tests = 20;
     c.node_visits = 30;
     c.rays = 8;
@@ -80,7 +77,7 @@ Test(cost, cycles_for_a_known_count_vector)
     struct cost_breakdown b;
     double cycles = cost_cycles(cost_paper(), &c, &b);
     /* 315*12 + 986*2 + 986*(7-2) + 609*5 + 0.125*(1000-224) + 470*3 + 269*4
-     * + 940*6 + 21*100 + 21*50 + 48*10 + 24*(5+2) + 48*20 + 64*30 + 400*8 */
+     * + 940*6 + 21*100 + 21*50 + 48*10 + 24*5 + 48*20 + 64*30 + 400*8 */
     cr_assert_eq(b.swc_access, 3780.0);
     cr_assert_eq(b.swc_miss, 1972.0);
     cr_assert_eq(b.dma_exposed, 4930.0);
@@ -92,11 +89,11 @@ Test(cost, cycles_for_a_known_count_vector)
     cr_assert_eq(b.cell_step, 2100.0);
     cr_assert_eq(b.subcell_step, 1050.0);
     cr_assert_eq(b.block_jump, 480.0);
-    cr_assert_eq(b.box_test, 168.0);
+    cr_assert_eq(b.box_test, 120.0);
     cr_assert_eq(b.packet_test, 960.0);
     cr_assert_eq(b.node_visit, 1920.0);
     cr_assert_eq(b.ray_shade, 3200.0);
-    cr_assert_eq(cycles, 31828.0);
+    cr_assert_eq(cycles, 31780.0);
     cr_assert_eq(b.total, cycles);
     cr_assert_eq(cost_cycles(cost_paper(), &c, NULL), cycles, "the same counts, the same cycles");
 }

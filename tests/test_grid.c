@@ -931,8 +931,7 @@ static struct ray *hard_rays(const struct grid_params *p, uint32_t n, uint64_t s
 }
 
 /* The configurations every soup is traced under: default, many cells, one
- * cell (every list long enough for group boxes), a handful of cells,
- * watertight, and without cell boxes, group boxes or walk-on. */
+ * cell, a handful of cells, watertight, and without cell boxes or walk-on. */
 static const struct tracer_desc CONFIGS[] = {
     {0},
     {.grid_lambda = 64.0f},
@@ -942,12 +941,12 @@ static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 24.0f, .no_unroll = true},
     {.grid_lambda = 64.0f, .block_skip = true},
     {.grid_lambda = 64.0f, .no_cell_boxes = true},
-    {.grid_max_cells = 8, .no_group_boxes = true, .no_walk_on = true},
+    {.grid_max_cells = 8, .no_walk_on = true},
 };
 static const char *const CONFIG_NAMES[] = {"default",    "lambda 64",     "1 cell",
                                            "8 cells",    "watertight",    "no unroll",
                                            "block skip", "no cell boxes",
-                                           "8 cells, no group boxes, no walk-on"};
+                                           "8 cells, no walk-on"};
 #define NCONFIGS (sizeof CONFIGS / sizeof CONFIGS[0])
 
 static void soup_case(const char *name, float off, float size, uint64_t seed)
@@ -1077,72 +1076,6 @@ Test(grid_trace, large_quad_and_small_triangles)
  * a ray can find it from. The grid's planes come from a frame of two tiny
  * corner triangles; the resolution is fixed by grid_max_cells alone, so the
  * triangles added on those planes leave the grid unchanged. */
-/* Group boxes (grid.h): a list's triangles, in scrambled order, come out
- * in Morton order, so each group of 16 (two octants of a 4x4x4 lattice of
- * small triangles, side by side along x) spans half the cell in y and z;
- * in the scrambled order the groups would span nearly all of it. The codes
- * after the packets are the groups' boxes; a short list is left alone. */
-Test(grid_build, group_boxes_of_a_long_list)
-{
-    struct scene *s = fixture_scene_begin("lattice");
-    struct rng r = {11};
-    uint32_t order[64];
-    for (uint32_t i = 0; i < 64; i++)
-        order[i] = i;
-    for (uint32_t i = 63; i > 0; i--) {
-        uint32_t j = rng_below(&r, i + 1), t = order[i];
-        order[i] = order[j];
-        order[j] = t;
-    }
-    for (uint32_t i = 0; i < 64; i++) {
-        uint32_t q = order[i];
-        float c[3] = {0.125f + 0.25f * (float)(q % 4), 0.125f + 0.25f * (float)(q / 4 % 4),
-                      0.125f + 0.25f * (float)(q / 16)};
-        float a[3] = {c[0] - 0.02f, c[1] - 0.02f, c[2]}, b[3] = {c[0] + 0.02f, c[1], c[2]},
-              d[3] = {c[0], c[1] + 0.02f, c[2] + 0.02f};
-        fixture_tri(s, a, b, d);
-    }
-    fixture_scene_end(s);
-    cr_assert_eq(grid_list_groups(GRID_GROUP_MIN - 1), 0);
-    uint32_t np = 16, room = grid_list_code_packets(np);
-    cr_assert_eq(grid_list_groups(np), 4);
-    cr_assert_eq(room, 1);
-    struct grid_packet *p = calloc(np + room, sizeof *p);
-    cr_assert(p);
-    for (uint32_t i = 0; i < 64; i++)
-        grid_pack(&p[i / 4], (int)(i % 4), s, i, false);
-    float lo[3] = {0, 0, 0}, size[3] = {1, 1, 1};
-    uint32_t scrambled = grid_box_code(p, GRID_GROUP_PACKETS, false, lo, size);
-    cr_assert(grid_group_list(p, np, s, false, lo, size));
-    const uint32_t *codes = (const uint32_t *)(const void *)(p + np);
-    bool seen[64] = {false};
-    for (uint32_t g = 0; g < 4; g++) {
-        cr_assert_eq(codes[g], grid_box_code(p + g * GRID_GROUP_PACKETS, GRID_GROUP_PACKETS,
-                                             false, lo, size));
-        for (int a = 1; a < 3; a++) {
-            uint32_t q = codes[g] >> (8 * a) & 255u, span = (q >> 4) + 1 - (q & 15u);
-            cr_assert_leq(span, GRID_BOX_STEPS / 2 + 1, "group %u spans %u sixteenths on axis %d",
-                          g, span, a);
-        }
-        for (uint32_t l = 0; l < 16; l++)
-            seen[p[g * GRID_GROUP_PACKETS + l / 4].prim[l % 4]] = true;
-    }
-    for (uint32_t i = 0; i < 64; i++)
-        cr_assert(seen[i], "prim %u lost in the reordering", i);
-    for (uint32_t k = 4; k < GRID_PACKET_BYTES / 4; k++)
-        cr_assert_eq(codes[k], 0, "the codes' room past the groups is zero");
-    /* The scrambled first group spans (nearly) the whole cell on some axis. */
-    bool wide = false;
-    for (int a = 0; a < 3; a++) {
-        uint32_t q = scrambled >> (8 * a) & 255u;
-        wide |= (q >> 4) + 1 - (q & 15u) > GRID_BOX_STEPS / 2 + 1;
-    }
-    cr_assert(wide, "the test's scrambled order must spread the first group (code 0x%06x)",
-              scrambled);
-    free(p);
-    scene_free(s);
-}
-
 Test(grid_trace, triangles_on_cell_walls)
 {
     const struct tracer_desc descs[] = {{.grid_lambda = 1e4f, .grid_max_cells = 512},
@@ -2082,30 +2015,10 @@ Test(grid_image, switches_keep_the_image)
     free(nowalk.px);
     grid_tracer.destroy(tc);
 
-    /* A culled group's packets are not tested; the visits stay. Group
-     * boxes need long lists: big cells. */
-    struct tracer_desc dl = {.grid_lambda = 0.05f};
-    struct tracer *tl = build_grid(s, &dl);
-    struct fixture_image with = render(&grid_tracer, tl, s, 2, 32, 32, DMA_PREFETCH);
-    grid_tracer.destroy(tl);
-    struct tracer_desc dg = {.grid_lambda = 0.05f, .no_group_boxes = true};
-    struct tracer *tg = build_grid(s, &dg);
-    im = render(&grid_tracer, tg, s, 2, 32, 32, DMA_PREFETCH);
-    cr_assert_eq(memcmp(im.px, with.px, with.bytes), 0, "no_group_boxes changes the image");
-    cr_assert_gt(with.c.group_culls, 0, "group boxes are on by default and must cull here");
-    cr_assert_eq(im.c.group_tests + im.c.group_culls, 0);
-    cr_assert_lt(with.c.packet_tests, im.c.packet_tests);
-    cr_assert_eq(im.c.cells_visited, with.c.cells_visited);
-    cr_assert_eq(im.c.box_culls, with.c.box_culls);
-    cr_assert_eq(im.c.rays, with.c.rays);
-    free(im.px);
-    free(with.px);
-    grid_tracer.destroy(tg);
 
     struct tracer_desc dall = {.no_microcache = true, .no_unroll = true,
                                .no_direct_secondary = true, .block_skip = true,
-                               .no_cell_boxes = true, .no_group_boxes = true,
-                               .no_walk_on = true};
+                               .no_cell_boxes = true, .no_walk_on = true};
     struct tracer *ta = build_grid(s, &dall);
     im = render(&grid_tracer, ta, s, 1, 8, 8, DMA_PREFETCH);
     cr_assert_eq(memcmp(im.px, ref.px, ref.bytes), 0, "all switches off changes the image");

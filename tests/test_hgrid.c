@@ -365,40 +365,6 @@ static int check_box(const struct grid_cell *rec, const struct scene *s, const u
     return fail;
 }
 
-/* Checks a long list's group boxes (grid.h): each group's code, after the
- * packets, passes check_box for the group's triangles (prims in lane
- * order), and the codes' room past the groups is zero. Counts the groups'
- * boxes smaller than the cell in *tight. Returns the failures. */
-static int check_groups(const struct grid_cell *rec, const struct scene *s, const uint32_t *prims,
-                        const double lo[3], const double hi[3], const char *what,
-                        uint64_t *tight)
-{
-    uint32_t np = grid_cell_npackets(rec), ngroups = grid_list_groups(np);
-    if (!ngroups)
-        return 0;
-    const uint32_t *codes = (const uint32_t *)(const void *)((const struct grid_packet *)
-                                                                 ea_host_ptr(rec->packets) +
-                                                             np);
-    int fail = 0;
-    for (uint32_t q = 0; q < ngroups; q++) {
-        uint32_t first = q * GRID_GROUP_PACKETS * 4, left = rec->ntris - first;
-        struct grid_cell group = {.ntris = left < GRID_GROUP_PACKETS * 4 ? left
-                                                                          : GRID_GROUP_PACKETS * 4,
-                                  .box = codes[q]};
-        char label[160];
-        snprintf(label, sizeof label, "%s, group %u", what, q);
-        fail += check_box(&group, s, prims + first, lo, hi, label);
-        *tight += codes[q] != GRID_BOX_FULL;
-    }
-    uint32_t room = grid_list_code_packets(np) * GRID_PACKET_BYTES / 4;
-    for (uint32_t k = ngroups; k < room; k++)
-        if (codes[k]) {
-            cr_log_error("%s: code %u past the %u groups is 0x%x", what, k, ngroups, codes[k]);
-            fail++;
-        }
-    return fail;
-}
-
 /* Checks a list record's packets: ceil(n / 4) packets, n lanes holding
  * distinct triangles of s exactly as grid_pack writes them, the rest padding
  * that can never hit. Writes the triangles to out; returns the failures. */
@@ -460,7 +426,6 @@ struct build_seen {
     uint32_t plain, subgridded, at_threshold;
     uint64_t required, subrefs;
     uint64_t tight_boxes; /* cell and sub-cell boxes smaller than their cell */
-    uint64_t tight_groups; /* group boxes smaller than their cell */
 };
 
 /* Every invariant of hgrid.h's layout for s built under desc; returns the
@@ -542,7 +507,6 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
                 hi[a] = top_wall(p, a, xyz[a] + 1);
             }
             fail += check_box(&g.cells[c], s, top, lo, hi, what);
-            fail += check_groups(&g.cells[c], s, top, lo, hi, what, &seen->tight_groups);
             seen->tight_boxes += g.cells[c].box != GRID_BOX_FULL;
         }
         if (n <= h.hp.threshold) {
@@ -592,7 +556,6 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
             double lo[3], hi[3];
             sub_box(p, c, k, 0.0, lo, hi);
             fail += check_box(sc, s, sub, lo, hi, what);
-            fail += check_groups(sc, s, sub, lo, hi, what, &seen->tight_groups);
             seen->tight_boxes += sc->box != GRID_BOX_FULL;
             /* Sub-cells are padded by the top cell's padding: GRID_CELL_PAD of a
              * top cell, HGRID_SUB times that of a sub-cell (three times it here). */
@@ -702,10 +665,10 @@ Test(hgrid_build, invariants_on_an_uneven_scene, .timeout = 60)
         int fail = check_build(s, &descs[i], label, &seen);
         cr_log_info("%s: %u plain and %u sub-gridded cells (%u at the threshold), %llu "
                     "sub-cell references, %llu (triangle, sub-cell) crossings checked, %llu "
-                    "boxes and %llu group boxes smaller than their cell",
+                    "boxes smaller than their cell",
                     label, seen.plain, seen.subgridded, seen.at_threshold,
                     (unsigned long long)seen.subrefs, (unsigned long long)seen.required,
-                    (unsigned long long)seen.tight_boxes, (unsigned long long)seen.tight_groups);
+                    (unsigned long long)seen.tight_boxes);
         cr_assert_eq(fail, 0, "%s: %d build invariants fail (see the log)", label, fail);
         cr_assert_gt(seen.subgridded, 0, "%s: the test needs sub-gridded cells", label);
         cr_assert_gt(seen.required, 0);
@@ -713,9 +676,6 @@ Test(hgrid_build, invariants_on_an_uneven_scene, .timeout = 60)
                      label);
         if (descs[i].grid_max_cells != 1)
             cr_assert_gt(seen.plain, 0, "%s: the test needs plain cells too", label);
-        if (descs[i].grid_max_cells == 1)
-            cr_assert_gt(seen.tight_groups, 0, "%s: one top cell's lists must have group "
-                         "boxes", label);
     }
     /* Cells with exactly the threshold of triangles stay plain somewhere. */
     uint32_t at = 0;
@@ -743,8 +703,6 @@ Test(hgrid_build, invariants_on_forest, .timeout = 60)
         int fail = check_build(s, &descs[i], label, &seen);
         cr_assert_eq(fail, 0, "%s: %d build invariants fail (see the log)", label, fail);
         cr_assert_gt(seen.subgridded, 0, "%s: forest must have sub-gridded cells", label);
-        cr_assert_gt(seen.tight_groups, 0, "%s: forest's long lists must have group boxes "
-                     "smaller than their cell", label);
     }
     scene_free(s);
 }
@@ -976,13 +934,13 @@ static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 4.0f, .hgrid_threshold = 2, .block_skip = true},
     {.grid_lambda = 0},
     {.grid_lambda = 0.5f, .hgrid_threshold = 2, .no_cell_boxes = true},
-    {.grid_max_cells = 1, .hgrid_threshold = 1, .no_group_boxes = true, .no_walk_on = true},
+    {.grid_max_cells = 1, .hgrid_threshold = 1, .no_walk_on = true},
 };
 static const char *const CONFIG_NAMES[] = {
     "lambda 0.5, threshold 2", "lambda 1, threshold 4", "1 top cell",
     "8 top cells",             "watertight",            "no unroll, no micro-cache",
     "lambda 4, threshold 2",   "lambda 4, block skip",  "default",
-    "lambda 0.5, threshold 2, no cell boxes", "1 top cell, no group boxes, no walk-on"};
+    "lambda 0.5, threshold 2, no cell boxes", "1 top cell, no walk-on"};
 #define NCONFIGS (sizeof CONFIGS / sizeof CONFIGS[0])
 
 /* Every configuration, or (all = false, for the other scales) the ones
@@ -1707,22 +1665,6 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
         hgrid_tracer.destroy(ts);
     }
     free(ref.px);
-    /* Group boxes need long lists: big top cells, plain up to 64 triangles. */
-    struct tracer_desc dl = {.grid_lambda = 0.05f, .hgrid_threshold = 64};
-    struct tracer *tl = build(&hgrid_tracer, s, &dl, &bs);
-    struct fixture_image with = render(&hgrid_tracer, tl, s, 5, 2, 32, 32, DMA_PREFETCH);
-    hgrid_tracer.destroy(tl);
-    dl.no_group_boxes = true;
-    tl = build(&hgrid_tracer, s, &dl, &bs);
-    struct fixture_image without = render(&hgrid_tracer, tl, s, 5, 2, 32, 32, DMA_PREFETCH);
-    cr_assert_eq(memcmp(with.px, without.px, with.bytes), 0, "no_group_boxes changes the image");
-    cr_assert_gt(with.c.group_culls, 0, "group boxes are on by default and must cull here");
-    cr_assert_eq(without.c.group_tests, 0);
-    cr_assert_lt(with.c.packet_tests, without.c.packet_tests);
-    cr_assert_eq(with.c.cells_visited, without.c.cells_visited);
-    free(with.px);
-    free(without.px);
-    hgrid_tracer.destroy(tl);
     scene_free(s);
 }
 

@@ -42,8 +42,6 @@ struct tracer_desc {
                                  on by default; off is the paper's VisitVoxel) */
     bool no_walk_on;          /* grid, hgrid: a lane with nothing to visit in its cell waits for
                                  the next iteration (ours; walk-on is on by default) */
-    bool no_group_boxes;      /* grid, hgrid: no culling of a long list's packet groups by their
-                                 boxes (ours; on by default) */
     bool block_skip;          /* grid, hgrid: jump across empty 8x8x8 blocks (ours; off by default:
                                  the paper's DDA, which steps every empty cell) */
     bool watertight;          /* watertight ray-triangle test instead of Möller-Trumbore */

@@ -9,7 +9,6 @@
  *            structure-of-arrays form (struct grid_packet, 160 bytes; §3.6),
  *            each cell's packets contiguous, the last one padded with
  *            triangles that can never be hit (zero edges, prim HIT_NONE);
- *            a long list is followed by its group boxes (below);
  *   bits     one bit per cell, set when the cell holds triangles: the array
  *            every worker keeps in its local store during traversal (§3.3,
  *            §3.8: ~100 KB, ~800 000 cells);
@@ -64,33 +63,6 @@ static inline uint32_t grid_cell_npackets(const struct grid_cell *c) { return (c
 #define GRID_BOX_MARGIN (1.0f / 64.0f)
 #define GRID_BOX_FULL 0x00f0f0f0u /* the whole cell */
 
-/* Group boxes (ours, beyond the paper; --no-group-boxes turns their test
- * off): a list of at least GRID_GROUP_MIN packets holds its triangles in
- * Morton order of their centroids in the cell, so that each group of
- * GRID_GROUP_PACKETS consecutive packets is compact, and right after its
- * packets one box code per group (of the group's triangles in the same
- * cell, as the cell's own box), in whole packets' room. A visit tests a
- * group's box before its packets: one box test instead of four packet
- * tests where a dense cell's triangles lie away from the ray. */
-#define GRID_GROUP_PACKETS 4
-#define GRID_GROUP_MIN 8
-
-/* A four-triangle packet (below) is 160 bytes. */
-#define GRID_PACKET_BYTES 160u
-
-/* The groups of a list of npackets packets (0: no group boxes). */
-static inline uint32_t grid_list_groups(uint32_t npackets)
-{
-    return npackets >= GRID_GROUP_MIN ? (npackets + GRID_GROUP_PACKETS - 1) / GRID_GROUP_PACKETS
-                                      : 0;
-}
-
-/* The packets' room that the group box codes after a list take. */
-static inline uint32_t grid_list_code_packets(uint32_t npackets)
-{
-    return (grid_list_groups(npackets) * 4u + GRID_PACKET_BYTES - 1) / GRID_PACKET_BYTES;
-}
-
 /* Four triangles, structure of arrays (160 bytes): for the Möller-Trumbore
  * test v0 and the edges e1 = v1 - v0, e2 = v2 - v0; for the watertight test
  * (--watertight) the three vertices, in the same slots (v0, v1, v2). */
@@ -100,7 +72,6 @@ struct grid_packet {
     float e2[3][4];
     uint32_t prim[4];
 };
-_Static_assert(sizeof(struct grid_packet) == GRID_PACKET_BYTES, "packet size");
 
 /* What a worker needs to traverse the grid: its parameter block (one DMA). */
 struct grid_params {
@@ -128,7 +99,7 @@ struct grid {
     struct grid_packet *packets;
     uint8_t *bits;
     uint8_t *bbits;
-    uint64_t npackets;              /* with the group boxes' room */
+    uint64_t npackets;
     uint64_t refs;                  /* triangle references over all cells */
     uint32_t nonempty;              /* non-empty cells */
     uint32_t nblocks, nonempty_blocks;
@@ -152,14 +123,6 @@ void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, 
  * cell at lo of the given size. */
 uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool watertight,
                        const float lo[3], const float size[3]);
-
-/* Gives a list of npackets packets (p[0..npackets-1], packed from s, with
- * grid_list_code_packets(npackets) packets' room after them) its group
- * boxes: reorders its triangles by the Morton code of their centroids in
- * the cell at lo of the given size and writes the groups' box codes. Does
- * nothing to a list too short for groups. False if out of memory. */
-bool grid_group_list(struct grid_packet *p, uint32_t npackets, const struct scene *s,
-                     bool watertight, const float lo[3], const float size[3]);
 
 /* Makes lane k of p a triangle that can never be hit: collapsed to one point
  * outside the grid (a zero determinant in either test). */

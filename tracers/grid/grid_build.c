@@ -236,68 +236,6 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
     return code;
 }
 
-/* Spreads the low 10 bits of x to every third bit. */
-static uint32_t morton_spread(uint32_t x)
-{
-    x &= 0x3ffu;
-    x = (x | x << 16) & 0x030000ffu;
-    x = (x | x << 8) & 0x0300f00fu;
-    x = (x | x << 4) & 0x030c30c3u;
-    x = (x | x << 2) & 0x09249249u;
-    return x;
-}
-
-struct keyed_tri {
-    uint32_t key, tri;
-};
-
-static int by_key(const void *a, const void *b)
-{
-    const struct keyed_tri *x = a, *y = b;
-    if (x->key != y->key)
-        return x->key < y->key ? -1 : 1;
-    return x->tri < y->tri ? -1 : x->tri > y->tri;
-}
-
-bool grid_group_list(struct grid_packet *p, uint32_t npackets, const struct scene *s,
-                     bool watertight, const float lo[3], const float size[3])
-{
-    uint32_t ngroups = grid_list_groups(npackets);
-    if (!ngroups)
-        return true;
-    struct keyed_tri *k = malloc((size_t)npackets * 4 * sizeof *k);
-    if (!k)
-        return false;
-    /* Padding lanes come last, so the real triangles fill lanes 0..n-1. */
-    uint32_t n = 0;
-    for (uint32_t i = 0; i < npackets * 4; i++) {
-        uint32_t t = p[i / 4].prim[i % 4];
-        if (t == HIT_NONE)
-            continue;
-        const struct scene_tri *tri = &s->tris[t];
-        uint32_t key = 0;
-        for (int a = 0; a < 3; a++) {
-            float c = (tri->v[0][a] + tri->v[1][a] + tri->v[2][a]) / 3.0f;
-            float f = size[a] > 0.0f ? (c - lo[a]) / size[a] : 0.0f;
-            f = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f; /* NaN-safe clamp */
-            key |= morton_spread((uint32_t)(f * 1023.0f)) << a;
-        }
-        k[n++] = (struct keyed_tri){key, t};
-    }
-    qsort(k, n, sizeof *k, by_key);
-    for (uint32_t i = 0; i < n; i++)
-        grid_pack(&p[i / 4], (int)(i % 4), s, k[i].tri, watertight);
-    free(k);
-    uint32_t *codes = (uint32_t *)(void *)(p + npackets);
-    memset(codes, 0, (size_t)grid_list_code_packets(npackets) * GRID_PACKET_BYTES);
-    for (uint32_t q = 0; q < ngroups; q++) {
-        uint32_t first = q * GRID_GROUP_PACKETS, left = npackets - first;
-        codes[q] = grid_box_code(p + first, left < GRID_GROUP_PACKETS ? left : GRID_GROUP_PACKETS,
-                                 watertight, lo, size);
-    }
-    return true;
-}
-
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
                            struct err *e)
 {
@@ -409,9 +347,9 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     }
     for (size_t i = 0; i < refs.n; i++)
         count[refs.r[i].cell]++;
-    uint64_t npackets = 0; /* with the group boxes' room */
+    uint64_t npackets = 0;
     for (uint32_t c = 0; c < ncells; c++)
-        npackets += (count[c] + 3) / 4 + grid_list_code_packets((count[c] + 3) / 4);
+        npackets += (count[c] + 3) / 4;
     g->packets = alloc128((size_t)(npackets ? npackets : 1) * sizeof *g->packets);
     uint32_t *fill = calloc(ncells + 1, sizeof *fill);
     if (!g->packets || !fill) {
@@ -445,7 +383,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
             for (uint32_t k = n; k < np * 4; k++)
                 grid_pad_lane(&g->packets[next + k / 4], (int)(k % 4), &g->p);
         }
-        next += np + grid_list_code_packets(np);
+        next += np;
     }
     for (size_t i = 0; i < refs.n; i++) {
         uint32_t lane = fill[refs.r[i].cell]++;
@@ -459,17 +397,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
         float size[3] = {cs.x, cs.y, cs.z}, clo[3];
         for (int a = 0; a < 3; a++)
             clo[a] = g->p.lo[a] + (float)xyz[a] * size[a];
-        struct grid_packet *p = ea_host_ptr(g->cells[c].packets);
-        uint32_t np = grid_cell_npackets(&g->cells[c]);
-        g->cells[c].box = grid_box_code(p, np, watertight, clo, size);
-        if (!grid_group_list(p, np, s, watertight, clo, size)) {
-            free(count);
-            free(fill);
-            free(refs.r);
-            grid_free(g);
-            return err_set(e, ERR_NOMEM, "grid build: out of memory ordering a cell's %u "
-                           "triangles", g->cells[c].ntris);
-        }
+        g->cells[c].box = grid_box_code(ea_host_ptr(g->cells[c].packets),
+                                        grid_cell_npackets(&g->cells[c]), watertight, clo, size);
     }
     g->npackets = npackets;
     g->refs = refs.n;

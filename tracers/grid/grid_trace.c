@@ -55,16 +55,11 @@
 #define MAX_TILE_PIXELS 1280 /* §3.9: the local store holds no larger pixel tile */
 #define RING_RAYS 256      /* ray ring buffer in local store */
 #define SLOT_PACKETS 48    /* triangle packets per triangle buffer (7.5 KiB) */
-#define SLOT_CODE_BYTES (SLOT_PACKETS / GRID_GROUP_PACKETS * 4) /* their group box codes */
-_Static_assert(SLOT_PACKETS % GRID_GROUP_PACKETS == 0 && SLOT_CODE_BYTES % 16 == 0,
-               "a buffer holds whole groups, and their codes whole DMA units");
 #define SPILL_RAYS 65536   /* rays a worker may spill to main memory */
 #define TAG_REC 8u         /* tags 8..15: shading records; 0..7: triangle buffers */
 #define TAG_SPILL 16u
 #define TAG_IO 17u         /* JOB_TRACE rays and hits */
-#ifndef WALK_ON_ROUNDS
 #define WALK_ON_ROUNDS 4   /* walk-on: line-load rounds per iteration at most */
-#endif
 
 /* Where a ray stands in its current top cell. */
 enum ray_state {
@@ -91,8 +86,6 @@ _Static_assert(sizeof(struct gray) == 128, "two rays per 256 bytes of ring");
 /* A triangle buffer and the triangle list it holds. */
 struct slot {
     struct grid_packet *buf;   /* SLOT_PACKETS packets in local store */
-    uint32_t *codes;           /* local store: their groups' box codes */
-    bool grouped;              /* the codes are loaded and tested (group boxes) */
     struct grid_cell list;     /* the list's record */
     int32_t cell, sub;         /* the top cell, and the sub-cell or -1 */
     uint32_t chunk;            /* which SLOT_PACKETS-sized chunk of the list is in buf */
@@ -133,7 +126,7 @@ struct lane {
     struct grid_cell rec;      /* the list's record */
     float exit;                /* where the visited (sub-)cell ends */
     ea_t sub_rec;              /* hgrid: the sub-cell record's address */
-    v4f lo;                    /* the corner of the (sub-)cell of its list, for the boxes */
+    v4f sub_lo;                /* hgrid: the sub-cell's corner, for its box */
     bool misses_cell;          /* the ray misses the box of the cell's triangles */
     bool misses_sub;           /* hgrid: the ray misses the sub-cell's box (not visited) */
 };
@@ -145,7 +138,6 @@ struct grid_worker {
     struct spe_counters *ctr;
     bool boxes;                /* cull visits by the cells' boxes (grid.h) */
     bool walk_on;              /* a lane with nothing to visit walks on in the iteration */
-    bool group_boxes;          /* test a long list's group boxes (grid.h) */
     struct box_level box_top, box_sub;
     struct grid_params *gp;    /* local store */
     struct hgrid_params *hp;   /* local store; NULL for the uniform grid */
@@ -323,105 +315,37 @@ static void push_new(struct grid_worker *w, const struct ray *r, uint32_t index)
 
 /* --- visiting a cell -------------------------------------------------------- */
 
-/* Cell and group boxes (grid.h): true if the ray's part from tmin to t1
- * misses box code `box` of the cell (or sub-cell) at corner lo; inv = 1 /
- * dir. Counted in *tests and *culls. A zero
- * direction component has an infinite 1 / dir: its slab gives -inf..inf or
- * an empty range, and 0 x inf (the origin on the slab's plane) is NaN, which
- * the min and max below turn into "no bound". */
-static inline bool misses_box(const struct gray *g, v4f inv, uint32_t box, v4f lo,
-                              const struct box_level *k, float t1, uint64_t *tests,
-                              uint64_t *culls)
-{
-    (*tests)++;
-    v4i b = v4i_from_bytes(box);
-    v4f blo = v4f_madd(v4i_to_v4f(v4i_and(b, v4i_splat(15))), k->step, v4f_sub(lo, k->pad));
-    v4f bhi = v4f_madd(v4i_to_v4f(v4i_srl(b, 4)), k->step, v4f_add(lo, k->step_pad));
-    v4f org = v4f_load(g->r.org);
-    v4f ta = v4f_mul(v4f_sub(blo, org), inv), tb = v4f_mul(v4f_sub(bhi, org), inv);
-    v4f inf = v4f_splat(INFINITY), ninf = v4f_splat(-INFINITY);
-    v4f tn = v4f_min(v4f_max(ta, ninf), v4f_max(tb, ninf));
-    v4f tf = v4f_max(v4f_min(ta, inf), v4f_min(tb, inf));
-    float near = v4f_hmax(v4f_insert(tn, 3, g->r.tmin));
-    float far = v4f_hmin(v4f_insert(tf, 3, t1));
-    /* The slack covers the rounding of the slab distances. */
-    bool miss = near > far + 0x1p-16f * fabsf(far);
-    *culls += miss;
-    return miss;
-}
-
-
-/* Tests the ray against packets buf[0..n-1], keeping the nearest hit in h. */
-static void isect_run(struct grid_worker *w, const struct ray4 *r, struct hit4 *h,
-                      const struct grid_packet *buf, uint32_t n)
-{
-    uint32_t i = 0;
-    if (w->gp->watertight) {
-        for (; i < n; i++)
-            isect_watertight(&buf[i], r, h);
-    } else if (!w->desc->no_unroll && n >= 2) {
-        /* Two packets per iteration (§3.6): two accumulators, two independent
-         * dependency chains, merged once at the end. */
-        struct hit4 h2 = *h;
-        for (; i + 1 < n; i += 2) {
-            isect_mt(&buf[i], r, h);
-            isect_mt(&buf[i + 1], r, &h2);
-        }
-        hit4_keep(h, v4f_lt(h2.t, h->t), h2.t, h2.u, h2.v, h2.prim);
-    }
-    for (; i < n; i++)
-        isect_mt(&buf[i], r, h);
-    w->ctr->packet_tests += n;
-    w->ctr->tri_tests += 4ull * n;
-}
-
-/* Keeps h's nearest hit as the ray's candidate if it is nearer. */
-static void keep_nearest(struct gray *g, const struct hit4 *h)
-{
-    int k = hit4_nearest(h, g->t);
-    if (k >= 0) {
-        g->t = v4f_extract(h->t, k);
-        g->u = v4f_extract(h->u, k);
-        g->v = v4f_extract(h->v, k);
-        g->prim = (uint32_t)v4i_extract(h->prim, k);
-    }
-}
-
-/* Intersects the ray with the packets in buf, keeping the nearest. */
+/* Intersects the lane's ray with the packets in buf, keeping the nearest. */
 static void intersect_packets(struct grid_worker *w, struct gray *g, const struct grid_packet *buf,
                               uint32_t n)
 {
     struct ray4 r = ray4_make(g->r.org, g->r.dir, g->r.tmin, (int)w->gp->watertight);
     struct hit4 h = hit4_make(g->t);
-    isect_run(w, &r, &h, buf, n);
-    keep_nearest(g, &h);
-}
-
-/* Group boxes (grid.h): intersects the lane's ray with the n packets in
- * buf a group at a time, skipping each group whose box (codes[k] for group
- * k) the ray's part in the (sub-)cell, up to its nearest hit so far,
- * misses. */
-static void intersect_groups(struct grid_worker *w, const struct lane *l,
-                             const struct grid_packet *buf, const uint32_t *codes, uint32_t n)
-{
-    struct gray *g = l->g;
-    const struct box_level *k = l->sub >= 0 ? &w->box_sub : &w->box_top;
-    struct ray4 r = ray4_make(g->r.org, g->r.dir, g->r.tmin, (int)w->gp->watertight);
-    struct hit4 h = hit4_make(g->t);
-    float t1 = dda_fmin(l->exit, g->t);
-    for (uint32_t first = 0; first < n; first += GRID_GROUP_PACKETS) {
-        if (misses_box(g, l->d.inv, codes[first / GRID_GROUP_PACKETS], l->lo, k, t1,
-                       &w->ctr->group_tests, &w->ctr->group_culls))
-            continue;
-        uint32_t m = n - first < GRID_GROUP_PACKETS ? n - first : GRID_GROUP_PACKETS;
-        isect_run(w, &r, &h, buf + first, m);
-        float nearest = v4f_hmin(h.t); /* g->t until a hit */
-        t1 = dda_fmin(t1, nearest);
-        /* A shadow ray needs any hit, not the nearest. */
-        if (g->r.kind == RAY_SHADOW && nearest < g->t)
-            break;
+    uint32_t i = 0;
+    if (w->gp->watertight) {
+        for (; i < n; i++)
+            isect_watertight(&buf[i], &r, &h);
+    } else if (!w->desc->no_unroll && n >= 2) {
+        /* Two packets per iteration (§3.6): two accumulators, two independent
+         * dependency chains, merged once at the end. */
+        struct hit4 h2 = h;
+        for (; i + 1 < n; i += 2) {
+            isect_mt(&buf[i], &r, &h);
+            isect_mt(&buf[i + 1], &r, &h2);
+        }
+        hit4_keep(&h, v4f_lt(h2.t, h.t), h2.t, h2.u, h2.v, h2.prim);
     }
-    keep_nearest(g, &h);
+    for (; i < n; i++)
+        isect_mt(&buf[i], &r, &h);
+    w->ctr->packet_tests += n;
+    w->ctr->tri_tests += 4ull * n;
+    int k = hit4_nearest(&h, g->t);
+    if (k >= 0) {
+        g->t = v4f_extract(h.t, k);
+        g->u = v4f_extract(h.u, k);
+        g->v = v4f_extract(h.v, k);
+        g->prim = (uint32_t)v4i_extract(h.prim, k);
+    }
 }
 
 /* The packets of a list that chunk c (one buffer's worth) holds. */
@@ -431,29 +355,19 @@ static uint32_t chunk_packets(const struct grid_cell *list, uint32_t c)
     return left < SLOT_PACKETS ? left : SLOT_PACKETS;
 }
 
-/* Issues the DMA of chunk c of slot s's list into its buffer under tag,
- * with the chunk's group box codes when the visit tests them. */
-static void issue_chunk(struct grid_worker *w, struct slot *s, unsigned tag, uint32_t c)
+/* Loads chunk c of slot s's cell into its buffer, synchronously. */
+static void load_chunk(struct grid_worker *w, struct slot *s, unsigned tag, uint32_t c)
 {
     uint32_t first = c * SLOT_PACKETS, n = chunk_packets(&s->list, c);
     dma_get(w->spe, s->buf, s->list.packets + (ea_t)first * sizeof *s->buf,
             n * (uint32_t)sizeof *s->buf, tag);
-    s->grouped = w->group_boxes && grid_list_groups(grid_cell_npackets(&s->list)) > 0;
-    if (s->grouped) {
-        /* Whole 16-byte DMA units: the codes' room is whole packets. */
-        uint32_t groups = (n + GRID_GROUP_PACKETS - 1) / GRID_GROUP_PACKETS;
-        ea_t codes = s->list.packets + (ea_t)grid_cell_npackets(&s->list) * sizeof *s->buf;
-        dma_get(w->spe, s->codes, codes + (ea_t)(first / GRID_GROUP_PACKETS) * 4,
-                (groups * 4 + 15) & ~15u, tag);
-    }
+    dma_wait(w->spe, 1u << tag);
     s->chunk = c;
 }
 
-/* Tests the lane's ray against every triangle of the list in its slot. */
-static void visit(struct grid_worker *w, const struct lane *l)
+/* Tests the lane's ray against every triangle of the cell in slot s. */
+static void visit(struct grid_worker *w, struct gray *g, unsigned si)
 {
-    struct gray *g = l->g;
-    unsigned si = (unsigned)l->list;
     struct slot *s = &w->slot[si];
     if (s->loading) {
         dma_wait(w->spe, 1u << si);
@@ -462,14 +376,9 @@ static void visit(struct grid_worker *w, const struct lane *l)
     uint32_t nchunks = (grid_cell_npackets(&s->list) + SLOT_PACKETS - 1) / SLOT_PACKETS;
     for (uint32_t c = 0; c < nchunks; c++) {
         /* The buffer holds the last chunk used; a big cell reloads the others. */
-        if (s->chunk != c) {
-            issue_chunk(w, s, si, c);
-            dma_wait(w->spe, 1u << si);
-        }
-        if (s->grouped)
-            intersect_groups(w, l, s->buf, s->codes, chunk_packets(&s->list, c));
-        else
-            intersect_packets(w, g, s->buf, chunk_packets(&s->list, c));
+        if (s->chunk != c)
+            load_chunk(w, s, si, c);
+        intersect_packets(w, g, s->buf, chunk_packets(&s->list, c));
         /* A shadow ray needs any hit, not the nearest. */
         if (g->r.kind == RAY_SHADOW && g->prim != HIT_NONE)
             break;
@@ -575,6 +484,31 @@ static int microcache(struct grid_worker *w, const struct mc_keys *keys, unsigne
     return __builtin_ctz(m);
 }
 
+/* Cell boxes (grid.h): true if the ray's part from tmin to t1 misses box
+ * code `box` of the cell (or sub-cell) at corner lo; inv = 1 / dir. A zero
+ * direction component has an infinite 1 / dir: its slab gives -inf..inf or
+ * an empty range, and 0 x inf (the origin on the slab's plane) is NaN, which
+ * the min and max below turn into "no bound". */
+static inline bool misses_box(struct grid_worker *w, const struct gray *g, v4f inv, uint32_t box,
+                              v4f lo, const struct box_level *k, float t1)
+{
+    w->ctr->box_tests++;
+    v4i b = v4i_from_bytes(box);
+    v4f blo = v4f_madd(v4i_to_v4f(v4i_and(b, v4i_splat(15))), k->step, v4f_sub(lo, k->pad));
+    v4f bhi = v4f_madd(v4i_to_v4f(v4i_srl(b, 4)), k->step, v4f_add(lo, k->step_pad));
+    v4f org = v4f_load(g->r.org);
+    v4f ta = v4f_mul(v4f_sub(blo, org), inv), tb = v4f_mul(v4f_sub(bhi, org), inv);
+    v4f inf = v4f_splat(INFINITY), ninf = v4f_splat(-INFINITY);
+    v4f tn = v4f_min(v4f_max(ta, ninf), v4f_max(tb, ninf));
+    v4f tf = v4f_max(v4f_min(ta, inf), v4f_min(tb, inf));
+    float near = v4f_hmax(v4f_insert(tn, 3, g->r.tmin));
+    float far = v4f_hmin(v4f_insert(tf, 3, t1));
+    /* The slack covers the rounding of the slab distances. */
+    bool miss = near > far + 0x1p-16f * fabsf(far);
+    w->ctr->box_culls += miss;
+    return miss;
+}
+
 /* Step 2's first part for a lane that found a cell: where the cell ends,
  * the uniform grid's record, and whether the ray misses the box of the
  * cell's triangles. Made for every lane before any is resolved, so that the
@@ -591,10 +525,10 @@ static void test_cell(struct grid_worker *w, struct lane *l)
         l->rec = ((const struct grid_cell *)line)[(uint32_t)l->d.index % (LS_LINE / sizeof l->rec)];
         box = l->rec.box;
     }
-    l->lo = v4f_madd(v4i_to_v4f(l->d.cell), w->dg.cell_size, w->dg.lo);
-    l->misses_cell = w->boxes && misses_box(l->g, l->d.inv, box, l->lo, &w->box_top,
-                                            dda_fmin(l->exit, l->g->t), &w->ctr->box_tests,
-                                            &w->ctr->box_culls);
+    l->misses_cell = w->boxes &&
+                     misses_box(w, l->g, l->d.inv, box,
+                                v4f_madd(v4i_to_v4f(l->d.cell), w->dg.cell_size, w->dg.lo),
+                                &w->box_top, dda_fmin(l->exit, l->g->t));
 }
 
 /* From a lane's top-cell record to the triangle list it visits next. For the
@@ -647,7 +581,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
     }
     l->sub = sd.index;
     l->exit = dda_exit(&sd);
-    l->lo = v4f_madd(v4i_to_v4f(sd.cell), sg.cell_size, sg.lo);
+    l->sub_lo = v4f_madd(v4i_to_v4f(sd.cell), sg.cell_size, sg.lo);
     l->key = list_key(cell, l->sub);
     l->sub_rec = rec->subcells + (ea_t)hgrid_subrank(rec->mask, (uint32_t)l->sub) * sizeof l->rec;
 }
@@ -673,7 +607,7 @@ static int visit_lane(struct grid_worker *w, struct lane *l)
     if (!l->found)
         return 1;
     if (l->resolved && !l->misses_sub)
-        visit(w, l);
+        visit(w, g, (unsigned)l->list);
     /* l->exit ends the (sub-)cell visited, or culled, or the top cell when
      * nothing in it was left to visit (no sub-cell: leave_cell steps on). */
     if ((g->r.kind == RAY_SHADOW && g->prim != HIT_NONE) || g->t <= l->exit)
@@ -818,8 +752,8 @@ static void iterate(struct grid_worker *w, unsigned n)
         L[i].list = (int)i;
         if (!L[i].found || !L[i].resolved)
             continue;
-        /* The uniform grid's lists are its lines, shared already: no load
-         * to save. */
+        /* In the uniform grid a shared list saves a triangle DMA, not a
+         * line load: the micro-cache's counters count line loads. */
         int j = microcache(w, &keys, nkeys, L[i].key, w->hp != NULL);
         L[i].list = j >= 0 ? j : (int)i;
         if (j >= 0)
@@ -843,9 +777,8 @@ static void iterate(struct grid_worker *w, unsigned n)
             l->rec = ((const struct grid_cell *)(w->sub_lines + (unsigned)l->list * LS_LINE))
                 [(l->sub_rec % LS_LINE) / sizeof l->rec];
             l->misses_sub = w->boxes &&
-                        misses_box(l->g, l->d.inv, l->rec.box, l->lo, &w->box_sub,
-                                   dda_fmin(l->exit, l->g->t), &w->ctr->box_tests,
-                                   &w->ctr->box_culls);
+                        misses_box(w, l->g, l->d.inv, l->rec.box, l->sub_lo, &w->box_sub,
+                                   dda_fmin(l->exit, l->g->t));
         }
         /* Branch-free: about half the lanes of an iteration may be culled,
          * at random, which a branch would mispredict. */
@@ -859,7 +792,9 @@ static void iterate(struct grid_worker *w, unsigned n)
         s->list = l->rec;
         s->cell = l->d.index;
         s->sub = l->sub;
-        issue_chunk(w, s, i, 0);
+        uint32_t bytes = chunk_packets(&s->list, 0) * (uint32_t)sizeof *s->buf;
+        dma_get(w->spe, s->buf, s->list.packets, bytes, i);
+        s->chunk = 0;
         s->loading = 1;
     }
     /* 4. VisitVoxel: intersect; unfinished rays go back into the ring. A
@@ -1018,7 +953,6 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
     w->desc = desc;
     w->boxes = !desc->no_cell_boxes;
     w->walk_on = !desc->no_walk_on;
-    w->group_boxes = !desc->no_group_boxes;
     w->ctr = spe_counters(spe);
     w->spill = ea_from_ptr(spill);
     w->opts = job->shade;
@@ -1054,9 +988,7 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
     for (unsigned i = 0; ok && i < PIPE_RAYS; i++) {
         w->slot[i].buf = ls_alloc(spe, "triangle buffers", SLOT_PACKETS * sizeof(struct grid_packet),
                                   128);
-        w->slot[i].codes = w->slot[i].buf ? ls_alloc(spe, "group box codes", SLOT_CODE_BYTES, 16)
-                                          : NULL;
-        ok = w->slot[i].codes != NULL;
+        ok = w->slot[i].buf != NULL;
     }
     if (ok) {
         w->lines = ls_alloc(spe, "cell record lines", PIPE_RAYS * LS_LINE, LS_LINE);

@@ -129,9 +129,9 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
             continue;
         rec->mask[k / 64] |= 1ull << (k % 64);
         rec->nsub++;
-        uint32_t np = (count[k] + 3) / 4, room = np + grid_list_code_packets(np);
+        uint32_t np = (count[k] + 3) / 4;
         if (!grow((void **)&b->cells, &b->cap_cells, b->ncells + 1, sizeof *b->cells) ||
-            !grow((void **)&b->packets, &b->cap_packets, b->npackets + room, sizeof *b->packets))
+            !grow((void **)&b->packets, &b->cap_packets, b->npackets + np, sizeof *b->packets))
             return 0;
         record_of[k] = b->ncells;
         b->cells[b->ncells++] = (struct grid_cell){.ntris = count[k], .packets = (ea_t)b->npackets};
@@ -139,7 +139,7 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
         lane_of[k] = 0;
         for (uint32_t l = count[k]; l < np * 4; l++)
             grid_pad_lane(&b->packets[b->npackets + l / 4], (int)(l % 4), gp);
-        b->npackets += room;
+        b->npackets += np;
     }
     for (size_t r = 0; r < b->nrefs; r++) {
         uint32_t k = b->sub_of[r], l = lane_of[k]++;
@@ -153,10 +153,8 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
         for (int a = 0; a < 3; a++)
             slo[a] = lo[a] + (float)kc[a] * cs[a];
         struct grid_cell *sc = &b->cells[record_of[k]];
-        struct grid_packet *p = &b->packets[first_packet[k]];
-        sc->box = grid_box_code(p, grid_cell_npackets(sc), watertight, slo, cs);
-        if (!grid_group_list(p, grid_cell_npackets(sc), s, watertight, slo, cs))
-            return 0;
+        sc->box = grid_box_code(&b->packets[first_packet[k]], grid_cell_npackets(sc), watertight,
+                                slo, cs);
     }
     return 1;
 }

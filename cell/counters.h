@@ -44,7 +44,7 @@
     X(cells_visited, "non-empty cells whose triangles were intersected")                 \
     X(box_tests, "rays tested against the box of a cell's triangles (ours)")              \
     X(box_culls, "cell visits skipped: the ray missed the box of the cell's triangles")   \
-    X(walk_ons, "lanes that walked on past a cell with nothing to test, in the same iteration (ours)") \
+    X(walk_ons, "rays walked on past a cell with nothing to test, same iteration (ours)") \
     X(tri_tests, "ray-triangle tests (one ray against one triangle)")                    \
     X(packet_tests, "one-ray-against-four-triangle SIMD tests")                          \
     X(microcache_lookups, "micro-cache lookups (paper 3.5)")                             \

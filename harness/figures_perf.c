@@ -1242,11 +1242,11 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
             "modelled_on_cell_ms,modelled_off_cell_ms,modelled_speedup_pct,microcache_lookups_on,"
             "microcache_hits_on,packet_tests_on,packet_tests_off,direct_secondary_hits_on,"
             "atomic_loads_on,atomic_loads_off,dma_gets_on,dma_gets_off,block_jumps_on,"
-            "cells_stepped_on,cells_stepped_off,box_tests_on,box_culls_on",
+            "cells_stepped_on,cells_stepped_off,box_tests_on,box_culls_on,walk_ons_on",
             e);
     cJSON *j = figures_json(f, "ablations",
                             "speed-up of each optimisation (off -> on), depth 9: the paper's "
-                            "three, our empty-block skipping and our cell boxes");
+                            "three, our empty-block skipping, cell boxes and walk-on");
     cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
     cJSON *rows = cJSON_AddArrayToObject(j, "rows");
     for (unsigned t = 0; st == ERR_OK && t < 2; t++)
@@ -1256,7 +1256,7 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                 fprintf(csv.f,
                         "%s,%s,%s,%s,%u,%u,%.0f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%u,%.3f,%.3f,"
                         "%.3f,%.3f,%.3f,%.3f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
-                        "%llu,%llu\n",
+                        "%llu,%llu,%llu\n",
                         ablation_tracers[t], figures_label(ablation_tracers[t]),
                         figures_scenes[s], switches[w].name, t * FIGURES_NSCENES + s, w,
                         switches[w].paper_pct, a->on.median, a->on.min, a->on.max,
@@ -1275,7 +1275,8 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                         (unsigned long long)a->c_on.cells_stepped,
                         (unsigned long long)a->c_off.cells_stepped,
                         (unsigned long long)a->c_on.box_tests,
-                        (unsigned long long)a->c_on.box_culls);
+                        (unsigned long long)a->c_on.box_culls,
+                        (unsigned long long)a->c_on.walk_ons);
                 cJSON *o = cJSON_CreateObject();
                 cJSON_AddStringToObject(o, "tracer", ablation_tracers[t]);
                 cJSON_AddStringToObject(o, "scene", figures_scenes[s]);
@@ -1296,15 +1297,17 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
     if (st == ERR_OK)
         st = results_json_write(f->dir, "ablations.json", j, e);
     cJSON_Delete(j);
-    static const char *const colours[NSWITCH] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
-                                                 "#8c564b"};
+    static const char *const colours[NSWITCH] = {"#1f77b4", "#ff7f0e", "#2ca02c",
+                                                 "#9467bd", "#8c564b", "#e377c2"};
+    /* NSWITCH bars of BAR_STEP per group, centred on the group. */
+    const double bar_step = 0.14, bar_first = -0.5 * (NSWITCH - 1) * bar_step;
     if (st == ERR_OK) {
         struct figures_text gp = {0};
         figures_cat(&gp,
                     FIGURES_GP_CSV
                     "set multiplot title 'Ablations: speed-up from each optimisation (switch "
                     "off -> on), %ux%u, depth %u' font ',12'\n"
-                    "set style fill solid 0.85 border -1\nset boxwidth 0.15\nset grid ytics\n"
+                    "set style fill solid 0.85 border -1\nset boxwidth 0.12\nset grid ytics\n"
                     "set xrange [-0.5:5.5]\nunset key\n"
                     "set xtics (\"spherebox\\nUniform Grid\" 0, \"eye\\nUniform Grid\" 1, "
                     "\"forest\\nUniform Grid\" 2, \"spherebox\\nHier. Grid\" 3, "
@@ -1324,14 +1327,14 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                             "%sdatafile using (column('group')+(%.2f)):"
                             "(column('switch_index')==%u ? column('%s') : NaN) with boxes lc "
                             "rgb '%s' notitle",
-                            w ? ", " : "", ((double)w - 2) * 0.17, w, col, colours[w]);
+                            w ? ", " : "", bar_first + w * bar_step, w, col, colours[w]);
                 if (!p)
                     figures_cat(&gp,
                                 ", datafile using (column('group')+(%.2f)):"
                                 "(column('switch_index')==%u ? column('speedup_pct_min') : "
                                 "NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) "
                                 "with vectors nohead lc rgb 'black' notitle",
-                                ((double)w - 2) * 0.17, w);
+                                bar_first + w * bar_step, w);
             }
             figures_cat(&gp,
                         ", 20 with lines dt 2 lc rgb '%s' notitle, 10 with lines dt 2 lc rgb "
@@ -1380,8 +1383,8 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                      "This loop-unrolling showed an increase of performance of about 10%");
         report_quote(&r, "§3.7", "This optimization resulted in a speed-up of 1 to 7%.");
         fprintf(r.f, "Each switch is flipped alone against the defaults (the paper's three "
-                     "optimisations and our cell boxes on, our empty-block skipping off); the "
-                     "five builds of a scene and tracer are rendered in one run, interleaved, "
+                     "optimisations, our cell boxes and our walk-on on, our empty-block skipping "
+                     "off); the seven builds of a scene and tracer are rendered in one run, interleaved, "
                      "and the speed-up is the median over rounds of t(off) / t(on) - 1, with "
                      "its min-max over rounds.\n\n");
         report_image(&r, "ablations.png", "Ablations");
@@ -1409,6 +1412,12 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                                  (unsigned long long)a->c_on.block_jumps,
                                  (unsigned long long)a->c_on.cells_stepped,
                                  (unsigned long long)a->c_off.cells_stepped);
+                    else if (w == 5)
+                        snprintf(ctr, sizeof ctr, "lanes walked on %llu; atomic loads %llu "
+                                 "(off: %llu)",
+                                 (unsigned long long)a->c_on.walk_ons,
+                                 (unsigned long long)a->c_on.atomic_loads,
+                                 (unsigned long long)a->c_off.atomic_loads);
                     else
                         snprintf(ctr, sizeof ctr,
                                  "visits culled %llu of %llu; packet tests %llu (off: %llu)",
@@ -1500,7 +1509,9 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                           "resolves secondary rays in their start cell; a cell box culls "
                           "the visits whose ray misses the box of the cell's triangles, "
                           "saving their triangle DMA and packet tests but not the walk or "
-                          "the line load. ");
+                          "the line load; walk-on sends such a ray on to its next cell in "
+                          "the same iteration, which saves an iteration but exposes the "
+                          "latency of one more round of line loads. ");
         if ((c[0].verdict == REPORT_NOT || c[0].verdict == REPORT_PARTLY) &&
             c[3].verdict == REPORT_HOLDS)
             figures_cat(&why, "On this CPU a line load that the micro-cache saves usually "

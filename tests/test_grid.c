@@ -941,12 +941,12 @@ static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 24.0f, .no_unroll = true},
     {.grid_lambda = 64.0f, .block_skip = true},
     {.grid_lambda = 64.0f, .no_cell_boxes = true},
-    {.grid_max_cells = 8, .no_walk_on = true},
+    {.grid_lambda = 64.0f, .no_walk_on = true},
 };
 static const char *const CONFIG_NAMES[] = {"default",    "lambda 64",     "1 cell",
                                            "8 cells",    "watertight",    "no unroll",
                                            "block skip", "no cell boxes",
-                                           "8 cells, no walk-on"};
+                                           "lambda 64, no walk-on"};
 #define NCONFIGS (sizeof CONFIGS / sizeof CONFIGS[0])
 
 static void soup_case(const char *name, float off, float size, uint64_t seed)
@@ -2014,7 +2014,6 @@ Test(grid_image, switches_keep_the_image)
     free(im.px);
     free(nowalk.px);
     grid_tracer.destroy(tc);
-
 
     struct tracer_desc dall = {.no_microcache = true, .no_unroll = true,
                                .no_direct_secondary = true, .block_skip = true,

@@ -922,7 +922,8 @@ static struct ray *random_rays(const struct scene *s, const struct tracer_desc *
 /* Forced thresholds on few dense top cells, one top cell holding the whole
  * scene's sub-grid, eight top cells, watertight packets, the switches off,
  * many top cells without and with block skipping (the top-level walk jumps
- * across empty 8x8x8 blocks), the default. */
+ * across empty 8x8x8 blocks), the default, and without cell boxes or
+ * walk-on. */
 static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 0.5f, .hgrid_threshold = 2},
     {.grid_lambda = 1.0f, .hgrid_threshold = 4},
@@ -934,13 +935,13 @@ static const struct tracer_desc CONFIGS[] = {
     {.grid_lambda = 4.0f, .hgrid_threshold = 2, .block_skip = true},
     {.grid_lambda = 0},
     {.grid_lambda = 0.5f, .hgrid_threshold = 2, .no_cell_boxes = true},
-    {.grid_max_cells = 1, .hgrid_threshold = 1, .no_walk_on = true},
+    {.grid_lambda = 0.5f, .hgrid_threshold = 2, .no_walk_on = true},
 };
 static const char *const CONFIG_NAMES[] = {
     "lambda 0.5, threshold 2", "lambda 1, threshold 4", "1 top cell",
     "8 top cells",             "watertight",            "no unroll, no micro-cache",
     "lambda 4, threshold 2",   "lambda 4, block skip",  "default",
-    "lambda 0.5, threshold 2, no cell boxes", "1 top cell, no walk-on"};
+    "lambda 0.5, threshold 2, no cell boxes", "lambda 0.5, threshold 2, no walk-on"};
 #define NCONFIGS (sizeof CONFIGS / sizeof CONFIGS[0])
 
 /* Every configuration, or (all = false, for the other scales) the ones
@@ -1654,12 +1655,17 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
             cr_assert_eq(im.c.box_tests, 0);
             cr_assert_lt(ref.c.packet_tests, im.c.packet_tests);
             cr_assert_leq(ref.c.subcells_stepped, im.c.subcells_stepped);
+            /* Without boxes only an empty sub-grid walk sends a ray on. */
+            cr_assert_gt(im.c.walk_ons, 0, "rays must walk on past sub-grids they find empty");
         }
         if (sw[i].no_walk_on) {
             cr_assert_eq(im.c.walk_ons, 0);
             cr_assert_eq(im.c.packet_tests, ref.c.packet_tests);
             cr_assert_eq(im.c.subcells_stepped, ref.c.subcells_stepped);
             cr_assert_eq(im.c.cells_stepped, ref.c.cells_stepped);
+            cr_assert_eq(im.c.box_tests, ref.c.box_tests);
+            cr_assert_eq(im.c.box_culls, ref.c.box_culls);
+            cr_assert_eq(im.c.cells_visited, ref.c.cells_visited);
         }
         free(im.px);
         hgrid_tracer.destroy(ts);

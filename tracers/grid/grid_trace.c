@@ -6,13 +6,17 @@
  *   1. traverses each to its next non-empty cell (the SIMD DDA of §3.3 over
  *      the bit array in local store) and issues the atomic line load of that
  *      cell's record (§3.4), unless an earlier ray of the iteration already
- *      loads the same cell (the micro-cache, §3.5);
- *   2. issues the DMA of each loaded cell's triangle packets into the ray's
- *      triangle buffer, under its own tag, so the loads overlap;
- *   3. "VisitVoxel": intersects each ray with its cell's packets, two per
+ *      loads the same cell (the micro-cache, §3.5); a ray that misses the
+ *      box of the cell's triangles (cell boxes, ours) walks on to its next
+ *      cell and loads that record in the same iteration (walk-on, ours);
+ *   2. gives each triangle list visited one buffer (rays in the same cell
+ *      share it, the micro-cache again);
+ *   3. issues the DMA of each list's triangle packets into its buffer,
+ *      under its own tag, so the loads overlap;
+ *   4. "VisitVoxel": intersects each ray with its cell's packets, two per
  *      loop iteration (§3.6); a ray whose nearest hit lies beyond the cell is
  *      written back into the ring buffer;
- *   4. shades the finished rays (shared shading; materials and textures through
+ *   5. shades the finished rays (shared shading; materials and textures through
  *      the software cache), intersecting their secondary rays at once with the
  *      triangles of the cell they start in (§3.7) before writing them into
  *      the ring buffer.
@@ -509,7 +513,7 @@ static inline bool misses_box(struct grid_worker *w, const struct gray *g, v4f i
     return miss;
 }
 
-/* Step 2's first part for a lane that found a cell: where the cell ends,
+/* Step 1's first test for a lane that found a cell: where the cell ends,
  * the uniform grid's record, and whether the ray misses the box of the
  * cell's triangles. Made for every lane before any is resolved, so that the
  * tests' latencies overlap instead of each one stalling the branch that
@@ -545,7 +549,7 @@ static void resolve(struct grid_worker *w, struct lane *l)
      * visit in it (the record is kept: a lane sharing the line may need
      * it). The uniform grid's outcome is data, not a branch. */
     l->resolved = !l->misses_cell;
-    l->key = list_key(cell, -1); /* l->sub is -1 from step 2's reset */
+    l->key = list_key(cell, -1); /* l->sub is -1 from the walk round's reset */
     if (!w->hp || l->misses_cell)
         return;
     if (!rec->nsub) {
@@ -624,8 +628,8 @@ static int visit_lane(struct grid_worker *w, struct lane *l)
 /* Step 1 of an iteration: the lanes' walks and their record-line loads. */
 struct walk_phase {
     struct grid_worker *w;
-    struct mc_keys keys;
-    unsigned nkeys;
+    struct mc_keys *keys;      /* the lines loaded in this iteration, by cell */
+    unsigned *nkeys;
     int loads;
     uint8_t lane[PIPE_RAYS]; /* walk k is lane lane[k] */
 };
@@ -644,12 +648,12 @@ static void lane_walked(void *ctx, unsigned k, enum dda_result r)
     if (!l->found)
         return;
     int32_t cell = l->d.index;
-    int j = microcache(w, &ph->keys, ph->nkeys, cell, true);
+    int j = microcache(w, ph->keys, *ph->nkeys, cell, true);
     l->line = j >= 0 ? j : (int)i;
     if (j >= 0)
         return;
-    mc_set(&ph->keys, i, cell);
-    ph->nkeys++;
+    mc_set(ph->keys, i, cell);
+    (*ph->nkeys)++;
     ea_t at = w->hp ? w->hp->records + (ea_t)hgrid_rank(w->bits, w->ranks, (uint32_t)cell) *
                                            sizeof(struct hgrid_record)
                     : w->gp->cells + (ea_t)cell * sizeof(struct grid_cell);
@@ -658,12 +662,13 @@ static void lane_walked(void *ctx, unsigned k, enum dda_result r)
 }
 
 /* Walks lanes which[0..n-1] to their next non-empty top cells, two at a
- * time, and issues each one's record-line load as its walk ends; a lane
- * inside a sub-grid stays in its cell. Returns the number of loads issued. */
-static int walk_lanes(struct grid_worker *w, const uint8_t *which, unsigned n)
+ * time, and issues each one's record-line load as its walk ends, unless a
+ * line in keys already holds the cell; a lane inside a sub-grid stays in its
+ * cell. Returns the number of loads issued. */
+static int walk_lanes(struct grid_worker *w, const uint8_t *which, unsigned n,
+                      struct mc_keys *keys, unsigned *nkeys)
 {
-    struct walk_phase ph = {.w = w};
-    mc_reset(&ph.keys);
+    struct walk_phase ph = {.w = w, .keys = keys, .nkeys = nkeys};
     struct dda *d[PIPE_RAYS];
     float limit[PIPE_RAYS];
     bool test_current[PIPE_RAYS];
@@ -685,21 +690,24 @@ static int walk_lanes(struct grid_worker *w, const uint8_t *which, unsigned n)
     return ph.loads;
 }
 
-/* Steps 1 and 2 of an iteration up to the triangle lists: walks the lanes
- * to their next non-empty cells, loads the cells' record lines, and
- * resolves each to the list it visits. A lane with nothing to visit in its
- * cell (it misses the cell's box, or meets no non-empty sub-cell) walks on
- * at once to the cell after it (ours: walk-on, unless --no-walk-on), rather
- * than spending a whole iteration on the cell; the lanes that walk on load
- * their lines together again. */
+/* Step 1 of an iteration: walks the lanes to their next non-empty cells,
+ * loads the cells' record lines, and resolves each to the list it visits.
+ * A lane with nothing to visit in its cell (it misses the cell's box, or
+ * meets no non-empty sub-cell) walks on at once to the cell after it (ours:
+ * walk-on, unless --no-walk-on) rather than spend a whole iteration on the
+ * cell; the lanes that walk on load their lines together again, sharing the
+ * lines of the lanes that stay (the micro-cache's keys last the iteration). */
 static void walk_and_resolve(struct grid_worker *w, unsigned n)
 {
     uint8_t which[PIPE_RAYS];
     for (unsigned i = 0; i < n; i++)
         which[i] = (uint8_t)i;
     unsigned nwhich = n;
+    struct mc_keys keys;
+    mc_reset(&keys);
+    unsigned nkeys = 0;
     for (unsigned round = 0;; round++) {
-        if (walk_lanes(w, which, nwhich))
+        if (walk_lanes(w, which, nwhich, &keys, &nkeys))
             atomic_wait(w->spe);
         for (unsigned k = 0; k < nwhich; k++) {
             struct lane *l = &w->lane[which[k]];
@@ -715,15 +723,21 @@ static void walk_and_resolve(struct grid_worker *w, unsigned n)
             if (!l->found)
                 continue;
             resolve(w, l);
-            /* Branch-free: about half the box tests cull, at random. */
+            /* Branch-free: about half the box tests cull, at random. A ray
+             * whose candidate lies in this cell is finished, not walked on. */
             which[again] = which[k];
-            again += !l->resolved;
+            again += !l->resolved & (l->exit < l->g->t);
         }
         if (!again || !w->walk_on || round + 1 == WALK_ON_ROUNDS)
             return;
-        /* The cell is finished; its lines are no longer read. */
-        for (unsigned k = 0; k < again; k++)
+        /* RS_DONE: the walk steps off the cell (a lane resuming in a
+         * sub-grid leaves it). The lanes that shared a walking lane's line
+         * have taken what they need from it, so its key goes and the line
+         * may be reloaded. */
+        for (unsigned k = 0; k < again; k++) {
             w->lane[which[k]].g->state = RS_DONE;
+            mc_set(&keys, which[k], -1);
+        }
         w->ctr->walk_ons += again;
         nwhich = again;
     }
@@ -740,7 +754,7 @@ static void iterate(struct grid_worker *w, unsigned n)
     }
     /* 1. Traverse to the next non-empty cell; load its record line, once per
      * cell in the iteration (the micro-cache). Resolve each cell to a
-     * triangle list; a lane with none there walks on. */
+     * triangle list; a lane with none there walks on (walk_and_resolve). */
     walk_and_resolve(w, n);
     /* 2. One triangle buffer per list (the micro-cache again): lane i's
      * list goes into slot i; hgrid loads sub-cell records, once per list. */

@@ -1317,7 +1317,8 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
                     f->width, f->height, PERF_DEPTH);
         for (unsigned p = 0; p < 2; p++) {
             const char *col = p ? "modelled_speedup_pct" : "speedup_pct";
-            figures_panel(&gp, 2, 1, p, 0.06, 0.1);
+            /* The key below holds four rows. */
+            figures_panel(&gp, 2, 1, p, 0.06, 0.14);
             figures_cat(&gp, "set title '%s'\nset ylabel '%sspeed-up (%%)'\nplot ",
                         p ? "modelled Cell time (cost model)"
                           : "measured on this CPU (median of paired rounds, bars min-max)",
@@ -1360,7 +1361,7 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
         }
         titles[NSWITCH + NPAPER] = "min-max over rounds";
         styles[NSWITCH + NPAPER] = "with vectors nohead lc rgb 'black'";
-        figures_key_strip(&gp, 0.09, titles, styles, NSWITCH + NPAPER + 1);
+        figures_key_strip(&gp, 0.13, titles, styles, NSWITCH + NPAPER + 1);
         figures_cat(&gp, "unset multiplot\n");
         st = plot(f, "ablations", "ablations.csv", &gp, e);
     }

@@ -1986,6 +1986,9 @@ Test(grid_image, switches_keep_the_image)
     cr_assert_eq(memcmp(nowalk.px, ref.px, ref.bytes), 0, "no_walk_on changes the image");
     cr_assert_gt(ref.c.walk_ons, 0, "walk-on is on by default and must walk on on spherebox");
     cr_assert_eq(nowalk.c.walk_ons, 0);
+    /* Rays that walked on found cells and loaded their lines in later
+     * rounds of an iteration, each round a wait of its own. */
+    cr_assert_gt(ref.c.atomic_exposed, nowalk.c.atomic_exposed);
     cr_assert_eq(nowalk.c.cells_stepped, ref.c.cells_stepped);
     cr_assert_eq(nowalk.c.box_tests, ref.c.box_tests);
     cr_assert_eq(nowalk.c.box_culls, ref.c.box_culls);

@@ -1660,6 +1660,8 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
         }
         if (sw[i].no_walk_on) {
             cr_assert_eq(im.c.walk_ons, 0);
+            /* Rays that walked on loaded lines in later rounds. */
+            cr_assert_lt(im.c.atomic_exposed, ref.c.atomic_exposed);
             cr_assert_eq(im.c.packet_tests, ref.c.packet_tests);
             cr_assert_eq(im.c.subcells_stepped, ref.c.subcells_stepped);
             cr_assert_eq(im.c.cells_stepped, ref.c.cells_stepped);

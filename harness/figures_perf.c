@@ -1299,7 +1299,7 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
     cJSON_Delete(j);
     static const char *const colours[NSWITCH] = {"#1f77b4", "#ff7f0e", "#2ca02c",
                                                  "#9467bd", "#8c564b", "#e377c2"};
-    /* NSWITCH bars of BAR_STEP per group, centred on the group. */
+    /* NSWITCH bars per group, bar_step apart and centred on the group. */
     const double bar_step = 0.14, bar_first = -0.5 * (NSWITCH - 1) * bar_step;
     if (st == ERR_OK) {
         struct figures_text gp = {0};

@@ -86,3 +86,17 @@ struct fixture_image fixture_render(const struct tracer_ops *ops, struct tracer 
     render_result_free(&r);
     return im;
 }
+
+void fixture_expect_walk_on_only(const struct spe_counters *on, const struct spe_counters *off)
+{
+    cr_assert_gt(on->walk_ons, 0, "walk-on is on by default and must walk on here");
+    cr_assert_eq(off->walk_ons, 0);
+    cr_assert_gt(on->atomic_exposed, off->atomic_exposed);
+    cr_assert_eq(off->cells_stepped, on->cells_stepped);
+    cr_assert_eq(off->subcells_stepped, on->subcells_stepped);
+    cr_assert_eq(off->box_tests, on->box_tests);
+    cr_assert_eq(off->box_culls, on->box_culls);
+    cr_assert_eq(off->cells_visited, on->cells_visited);
+    cr_assert_eq(off->packet_tests, on->packet_tests);
+    cr_assert_eq(off->rays, on->rays);
+}

@@ -50,4 +50,12 @@ struct fixture_image {
 struct fixture_image fixture_render(const struct tracer_ops *ops, struct tracer *t,
                                     const struct scene *s, const struct render_opts *o);
 
+/* Walk-on changes only which iteration a ray's next cell is found in:
+ * fails the test unless the counters of a render with walk-on (on) and
+ * without it (off) show rays walking on only in the first, more exposed
+ * line-load waits there (the rays that walked on loaded lines in later
+ * rounds), and the same cells and sub-cells stepped, boxes tested and
+ * culled, visits, packet tests and rays. */
+void fixture_expect_walk_on_only(const struct spe_counters *on, const struct spe_counters *off);
+
 #endif

@@ -1978,23 +1978,11 @@ Test(grid_image, switches_keep_the_image)
     free(im.px);
     grid_tracer.destroy(tb);
 
-    /* Walk-on changes only which iteration a ray's next cell is found in:
-     * the same cells stepped and tested, the same visits. */
     struct tracer_desc dw = {.no_walk_on = true};
     struct tracer *tw = build_grid(s, &dw);
     struct fixture_image nowalk = render(&grid_tracer, tw, s, 2, 32, 32, DMA_PREFETCH);
     cr_assert_eq(memcmp(nowalk.px, ref.px, ref.bytes), 0, "no_walk_on changes the image");
-    cr_assert_gt(ref.c.walk_ons, 0, "walk-on is on by default and must walk on on spherebox");
-    cr_assert_eq(nowalk.c.walk_ons, 0);
-    /* Rays that walked on found cells and loaded their lines in later
-     * rounds of an iteration, each round a wait of its own. */
-    cr_assert_gt(ref.c.atomic_exposed, nowalk.c.atomic_exposed);
-    cr_assert_eq(nowalk.c.cells_stepped, ref.c.cells_stepped);
-    cr_assert_eq(nowalk.c.box_tests, ref.c.box_tests);
-    cr_assert_eq(nowalk.c.box_culls, ref.c.box_culls);
-    cr_assert_eq(nowalk.c.cells_visited, ref.c.cells_visited);
-    cr_assert_eq(nowalk.c.packet_tests, ref.c.packet_tests);
-    cr_assert_eq(nowalk.c.rays, ref.c.rays);
+    fixture_expect_walk_on_only(&ref.c, &nowalk.c);
     grid_tracer.destroy(tw);
 
     /* Without walk-on on both sides, so that the iterations' line loads compare. */

@@ -1642,7 +1642,6 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
         {.grid_lambda = 0.5f, .hgrid_threshold = 4, .no_walk_on = true},
     };
     cr_assert_gt(ref.c.box_culls, 0, "cell boxes are on by default and must cull here");
-    cr_assert_gt(ref.c.walk_ons, 0, "walk-on is on by default and must walk on here");
     for (size_t i = 0; i < sizeof sw / sizeof sw[0]; i++) {
         struct tracer *ts = build(&hgrid_tracer, s, &sw[i], &bs);
         struct fixture_image im = render(&hgrid_tracer, ts, s, 5, 2, 32, 32, DMA_PREFETCH);
@@ -1658,17 +1657,8 @@ Test(hgrid_image, workers_tiles_switches_and_dma_modes, .timeout = 120)
             /* Without boxes only an empty sub-grid walk sends a ray on. */
             cr_assert_gt(im.c.walk_ons, 0, "rays must walk on past sub-grids they find empty");
         }
-        if (sw[i].no_walk_on) {
-            cr_assert_eq(im.c.walk_ons, 0);
-            /* Rays that walked on loaded lines in later rounds. */
-            cr_assert_lt(im.c.atomic_exposed, ref.c.atomic_exposed);
-            cr_assert_eq(im.c.packet_tests, ref.c.packet_tests);
-            cr_assert_eq(im.c.subcells_stepped, ref.c.subcells_stepped);
-            cr_assert_eq(im.c.cells_stepped, ref.c.cells_stepped);
-            cr_assert_eq(im.c.box_tests, ref.c.box_tests);
-            cr_assert_eq(im.c.box_culls, ref.c.box_culls);
-            cr_assert_eq(im.c.cells_visited, ref.c.cells_visited);
-        }
+        if (sw[i].no_walk_on)
+            fixture_expect_walk_on_only(&ref.c, &im.c);
         free(im.px);
         hgrid_tracer.destroy(ts);
     }

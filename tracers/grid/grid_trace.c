@@ -10,7 +10,8 @@
  *      box of the cell's triangles (cell boxes, ours) walks on to its next
  *      cell and loads that record in the same iteration (walk-on, ours);
  *   2. gives each triangle list visited one buffer (rays in the same cell
- *      share it, the micro-cache again);
+ *      share it, the micro-cache again); hgrid loads the records of the
+ *      sub-cells the rays stopped in, once per sub-cell;
  *   3. issues the DMA of each list's triangle packets into its buffer,
  *      under its own tag, so the loads overlap;
  *   4. "VisitVoxel": intersects each ray with its cell's packets, two per

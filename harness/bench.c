@@ -161,6 +161,10 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddStringToObject(j, "scene", a.s.scene->name);
             cJSON_AddStringToObject(j, "tracer", a.name);
             cJSON_AddStringToObject(j, "vs", b.name);
+            if (c->desc.embree_max_isa)
+                cJSON_AddStringToObject(j, "embree_max_isa", c->desc.embree_max_isa);
+            else
+                cJSON_AddNullToObject(j, "embree_max_isa");
             cJSON_AddNumberToObject(j, "width", o.width);
             cJSON_AddNumberToObject(j, "height", o.height);
             cJSON_AddNumberToObject(j, "depth", o.shade.max_depth);
@@ -187,10 +191,13 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {
-            printf("%s: %s against %s, %ux%u, depth %u, %u workers, tile %ux%u, %u repeats "
+            printf("%s: %s against %s%s%s, %ux%u, depth %u, %u workers, tile %ux%u, %u repeats "
                    "(medians; ratio = %s / %s, above 1 means %s is faster)\n",
-                   a.s.scene->name, a.name, b.name, o.width, o.height, o.shade.max_depth,
-                   o.spe.workers, o.tile_w, o.tile_h, repeats, b.name, a.name, a.name);
+                   a.s.scene->name, a.name, b.name,
+                   c->desc.embree_max_isa ? " at most " : "",
+                   c->desc.embree_max_isa ? c->desc.embree_max_isa : "", o.width, o.height,
+                   o.shade.max_depth, o.spe.workers, o.tile_w, o.tile_h, repeats, b.name, a.name,
+                   a.name);
             printf("  %-14s %12s %12s %8s\n", "", a.name, b.name, "ratio");
             printf("  %-14s %9.2f ms %9.2f ms %8.3f\n", "build", a.build.median, b.build.median,
                    r_build);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cell/spe.h"
+#include "harness/embree_scene.h"
 #include "harness/registry.h"
 #include "scenes/scene.h"
 
@@ -22,7 +23,7 @@ enum opt_id {
     OPT_BLOCK_SKIP,
     OPT_WATERTIGHT, OPT_GRID_LAMBDA,
     OPT_GRID_MAX_CELLS, OPT_HGRID_THRESHOLD, OPT_BIH_LEAF, OPT_REPEATS, OPT_WARMUP, OPT_QUICK,
-    OPT_ONLY, OPT_TILES, OPT_VS, OPT_WORST, OPT_HELP,
+    OPT_ONLY, OPT_TILES, OPT_VS, OPT_EMBREE_MAX_ISA, OPT_WORST, OPT_HELP,
 };
 
 struct opt {
@@ -84,6 +85,9 @@ static const struct opt opts[] = {
     {"tiles", OPT_TILES, "LIST", CMD_TILES,
      "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)"},
     {"vs", OPT_VS, "NAME", CMD_BENCH, "the opponent: embree (default) or embree16"},
+    {"embree-max-isa", OPT_EMBREE_MAX_ISA, "ISA", CMD_TRACING,
+     "Embree's widest instruction set: sse2, sse4.2 (as wide as the grid tracers), avx, "
+     "avx2, avx512 (default: the CPU's widest)"},
     {"worst", OPT_WORST, "FILE", CMD_VERIFY,
      "where to write the worst disagreeing rays (default verify-worst.json)"},
     {"help", OPT_HELP, NULL, CMD_ALL, "this help"},
@@ -247,6 +251,13 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
         if (!registry_find(v))
             return err_set(e, ERR_USAGE, "--vs: unknown tracer '%s'", v);
         c->vs = v;
+        return ERR_OK;
+    case OPT_EMBREE_MAX_ISA:
+        if (!embree_isa_known(v))
+            return err_set(e, ERR_USAGE,
+                           "--embree-max-isa: unknown instruction set '%s' (sse2, sse4.2, avx, "
+                           "avx2, avx512)", v);
+        d->embree_max_isa = v;
         return ERR_OK;
     case OPT_WORST: c->worst = v; return ERR_OK;
     case OPT_HELP: c->help = true; return ERR_OK;

@@ -25,6 +25,17 @@ static bool on_memory(void *user, ssize_t bytes, bool post)
     return true;
 }
 
+/* The instruction sets of rtcNewDevice's max_isa (Embree 3's rtcNewDevice(3)). */
+static const char *const isa_names[] = {"sse2", "sse4.2", "avx", "avx2", "avx512"};
+
+bool embree_isa_known(const char *name)
+{
+    for (size_t i = 0; i < sizeof isa_names / sizeof isa_names[0]; i++)
+        if (strcmp(name, isa_names[i]) == 0)
+            return true;
+    return false;
+}
+
 void embree_scene_release(struct embree_scene *es)
 {
     if (es->scene)
@@ -36,16 +47,24 @@ void embree_scene_release(struct embree_scene *es)
 }
 
 enum err_status embree_scene_build(struct embree_scene *es, const struct scene *s,
-                                   unsigned threads, const char *what, struct build_stats *stats,
-                                   struct err *e)
+                                   unsigned threads, const char *max_isa, const char *what,
+                                   struct build_stats *stats, struct err *e)
 {
     struct err local = {0};
     es->build_err = &local;
     atomic_store(&es->bytes, 0);
     double t0 = clock_now_ms();
+    if (max_isa && !embree_isa_known(max_isa))
+        return err_set(e, ERR_USAGE, "Embree: unknown instruction set '%s'", max_isa);
     char config[64] = "";
+    int len = 0;
     if (threads)
-        snprintf(config, sizeof config, "threads=%u", threads);
+        len = snprintf(config, sizeof config, "threads=%u", threads);
+    /* max_isa rather than isa: a set the CPU lacks falls back to the widest
+     * it has instead of failing. */
+    if (max_isa)
+        snprintf(config + len, sizeof config - (size_t)len, "%smax_isa=%s", len ? "," : "",
+                 max_isa);
     es->device = rtcNewDevice(config[0] ? config : NULL);
     if (!es->device)
         return err_set(e, ERR_EXTERNAL, "Embree: rtcNewDevice failed (error %d)",
@@ -77,7 +96,8 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
         return e->status;
     }
     stats->bytes = (uint64_t)atomic_load(&es->bytes);
-    snprintf(stats->detail, sizeof stats->detail, "Embree %d.%d.%d BVH, %s", RTC_VERSION_MAJOR,
-             RTC_VERSION_MINOR, RTC_VERSION_PATCH, what);
+    snprintf(stats->detail, sizeof stats->detail, "Embree %d.%d.%d BVH, %s%s%s", RTC_VERSION_MAJOR,
+             RTC_VERSION_MINOR, RTC_VERSION_PATCH, what, max_isa ? ", at most " : "",
+             max_isa ? max_isa : "");
     return ERR_OK;
 }

@@ -5,11 +5,13 @@
  * test_grid.c, test_hgrid.c and test_bih.c. */
 #include <criterion/criterion.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "harness/registry.h"
 #include "harness/verify.h"
 #include "scenes/scene.h"
+#include "tests/fixture.h"
 #include "tracers/frame.h"
 #include "tracers/tracer.h"
 
@@ -98,5 +100,58 @@ Test(tracers, invalid_rays_miss_and_valid_ones_agree, .timeout = 120)
         }
     cr_assert_gt(hits, valid / 2, "rays from inside the box hit something (%u of %u)", hits, valid);
     cr_assert_eq(valid, NRAYS - 9);
+    scene_free(s);
+}
+
+/* The Embree reference limited to narrower instruction sets (as narrow as
+ * the grid tracers' 4-wide SSE, and narrower) is the same oracle: every ray
+ * agrees with Embree at the CPU's widest set, and the build says which set
+ * it was limited to. An unknown set is refused by name. */
+Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
+{
+    struct err e = {0};
+    struct scene *s = NULL;
+    cr_assert_eq(scene_load("spherebox:tris=5000", &s, &e), ERR_OK, "%s", e.msg);
+    enum { N = 4096 };
+    static struct ray rays[N];
+    static struct hit ref[N], h[N];
+    for (int i = 0; i < N; i++) {
+        /* A fan from inside the closed box: every ray hits a wall or a sphere. */
+        float a = 0.0137f * (float)i, b = 1.3f * sinf(0.071f * (float)i);
+        float o[3] = {0.5f, 1.5f, 0.25f};
+        float d[3] = {cosf(a) * cosf(b), sinf(b), sinf(a) * cosf(b)};
+        rays[i] = fixture_ray(o, d, 0.0f, INFINITY, RAY_PRIMARY);
+    }
+    const struct tracer_ops *oracle = registry_find("embree");
+    struct tracer_desc widest = {0};
+    fixture_trace(oracle, s, &widest, rays, ref, N, 2);
+    const char *isas[] = {"sse4.2", "sse2"};
+    for (unsigned k = 0; k < 2; k++) {
+        struct tracer_desc d = {.embree_max_isa = isas[k]};
+        struct tracer *t;
+        struct build_stats bs;
+        cr_assert_eq(oracle->build(s, &d, &t, &bs, &e), ERR_OK, "%s: %s", isas[k], e.msg);
+        char want[32];
+        snprintf(want, sizeof want, "at most %s", isas[k]);
+        cr_assert(strstr(bs.detail, want), "build detail '%s' does not say '%s'", bs.detail,
+                  want);
+        oracle->destroy(t);
+        fixture_trace(oracle, s, &d, rays, h, N, 2);
+        unsigned hits = 0;
+        for (int i = 0; i < N; i++) {
+            double dt;
+            cr_assert_eq(verify_classify(&rays[i], &h[i], &ref[i], &dt), VERIFY_AGREE,
+                         "%s: ray %d: prim %u t %g, widest Embree prim %u t %g", isas[k], i,
+                         h[i].prim, (double)h[i].t, ref[i].prim, (double)ref[i].t);
+            hits += h[i].prim != HIT_NONE;
+        }
+        cr_assert_eq(hits, N, "%s: %u of %d rays from inside the closed box hit", isas[k], hits,
+                     N);
+    }
+    struct tracer_desc bad = {.embree_max_isa = "sse5"};
+    struct tracer *t = NULL;
+    struct build_stats bs;
+    cr_assert_eq(oracle->build(s, &bad, &t, &bs, &e), ERR_USAGE);
+    cr_assert(strstr(e.msg, "sse5"), "message '%s' does not name the set", e.msg);
     scene_free(s);
 }

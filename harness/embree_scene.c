@@ -50,12 +50,12 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
                                    unsigned threads, const char *max_isa, const char *what,
                                    struct build_stats *stats, struct err *e)
 {
+    if (max_isa && !embree_isa_known(max_isa))
+        return err_set(e, ERR_USAGE, "Embree: unknown instruction set '%s'", max_isa);
     struct err local = {0};
     es->build_err = &local;
     atomic_store(&es->bytes, 0);
     double t0 = clock_now_ms();
-    if (max_isa && !embree_isa_known(max_isa))
-        return err_set(e, ERR_USAGE, "Embree: unknown instruction set '%s'", max_isa);
     char config[64] = "";
     int len = 0;
     if (threads)

@@ -5,7 +5,9 @@
  * test_grid.c, test_hgrid.c and test_bih.c. */
 #include <criterion/criterion.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "harness/registry.h"
@@ -13,6 +15,7 @@
 #include "scenes/scene.h"
 #include "tests/fixture.h"
 #include "tracers/frame.h"
+#include "tracers/host_alloc.h"
 #include "tracers/tracer.h"
 
 #define NRAYS 64
@@ -154,4 +157,29 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
     cr_assert_eq(oracle->build(s, &bad, &t, &bs, &e), ERR_USAGE);
     cr_assert(strstr(e.msg, "sse5"), "message '%s' does not name the set", e.msg);
     scene_free(s);
+}
+
+/* The builds' arrays: aligned as asked, whole aligns long (zeroed to the
+ * end of the last one when asked: a line load may read it), big ones on
+ * huge-page boundaries. */
+Test(tracers, host_arrays_are_aligned_whole_and_zeroed)
+{
+    const size_t aligns[] = {1, 16, 128, 65536};
+    for (size_t k = 0; k < sizeof aligns / sizeof aligns[0]; k++)
+        for (size_t bytes = 0; bytes < 300; bytes += 37) {
+            unsigned char *p = host_alloc_zeroed(bytes, aligns[k]);
+            cr_assert(p, "%zu bytes at %zu", bytes, aligns[k]);
+            cr_assert_eq((uintptr_t)p % aligns[k], 0, "%zu bytes at %zu: %p", bytes,
+                         aligns[k], (void *)p);
+            size_t whole = aligns[k] < sizeof(void *) ? sizeof(void *) : aligns[k];
+            whole = (bytes ? (bytes + whole - 1) / whole * whole : whole);
+            for (size_t i = 0; i < whole && i < 4096; i++)
+                cr_assert_eq(p[i], 0, "%zu bytes at %zu: byte %zu not zero", bytes, aligns[k], i);
+            free(p);
+        }
+    unsigned char *big = host_alloc(HOST_ALLOC_HUGE + 1, 128);
+    cr_assert(big);
+    cr_assert_eq((uintptr_t)big % ((size_t)2 << 20), 0, "a big array starts at %p", (void *)big);
+    big[HOST_ALLOC_HUGE] = 1; /* its last byte is there */
+    free(big);
 }

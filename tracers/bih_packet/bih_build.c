@@ -26,6 +26,7 @@
 #include "cell/clock.h"
 #include "scenes/scene.h"
 #include "tracers/bih_packet/bih.h"
+#include "tracers/host_alloc.h"
 
 /* A one-sided node is made when the objects leave more than this fraction of
  * the node's extent on the split axis empty (dimensionless). */
@@ -347,11 +348,8 @@ static enum err_status pack(struct tracer *t, const struct build *b, const struc
     t->ntri_lines = (s->ntris + BIH_TRIS_PER_LINE - 1) / BIH_TRIS_PER_LINE;
     size_t nbytes = (size_t)t->nlines * sizeof *t->lines;
     size_t tbytes = (size_t)(t->ntri_lines ? t->ntri_lines : 1) * sizeof *t->tris;
-    /* aligned_alloc wants a size that is a multiple of the alignment. */
-    size_t nalloc = (nbytes + BIH_ARRAY_ALIGN - 1) / BIH_ARRAY_ALIGN * BIH_ARRAY_ALIGN;
-    size_t talloc = (tbytes + BIH_ARRAY_ALIGN - 1) / BIH_ARRAY_ALIGN * BIH_ARRAY_ALIGN;
-    t->lines = aligned_alloc(BIH_ARRAY_ALIGN, nalloc);
-    t->tris = aligned_alloc(BIH_ARRAY_ALIGN, talloc);
+    t->lines = host_alloc(nbytes, BIH_ARRAY_ALIGN);
+    t->tris = host_alloc(tbytes, BIH_ARRAY_ALIGN);
     if (!t->lines || !t->tris)
         return err_set(e, ERR_NOMEM, "bih: out of memory for %u nodes and %u triangles",
                        b->nnodes, s->ntris);

@@ -15,6 +15,7 @@
 #include "scenes/scene.h"
 #include "scenes/vec3.h"
 #include "tracers/grid/grid.h"
+#include "tracers/host_alloc.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 
@@ -105,12 +106,6 @@ static void choose_resolution(vec3 ext, uint32_t ntris, float lambda, uint32_t m
         k *= 0.99;
     }
     res[0] = res[1] = res[2] = 1;
-}
-
-static void *alloc128(size_t bytes)
-{
-    void *p = NULL;
-    return posix_memalign(&p, 128, bytes ? bytes : 128) == 0 ? p : NULL;
 }
 
 void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, bool watertight)
@@ -334,11 +329,11 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     uint32_t *count = calloc(ncells + 1, sizeof *count);
     /* Whole 128-byte lines: the line load of the last cells reads the full line. */
     size_t cell_bytes = ((size_t)ncells * sizeof *g->cells + 127) & ~(size_t)127;
-    g->cells = alloc128(cell_bytes);
+    g->cells = host_alloc(cell_bytes, 128);
     if (g->cells)
         memset(g->cells, 0, cell_bytes);
-    g->bits = alloc128(g->p.bits_bytes);
-    g->bbits = alloc128(g->p.bbits_bytes);
+    g->bits = host_alloc(g->p.bits_bytes, 128);
+    g->bbits = host_alloc(g->p.bbits_bytes, 128);
     if (!count || !g->cells || !g->bits || !g->bbits) {
         free(count);
         free(refs.r);
@@ -350,7 +345,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     uint64_t npackets = 0;
     for (uint32_t c = 0; c < ncells; c++)
         npackets += (count[c] + 3) / 4;
-    g->packets = alloc128((size_t)(npackets ? npackets : 1) * sizeof *g->packets);
+    g->packets = host_alloc((size_t)(npackets ? npackets : 1) * sizeof *g->packets, 128);
     uint32_t *fill = calloc(ncells + 1, sizeof *fill);
     if (!g->packets || !fill) {
         free(count);

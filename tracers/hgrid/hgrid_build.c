@@ -9,18 +9,9 @@
 #include <string.h>
 
 #include "scenes/scene.h"
+#include "tracers/host_alloc.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
-
-static void *alloc128(size_t bytes)
-{
-    void *p = NULL;
-    bytes = (bytes + 127) & ~(size_t)127;
-    if (posix_memalign(&p, 128, bytes ? bytes : 128) != 0)
-        return NULL;
-    memset(p, 0, bytes ? bytes : 128);
-    return p;
-}
 
 /* Growable arrays of the sub-grids' records and packets, and a reference list. */
 struct build {
@@ -181,8 +172,8 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
     uint32_t ncells = g->p.ncells, nblocks = (ncells + HGRID_RANK_BLOCK - 1) / HGRID_RANK_BLOCK;
     h->hp.threshold = threshold;
     h->hp.rank_bytes = (nblocks * 4 + 15) & ~15u;
-    h->ranks = alloc128(h->hp.rank_bytes);
-    h->records = alloc128((size_t)(g->nonempty ? g->nonempty : 1) * sizeof *h->records);
+    h->ranks = host_alloc_zeroed(h->hp.rank_bytes, 128);
+    h->records = host_alloc_zeroed((size_t)(g->nonempty ? g->nonempty : 1) * sizeof *h->records, 128);
     uint32_t *prims = malloc((size_t)(g->max_tris ? g->max_tris : 1) * sizeof *prims);
     uint32_t *count = malloc(HGRID_SUBCELLS * sizeof *count);
     struct build b = {0};
@@ -215,8 +206,8 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         h->subrefs += b.nrefs;
     }
     if (ok) {
-        h->subcells = alloc128((b.ncells ? b.ncells : 1) * sizeof *h->subcells);
-        h->subpackets = alloc128((b.npackets ? b.npackets : 1) * sizeof *h->subpackets);
+        h->subcells = host_alloc_zeroed((b.ncells ? b.ncells : 1) * sizeof *h->subcells, 128);
+        h->subpackets = host_alloc_zeroed((b.npackets ? b.npackets : 1) * sizeof *h->subpackets, 128);
         ok = h->subcells && h->subpackets;
     }
     if (ok) {

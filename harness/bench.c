@@ -161,10 +161,7 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddStringToObject(j, "scene", a.s.scene->name);
             cJSON_AddStringToObject(j, "tracer", a.name);
             cJSON_AddStringToObject(j, "vs", b.name);
-            if (c->desc.embree_max_isa)
-                cJSON_AddStringToObject(j, "embree_max_isa", c->desc.embree_max_isa);
-            else
-                cJSON_AddNullToObject(j, "embree_max_isa");
+            run_embree_isa_json(j, &c->desc);
             cJSON_AddNumberToObject(j, "width", o.width);
             cJSON_AddNumberToObject(j, "height", o.height);
             cJSON_AddNumberToObject(j, "depth", o.shade.max_depth);

@@ -86,8 +86,7 @@ static const struct opt opts[] = {
      "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)"},
     {"vs", OPT_VS, "NAME", CMD_BENCH, "the opponent: embree (default) or embree16"},
     {"embree-max-isa", OPT_EMBREE_MAX_ISA, "ISA", CMD_TRACING,
-     "Embree's widest instruction set: sse2, sse4.2 (as wide as the grid tracers), avx, "
-     "avx2, avx512 (default: the CPU's widest)"},
+     "Embree references: widest instruction set sse2|sse4.2|avx|avx2|avx512 (grid: sse4.2)"},
     {"worst", OPT_WORST, "FILE", CMD_VERIFY,
      "where to write the worst disagreeing rays (default verify-worst.json)"},
     {"help", OPT_HELP, NULL, CMD_ALL, "this help"},

@@ -50,25 +50,28 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
                                    unsigned threads, const char *max_isa, const char *what,
                                    struct build_stats *stats, struct err *e)
 {
+    /* Embree itself would take an unknown name for SSE2, silently. */
     if (max_isa && !embree_isa_known(max_isa))
         return err_set(e, ERR_USAGE, "Embree: unknown instruction set '%s'", max_isa);
-    struct err local = {0};
-    es->build_err = &local;
-    atomic_store(&es->bytes, 0);
     double t0 = clock_now_ms();
     char config[64] = "";
     int len = 0;
     if (threads)
         len = snprintf(config, sizeof config, "threads=%u", threads);
-    /* max_isa rather than isa: a set the CPU lacks falls back to the widest
-     * it has instead of failing. */
-    if (max_isa)
-        snprintf(config + len, sizeof config - (size_t)len, "%smax_isa=%s", len ? "," : "",
-                 max_isa);
+    /* max_isa, not isa: Embree intersects it with what the CPU has, where
+     * isa would pick kernels the CPU may not be able to run. */
+    if (max_isa && len >= 0 && (size_t)len < sizeof config)
+        len += snprintf(config + len, sizeof config - (size_t)len, "%smax_isa=%s",
+                        len ? "," : "", max_isa);
+    if (len < 0 || (size_t)len >= sizeof config)
+        return err_set(e, ERR_LIMIT, "Embree: device configuration too long");
     es->device = rtcNewDevice(config[0] ? config : NULL);
     if (!es->device)
-        return err_set(e, ERR_EXTERNAL, "Embree: rtcNewDevice failed (error %d)",
+        return err_set(e, ERR_EXTERNAL, "Embree: rtcNewDevice(\"%s\") failed (error %d)", config,
                        (int)rtcGetDeviceError(NULL));
+    struct err local = {0};
+    es->build_err = &local;
+    atomic_store(&es->bytes, 0);
     rtcSetDeviceErrorFunction(es->device, on_error, es);
     rtcSetDeviceMemoryMonitorFunction(es->device, on_memory, es);
     es->scene = rtcNewScene(es->device);

@@ -25,6 +25,7 @@
 #include "harness/commands.h"
 #include "harness/provenance.h"
 #include "harness/results.h"
+#include "harness/run.h"
 #include "scenes/scene.h"
 
 /* Fig. 5 counts rays up to depth 8, as the paper's Fig. 5 shows 0..8. */
@@ -216,6 +217,7 @@ cJSON *figures_json(const struct figures_ctx *f, const char *figure, const char 
     cJSON_AddNumberToObject(o, "repeats", f->repeats);
     cJSON_AddNumberToObject(o, "repeats_slow", f->repeats_slow);
     cJSON_AddNumberToObject(o, "modelled_spes", f->spes);
+    run_embree_isa_json(o, &f->cli->desc);
     cJSON_AddStringToObject(o, "dma", spe_dma_mode_name(f->cli->render.spe.dma));
     cJSON_AddBoolToObject(o, "quick", f->quick);
     return j;

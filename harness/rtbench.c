@@ -106,6 +106,7 @@ static enum err_status cmd_render(const struct cli *c, struct err *e)
             cJSON *j = run_render_json(&s, &c->render, &r);
             if (c->out)
                 cJSON_AddStringToObject(j, "out", c->out);
+            run_embree_isa_json(j, &c->desc);
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {

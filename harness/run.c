@@ -143,6 +143,14 @@ cJSON *run_provenance_json(void)
     return j;
 }
 
+void run_embree_isa_json(cJSON *j, const struct tracer_desc *d)
+{
+    if (d->embree_max_isa)
+        cJSON_AddStringToObject(j, "embree_max_isa", d->embree_max_isa);
+    else
+        cJSON_AddNullToObject(j, "embree_max_isa");
+}
+
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r)
 {

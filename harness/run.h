@@ -65,6 +65,10 @@ cJSON *run_counters_json(const struct spe_counters *c, unsigned depth);
 /* The provenance of this binary and machine as JSON. */
 cJSON *run_provenance_json(void);
 
+/* Adds "embree_max_isa" to j: the instruction-set limit the run held the
+ * Embree references to, or null for Embree's own choice. */
+void run_embree_isa_json(cJSON *j, const struct tracer_desc *d);
+
 /* Prints j to f (pretty) followed by a newline. */
 void run_print_json(cJSON *j, FILE *f);
 

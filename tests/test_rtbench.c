@@ -38,7 +38,8 @@ Test(rtbench, bad_options_exit_2_with_a_message)
     expect_usage_error("render --scene spherebox:tris=abc", "tris");
     expect_usage_error("render --scene spherebox:colour=red", "colour");
     expect_usage_error("render --disable gravity", "gravity");
-    expect_usage_error("bench --embree-max-isa sse5", "sse5");
+    expect_usage_error("bench --embree-max-isa sse5",
+                       "--embree-max-isa: unknown instruction set 'sse5'");
 }
 
 Test(rtbench, bad_mesh_files_exit_2_naming_the_file)

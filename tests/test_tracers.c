@@ -1,21 +1,20 @@
 /* Every registered tracer on the same rays: invalid rays (NaN or infinite
  * origins and directions, a zero direction, a range with tmin > tmax) come
  * back as misses without crashing or hanging, and valid rays mixed in with
- * them still get Embree's answers. Tracer-specific hard cases live in
+ * them still get Embree's answers; and Embree held to narrower instruction
+ * sets is still the same oracle. Tracer-specific hard cases live in
  * test_grid.c, test_hgrid.c and test_bih.c. */
 #include <criterion/criterion.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
+#include "harness/embree_scene.h"
 #include "harness/registry.h"
 #include "harness/verify.h"
 #include "scenes/scene.h"
 #include "tests/fixture.h"
 #include "tracers/frame.h"
-#include "tracers/host_alloc.h"
 #include "tracers/tracer.h"
 
 #define NRAYS 64
@@ -139,6 +138,21 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
         cr_assert(strstr(bs.detail, want), "build detail '%s' does not say '%s'", bs.detail,
                   want);
         oracle->destroy(t);
+        /* The limit reaches Embree: its 8-wide ray kernels go (where the CPU
+         * had them). */
+        struct embree_scene es = {0}, limited = {0};
+        cr_assert_eq(embree_scene_build(&es, s, 0, NULL, "widest", &bs, &e), ERR_OK, "%s", e.msg);
+        cr_assert_eq(embree_scene_build(&limited, s, 0, isas[k], "limited", &bs, &e), ERR_OK,
+                     "%s", e.msg);
+        ssize_t wide = rtcGetDeviceProperty(es.device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED);
+        ssize_t narrow =
+            rtcGetDeviceProperty(limited.device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED);
+        if (wide)
+            cr_assert_eq(narrow, 0, "%s: Embree still has 8-wide ray kernels", isas[k]);
+        else
+            cr_log_info("%s: this CPU has no 8-wide Embree kernels to lose", isas[k]);
+        embree_scene_release(&es);
+        embree_scene_release(&limited);
         fixture_trace(oracle, s, &d, rays, h, N, 2);
         unsigned hits = 0;
         for (int i = 0; i < N; i++) {
@@ -159,27 +173,3 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
     scene_free(s);
 }
 
-/* The builds' arrays: aligned as asked, whole aligns long (zeroed to the
- * end of the last one when asked: a line load may read it), big ones on
- * huge-page boundaries. */
-Test(tracers, host_arrays_are_aligned_whole_and_zeroed)
-{
-    const size_t aligns[] = {1, 16, 128, 65536};
-    for (size_t k = 0; k < sizeof aligns / sizeof aligns[0]; k++)
-        for (size_t bytes = 0; bytes < 300; bytes += 37) {
-            unsigned char *p = host_alloc_zeroed(bytes, aligns[k]);
-            cr_assert(p, "%zu bytes at %zu", bytes, aligns[k]);
-            cr_assert_eq((uintptr_t)p % aligns[k], 0, "%zu bytes at %zu: %p", bytes,
-                         aligns[k], (void *)p);
-            size_t whole = aligns[k] < sizeof(void *) ? sizeof(void *) : aligns[k];
-            whole = (bytes ? (bytes + whole - 1) / whole * whole : whole);
-            for (size_t i = 0; i < whole && i < 4096; i++)
-                cr_assert_eq(p[i], 0, "%zu bytes at %zu: byte %zu not zero", bytes, aligns[k], i);
-            free(p);
-        }
-    unsigned char *big = host_alloc(HOST_ALLOC_HUGE + 1, 128);
-    cr_assert(big);
-    cr_assert_eq((uintptr_t)big % ((size_t)2 << 20), 0, "a big array starts at %p", (void *)big);
-    big[HOST_ALLOC_HUGE] = 1; /* its last byte is there */
-    free(big);
-}

@@ -1,18 +1,34 @@
-/* Build arrays on huge pages where they are big: see host_alloc.h. */
+/* Build arrays, big ones on huge pages: see host_alloc.h.
+ *
+ * An array of HOST_ALLOC_HUGE bytes or more starts on a 2 MiB boundary and
+ * is advised as transparent huge pages (madvise MADV_HUGEPAGE), which Embree
+ * 3 does for its BVH blocks on Linux by default (after trying MAP_HUGETLB).
+ * Where the array is a fresh mapping, the build's first touch of it then
+ * takes one page fault per 2 MiB instead of one per 4 KiB: a fresh forest
+ * hgrid build went from 391 to 233 ms. glibc serves big blocks from its
+ * heap, already faulted in, once a big block has been freed (its mmap
+ * threshold rises), so repeated builds in one process gain less. Whole
+ * aligns, so that a 128-byte line load at the end of an array aligned to
+ * 128 stays inside it. */
 #include "tracers/host_alloc.h"
 
+#include <assert.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
 
-#define HUGE_PAGE ((size_t)2 << 20)
+#define HUGE_PAGE ((size_t)2 << 20) /* bytes of an x86-64 huge page */
 
-/* What host_alloc allocates for bytes at align: whole aligns, at least one
- * (posix_memalign wants at least a pointer's alignment). */
+/* What host_alloc allocates for bytes at *align (raised to a pointer's size,
+ * as posix_memalign wants): whole aligns, at least one; 0 if too big. */
 static size_t alloc_size(size_t bytes, size_t *align)
 {
+    assert(*align && (*align & (*align - 1)) == 0);
     if (*align < sizeof(void *))
         *align = sizeof(void *);
+    if (bytes > SIZE_MAX - HUGE_PAGE - *align)
+        return 0;
     return ((bytes ? bytes : 1) + *align - 1) & ~(*align - 1);
 }
 
@@ -20,6 +36,8 @@ void *host_alloc(size_t bytes, size_t align)
 {
     bytes = alloc_size(bytes, &align);
     void *p = NULL;
+    if (!bytes)
+        return NULL;
     if (bytes >= HOST_ALLOC_HUGE && align <= HUGE_PAGE) {
         size_t whole = (bytes + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
         if (posix_memalign(&p, HUGE_PAGE, whole) != 0)

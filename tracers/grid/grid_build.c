@@ -328,12 +328,9 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     /* Counting sort by cell keeps each cell's triangles in index order. */
     uint32_t *count = calloc(ncells + 1, sizeof *count);
     /* Whole 128-byte lines: the line load of the last cells reads the full line. */
-    size_t cell_bytes = ((size_t)ncells * sizeof *g->cells + 127) & ~(size_t)127;
-    g->cells = host_alloc(cell_bytes, 128);
-    if (g->cells)
-        memset(g->cells, 0, cell_bytes);
-    g->bits = host_alloc(g->p.bits_bytes, 128);
-    g->bbits = host_alloc(g->p.bbits_bytes, 128);
+    g->cells = host_alloc_zeroed((size_t)ncells * sizeof *g->cells, 128);
+    g->bits = host_alloc_zeroed(g->p.bits_bytes, 128);
+    g->bbits = host_alloc_zeroed(g->p.bbits_bytes, 128);
     if (!count || !g->cells || !g->bits || !g->bbits) {
         free(count);
         free(refs.r);
@@ -345,7 +342,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     uint64_t npackets = 0;
     for (uint32_t c = 0; c < ncells; c++)
         npackets += (count[c] + 3) / 4;
-    g->packets = host_alloc((size_t)(npackets ? npackets : 1) * sizeof *g->packets, 128);
+    g->packets = host_alloc((size_t)npackets * sizeof *g->packets, 128);
     uint32_t *fill = calloc(ncells + 1, sizeof *fill);
     if (!g->packets || !fill) {
         free(count);
@@ -355,8 +352,6 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
         return err_set(e, ERR_NOMEM, "grid build: out of memory for %llu triangle packets",
                        (unsigned long long)npackets);
     }
-    memset(g->bits, 0, g->p.bits_bytes);
-    memset(g->bbits, 0, g->p.bbits_bytes);
     uint64_t next = 0;
     for (uint32_t c = 0; c < ncells; c++) {
         uint32_t n = count[c], np = (n + 3) / 4;

@@ -173,7 +173,7 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
     h->hp.threshold = threshold;
     h->hp.rank_bytes = (nblocks * 4 + 15) & ~15u;
     h->ranks = host_alloc_zeroed(h->hp.rank_bytes, 128);
-    h->records = host_alloc_zeroed((size_t)(g->nonempty ? g->nonempty : 1) * sizeof *h->records, 128);
+    h->records = host_alloc_zeroed((size_t)g->nonempty * sizeof *h->records, 128);
     uint32_t *prims = malloc((size_t)(g->max_tris ? g->max_tris : 1) * sizeof *prims);
     uint32_t *count = malloc(HGRID_SUBCELLS * sizeof *count);
     struct build b = {0};
@@ -206,8 +206,8 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         h->subrefs += b.nrefs;
     }
     if (ok) {
-        h->subcells = host_alloc_zeroed((b.ncells ? b.ncells : 1) * sizeof *h->subcells, 128);
-        h->subpackets = host_alloc_zeroed((b.npackets ? b.npackets : 1) * sizeof *h->subpackets, 128);
+        h->subcells = host_alloc_zeroed(b.ncells * sizeof *h->subcells, 128);
+        h->subpackets = host_alloc_zeroed(b.npackets * sizeof *h->subpackets, 128);
         ok = h->subcells && h->subpackets;
     }
     if (ok) {

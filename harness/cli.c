@@ -86,7 +86,7 @@ static const struct opt opts[] = {
      "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)"},
     {"vs", OPT_VS, "NAME", CMD_BENCH, "the opponent: embree (default) or embree16"},
     {"embree-max-isa", OPT_EMBREE_MAX_ISA, "ISA", CMD_TRACING,
-     "Embree references: widest instruction set sse2|sse4.2|avx|avx2|avx512 (grid: sse4.2)"},
+     "Embree references: widest instruction set, one of" EMBREE_ISA_LIST " (grid: sse4.2)"},
     {"worst", OPT_WORST, "FILE", CMD_VERIFY,
      "where to write the worst disagreeing rays (default verify-worst.json)"},
     {"help", OPT_HELP, NULL, CMD_ALL, "this help"},
@@ -254,8 +254,8 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
     case OPT_EMBREE_MAX_ISA:
         if (!embree_isa_known(v))
             return err_set(e, ERR_USAGE,
-                           "--embree-max-isa: unknown instruction set '%s' (sse2, sse4.2, avx, "
-                           "avx2, avx512)", v);
+                           "--embree-max-isa: unknown instruction set '%s' (one of" EMBREE_ISA_LIST
+                           ")", v);
         d->embree_max_isa = v;
         return ERR_OK;
     case OPT_WORST: c->worst = v; return ERR_OK;

@@ -25,8 +25,8 @@ static bool on_memory(void *user, ssize_t bytes, bool post)
     return true;
 }
 
-/* The instruction sets of rtcNewDevice's max_isa (Embree 3's rtcNewDevice(3)). */
-static const char *const isa_names[] = {"sse2", "sse4.2", "avx", "avx2", "avx512"};
+#define ISA_NAME(name) name,
+static const char *const isa_names[] = {EMBREE_ISAS(ISA_NAME)};
 
 bool embree_isa_known(const char *name)
 {

@@ -27,7 +27,14 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
                                    unsigned threads, const char *max_isa, const char *what,
                                    struct build_stats *stats, struct err *e);
 
-/* True if name is an instruction set Embree's max_isa accepts. */
+/* X(name): the instruction sets of Embree's max_isa (rtcNewDevice(3)), one
+ * list for the check, the help and the messages. */
+#define EMBREE_ISAS(X) X("sse2") X("sse4.2") X("avx") X("avx2") X("avx512")
+#define EMBREE_ISA_WORD(name) " " name
+/* The list as one string: " sse2 sse4.2 avx avx2 avx512". */
+#define EMBREE_ISA_LIST EMBREE_ISAS(EMBREE_ISA_WORD)
+
+/* True if name is one of EMBREE_ISAS. */
 bool embree_isa_known(const char *name);
 
 void embree_scene_release(struct embree_scene *es);

@@ -47,8 +47,8 @@ struct tracer_desc {
     bool watertight;          /* watertight ray-triangle test instead of Möller-Trumbore */
     unsigned build_threads;   /* host threads for the build; 0: the tracer's choice */
     /* the Embree references: the widest instruction set Embree may pick
-     * (its max_isa: sse2, sse4.2, avx, avx2, avx512), NULL for Embree's own
-     * choice, the widest the CPU has; the grid tracers are 4-wide SSE */
+     * (its max_isa, harness/embree_scene.h), NULL for Embree's own choice,
+     * the widest the CPU has; the grid tracers are 4-wide SSE */
     const char *embree_max_isa;
 };
 

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cell/host_alloc.h"
 #include "scenes/vec3.h"
 
 static const struct scene_builtin builtins[] = {
@@ -31,10 +32,12 @@ const struct scene_builtin *scene_builtins(unsigned *count)
  * hit and miss counts are the same in every run. */
 #define CACHED_ALIGN 65536u
 
+/* Every array workers reach comes from host_alloc (whole 128-byte lines, so
+ * a cache fill of an array's last line stays inside it); growing one copies. */
 static void *aligned_realloc(void *old, size_t old_bytes, size_t bytes, size_t align)
 {
-    void *p = NULL;
-    if (posix_memalign(&p, align, bytes ? bytes : align) != 0)
+    void *p = host_alloc(bytes, align);
+    if (!p)
         return NULL;
     if (old) {
         memcpy(p, old, old_bytes < bytes ? old_bytes : bytes);

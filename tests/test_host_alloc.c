@@ -1,22 +1,27 @@
-/* The builds' main-memory arrays (tracers/host_alloc.h): aligned as asked,
- * whole aligns long and zeroed to the end of the last one when asked (a
- * line load may read it), big ones on huge-page boundaries and advised as
- * huge pages. */
+/* Main-memory arrays (cell/host_alloc.h): aligned as asked and at least to
+ * a line, whole lines and whole aligns long, zeroed to the end of the last
+ * line when asked (a line load may read it), big ones on huge-page
+ * boundaries and advised as huge pages. */
 #include <criterion/criterion.h>
+#include <malloc.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "tracers/host_alloc.h"
+#include "cell/host_alloc.h"
 
 Test(host_alloc, aligned_whole_and_zeroed)
 {
     const size_t aligns[] = {1, 16, 128, 65536};
     for (size_t k = 0; k < sizeof aligns / sizeof aligns[0]; k++)
         for (size_t bytes = 0; bytes < 300; bytes += 37) {
-            size_t whole = aligns[k] < sizeof(void *) ? sizeof(void *) : aligns[k];
+            /* A line load of the array's last line must stay inside it:
+             * whole 128-byte lines, whatever the alignment asked for. */
+            size_t whole = aligns[k] < 128 ? 128 : aligns[k];
             whole = bytes ? (bytes + whole - 1) / whole * whole : whole;
+            cr_assert_eq(host_alloc_size(bytes, aligns[k]), whole, "%zu bytes at %zu", bytes,
+                         aligns[k]);
             /* Dirty a block first, so that heap reuse cannot hand back zeros by chance. */
             unsigned char *dirty = host_alloc(bytes, aligns[k]);
             cr_assert(dirty);
@@ -24,7 +29,8 @@ Test(host_alloc, aligned_whole_and_zeroed)
             free(dirty);
             unsigned char *p = host_alloc_zeroed(bytes, aligns[k]);
             cr_assert(p, "%zu bytes at %zu", bytes, aligns[k]);
-            cr_assert_eq((uintptr_t)p % aligns[k], 0, "%zu bytes at %zu: %p", bytes,
+            cr_assert_geq(malloc_usable_size(p), whole, "%zu bytes at %zu", bytes, aligns[k]);
+            cr_assert_eq((uintptr_t)p % (aligns[k] < 128 ? 128 : aligns[k]), 0, "%zu bytes at %zu: %p", bytes,
                          aligns[k], (void *)p);
             for (size_t i = 0; i < whole; i++)
                 cr_assert_eq(p[i], 0, "%zu bytes at %zu: byte %zu not zero", bytes, aligns[k], i);

@@ -5,6 +5,7 @@
  * sets is still the same oracle. Tracer-specific hard cases live in
  * test_grid.c, test_hgrid.c and test_bih.c. */
 #include <criterion/criterion.h>
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -173,3 +174,76 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
     scene_free(s);
 }
 
+
+/* Textures smaller than one 128-byte line (a 1x1 texture is 4 bytes, a 3x3
+ * one 36) are read by the software cache in whole lines. Their texels come
+ * from host_alloc, so the line is inside the texture's block: the block is
+ * at least a line long, and every tracer renders such a scene (under
+ * `make asan` a read past the block fails the test) to the same image as
+ * Embree's reference. */
+Test(tracers, textures_smaller_than_a_line_are_read_inside_their_block, .timeout = 120)
+{
+    struct err e = {0};
+    struct scene *s = scene_new("tiny textures");
+    const uint8_t one[4] = {200, 40, 40, 255};
+    uint8_t nine[9 * 4];
+    for (int i = 0; i < 9; i++)
+        nine[4 * i] = (uint8_t)(25 * i), nine[4 * i + 1] = 90, nine[4 * i + 2] = 160,
+                 nine[4 * i + 3] = 255;
+    int32_t t1 = scene_add_texture_image(s, 1, 1, one, &e);
+    int32_t t3 = scene_add_texture_image(s, 3, 3, nine, &e);
+    cr_assert(t1 >= 0 && t3 >= 0, "%s", e.msg);
+    for (uint32_t t = 0; t < s->ntextures; t++)
+        cr_assert_geq(malloc_usable_size(s->texel_blocks[t]), 128,
+                      "texture %u's block is shorter than the line a cache fill reads", t);
+    struct material m = {.diffuse = {1, 1, 1}, .ambient = {1, 1, 1}, .ior = 1, .texture = t1};
+    uint32_t m1 = (uint32_t)scene_add_material(s, &m, &e);
+    m.texture = t3;
+    uint32_t m3 = (uint32_t)scene_add_material(s, &m, &e);
+    /* Two quads facing the camera, one per texture. */
+    const float quads[2][4][3] = {{{-2, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-2, 1, 0}},
+                                  {{0, -1, 0}, {2, -1, 0}, {2, 1, 0}, {0, 1, 0}}};
+    const float uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int q = 0; q < 2; q++) {
+        const int idx[2][3] = {{0, 1, 2}, {0, 2, 3}};
+        for (int k = 0; k < 2; k++) {
+            float v[3][3], t[3][2];
+            for (int c = 0; c < 3; c++) {
+                memcpy(v[c], quads[q][idx[k][c]], sizeof v[c]);
+                memcpy(t[c], uv[idx[k][c]], sizeof t[c]);
+            }
+            cr_assert_eq(scene_add_triangle(s, (const float(*)[3])v, NULL,
+                                            (const float(*)[2])t, q ? m3 : m1, &e),
+                         ERR_OK, "%s", e.msg);
+        }
+    }
+    const float lp[3] = {0, 0, 5}, lc[3] = {1, 1, 1};
+    cr_assert_eq(scene_add_light(s, lp, lc, 0, &e), ERR_OK);
+    s->camera = (struct camera){{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 60.0f};
+    cr_assert_eq(scene_finalize(s, &e), ERR_OK, "%s", e.msg);
+    cr_assert(s->effects & EFFECT_TEXTURE);
+
+    struct render_opts o = {0};
+    o.width = 48, o.height = 32, o.tile_w = o.tile_h = 8, o.spe.workers = 2;
+    unsigned n;
+    const struct tracer_ops *const *all = registry_all(&n);
+    struct fixture_image ref = {0};
+    for (unsigned k = 0; k < n; k++) {
+        struct tracer *t;
+        struct build_stats bs;
+        struct tracer_desc d = {0};
+        cr_assert_eq(all[k]->build(s, &d, &t, &bs, &e), ERR_OK, "%s: %s", all[k]->name, e.msg);
+        struct fixture_image im = fixture_render(all[k], t, s, &o);
+        all[k]->destroy(t);
+        if (!ref.px) {
+            ref = im;
+            continue;
+        }
+        cr_assert_eq(im.bytes, ref.bytes);
+        cr_assert(memcmp(im.px, ref.px, im.bytes) == 0, "%s renders the tiny textures unlike %s",
+                  all[k]->name, all[0]->name);
+        free(im.px);
+    }
+    free(ref.px);
+    scene_free(s);
+}

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cell/clock.h"
+#include "cell/host_alloc.h"
 #include "tracers/tracer.h"
 
 /* Largest image side accepted; a frame of 16384^2 RGBA floats is 4 GiB. */
@@ -82,14 +83,8 @@ static enum err_status run_job(struct job *job, const struct render_opts *o,
     return st;
 }
 
-static void *alloc_counter(void)
-{
-    void *p = NULL;
-    if (posix_memalign(&p, LS_LINE, LS_LINE) != 0)
-        return NULL;
-    memset(p, 0, LS_LINE);
-    return p;
-}
+/* The tile counter: one line of its own, which workers reach by line loads. */
+static void *alloc_counter(void) { return host_alloc_zeroed(LS_LINE, LS_LINE); }
 
 enum err_status frame_render(const struct tracer_ops *ops, struct tracer *t,
                              const struct scene *s, const struct render_opts *opts,
@@ -106,9 +101,10 @@ enum err_status frame_render(const struct tracer_ops *ops, struct tracer *t,
     struct job job = {.kind = JOB_RENDER, .ops = ops, .tracer = t, .scene = s, .shade = o.shade};
     uint32_t *counter = alloc_counter();
     size_t bytes = (size_t)o.width * o.height * 4 * sizeof(float);
-    void *frame = NULL;
-    if (!counter || posix_memalign(&frame, LS_LINE, bytes) != 0) {
+    void *frame = host_alloc(bytes, LS_LINE);
+    if (!counter || !frame) {
         free(counter);
+        free(frame);
         return err_set(e, ERR_NOMEM, "out of memory for a %ux%u frame", o.width, o.height);
     }
     memset(frame, 0, bytes);

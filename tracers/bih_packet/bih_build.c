@@ -26,7 +26,7 @@
 #include "cell/clock.h"
 #include "scenes/scene.h"
 #include "tracers/bih_packet/bih.h"
-#include "tracers/host_alloc.h"
+#include "cell/host_alloc.h"
 
 /* A one-sided node is made when the objects leave more than this fraction of
  * the node's extent on the split axis empty (dimensionless). */

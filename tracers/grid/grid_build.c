@@ -15,7 +15,7 @@
 #include "scenes/scene.h"
 #include "scenes/vec3.h"
 #include "tracers/grid/grid.h"
-#include "tracers/host_alloc.h"
+#include "cell/host_alloc.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 

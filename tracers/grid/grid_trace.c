@@ -42,6 +42,7 @@
 
 #include "cell/atomic.h"
 #include "cell/dma.h"
+#include "cell/host_alloc.h"
 #include "cell/sched.h"
 #include "cell/simd.h"
 #include "cell/spe.h"
@@ -957,9 +958,10 @@ void *grid_worker_begin(const struct grid_params *params, const struct hgrid_par
         return NULL;
     }
     struct grid_worker *w = calloc(1, sizeof *w);
-    void *spill = NULL;
-    if (!w || posix_memalign(&spill, 128, (size_t)SPILL_RAYS * sizeof(struct gray)) != 0) {
+    void *spill = host_alloc((size_t)SPILL_RAYS * sizeof(struct gray), 128);
+    if (!w || !spill) {
         free(w);
+        free(spill);
         spe_fail(spe, ERR_NOMEM, "grid: out of memory for a worker's spill area");
         return NULL;
     }

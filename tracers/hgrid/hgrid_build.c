@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "scenes/scene.h"
-#include "tracers/host_alloc.h"
+#include "cell/host_alloc.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 

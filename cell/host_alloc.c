@@ -1,4 +1,4 @@
-/* Build arrays, big ones on huge pages: see host_alloc.h.
+/* Main-memory arrays in whole lines, big ones on huge pages: see host_alloc.h.
  *
  * An array of HOST_ALLOC_HUGE bytes or more starts on a 2 MiB boundary and
  * is advised as transparent huge pages (madvise MADV_HUGEPAGE), which Embree
@@ -7,10 +7,8 @@
  * takes one page fault per 2 MiB instead of one per 4 KiB: a fresh forest
  * hgrid build went from 391 to 233 ms. glibc serves big blocks from its
  * heap, already faulted in, once a big block has been freed (its mmap
- * threshold rises), so repeated builds in one process gain less. Whole
- * aligns, so that a 128-byte line load at the end of an array aligned to
- * 128 stays inside it. */
-#include "tracers/host_alloc.h"
+ * threshold rises), so repeated builds in one process gain less. */
+#include "cell/host_alloc.h"
 
 #include <assert.h>
 #include <stdint.h>
@@ -20,26 +18,30 @@
 
 #define HUGE_PAGE ((size_t)2 << 20) /* bytes of an x86-64 huge page */
 
-/* What host_alloc allocates for bytes at *align (raised to a pointer's size,
- * as posix_memalign wants): whole aligns, at least one; 0 if too big. */
-static size_t alloc_size(size_t bytes, size_t *align)
+/* The alignment host_alloc uses for align: at least one line. */
+static size_t line_align(size_t align)
 {
-    assert(*align && (*align & (*align - 1)) == 0);
-    if (*align < sizeof(void *))
-        *align = sizeof(void *);
-    if (bytes > SIZE_MAX - HUGE_PAGE - *align)
+    assert(align && (align & (align - 1)) == 0);
+    return align < HOST_ALLOC_LINE ? HOST_ALLOC_LINE : align;
+}
+
+size_t host_alloc_size(size_t bytes, size_t align)
+{
+    align = line_align(align);
+    if (bytes > SIZE_MAX - HUGE_PAGE - align)
         return 0;
-    return ((bytes ? bytes : 1) + *align - 1) & ~(*align - 1);
+    return ((bytes ? bytes : 1) + align - 1) & ~(align - 1);
 }
 
 void *host_alloc(size_t bytes, size_t align)
 {
-    bytes = alloc_size(bytes, &align);
+    size_t size = host_alloc_size(bytes, align);
+    align = line_align(align);
     void *p = NULL;
-    if (!bytes)
+    if (!size)
         return NULL;
-    if (bytes >= HOST_ALLOC_HUGE && align <= HUGE_PAGE) {
-        size_t whole = (bytes + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+    if (size >= HOST_ALLOC_HUGE && align <= HUGE_PAGE) {
+        size_t whole = (size + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
         if (posix_memalign(&p, HUGE_PAGE, whole) != 0)
             return NULL;
         /* Only advice: without transparent huge pages the array is still
@@ -47,13 +49,13 @@ void *host_alloc(size_t bytes, size_t align)
         (void)madvise(p, whole, MADV_HUGEPAGE);
         return p;
     }
-    return posix_memalign(&p, align, bytes) == 0 ? p : NULL;
+    return posix_memalign(&p, align, size) == 0 ? p : NULL;
 }
 
 void *host_alloc_zeroed(size_t bytes, size_t align)
 {
     void *p = host_alloc(bytes, align);
     if (p)
-        memset(p, 0, alloc_size(bytes, &align));
+        memset(p, 0, host_alloc_size(bytes, align));
     return p;
 }

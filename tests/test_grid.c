@@ -968,6 +968,79 @@ Test(grid_trace, random_soup) { soup_case("soup", 0.0f, 10.0f, 1); }
 Test(grid_trace, random_soup_tiny_scale) { soup_case("soup 1e-3", -4e-4f, 1e-3f, 2); }
 Test(grid_trace, random_soup_huge_scale) { soup_case("soup 1e5", -3e4f, 1e5f, 3); }
 Test(grid_trace, random_soup_far_from_origin) { soup_case("soup +1e4", 1e4f, 10.0f, 4); }
+/* An extent of 1e38 is still a float: the grid builds over it and agrees.
+ * The triangles are small and near the origin (with two far away that make
+ * the extent): a triangle test itself overflows when a triangle's edges are
+ * near 1e38, in every tracer and in Embree, so that is not what this asks. */
+Test(grid_trace, extent_near_float_max)
+{
+    struct scene *s = soup("soup in 1e38", 300, -5.0f, 10.0f, 0.2f, 5);
+    const float far[2] = {-5e37f, 5e37f};
+    for (int k = 0; k < 2; k++) {
+        const float a[3] = {far[k], far[k], far[k]}, b[3] = {far[k] + 1, far[k], far[k]},
+                    c[3] = {far[k], far[k] + 1, far[k]};
+        fixture_tri(s, a, b, c);
+    }
+    fixture_scene_end(s);
+    enum { N = 1500 };
+    struct ray *rays = calloc(N, sizeof *rays);
+    struct rng r = {55};
+    for (int i = 0; i < N; i++) {
+        float o[3], d[3];
+        for (int a = 0; a < 3; a++)
+            o[a] = rng_uniform(&r, -6.0f, 6.0f);
+        rng_dir(&r, d);
+        rays[i] = fixture_ray(o, d, 0.0f, INFINITY, i % 5 ? RAY_PRIMARY : RAY_SHADOW);
+    }
+    const struct tracer_desc configs[] = {{0}, {.grid_lambda = 64.0f}, {.watertight = true}};
+    for (size_t c = 0; c < sizeof configs / sizeof configs[0]; c++) {
+        struct grid_params p = grid_planes(s, &configs[c]);
+        cr_assert(p.hi[0] - p.lo[0] > 9e37f, "the grid spans the far triangles");
+        check_rays("soup in 1e38", s, &configs[c], rays, N, 0.05);
+    }
+    free(rays);
+    scene_free(s);
+}
+
+/* A scene whose extent is not a float (finite coordinates of +-3e38 differ
+ * by 6e38) made the resolution NaN, the cell count wrap and the build write
+ * past its arrays. Both grids refuse it by name, and so do they a scene too
+ * small for float cells; the BIH builds over both. */
+Test(grid_trace, extent_beyond_float_range_is_refused)
+{
+    const struct {
+        float lo, hi;
+        const char *says;
+    } cases[] = {{-3e38f, 3e38f, "more than a float holds"},
+                 {-3e38f, 1e38f, "more than a float holds"},
+                 {1e-41f, 3e-41f, "smaller than float's normal range"}};
+    const struct tracer_ops *ops[] = {&grid_tracer, &hgrid_tracer};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        struct scene *s = fixture_scene_begin("extreme extent");
+        const float a[3] = {cases[k].lo, cases[k].lo, 0}, b[3] = {cases[k].hi, cases[k].lo, 0},
+                    c[3] = {0, cases[k].hi, cases[k].hi};
+        fixture_tri(s, a, b, c);
+        fixture_scene_end(s);
+        for (size_t t = 0; t < 2; t++) {
+            struct tracer *tr = NULL;
+            struct build_stats bs;
+            struct tracer_desc d = {0};
+            struct err e = {0};
+            cr_assert_eq(ops[t]->build(s, &d, &tr, &bs, &e), ERR_INPUT,
+                         "%s over %g..%g: %s", ops[t]->name, (double)cases[k].lo,
+                         (double)cases[k].hi, e.msg);
+            cr_assert(strstr(e.msg, cases[k].says), "%s: '%s'", ops[t]->name, e.msg);
+            cr_assert_null(tr);
+        }
+        struct tracer *tr = NULL;
+        struct build_stats bs;
+        struct tracer_desc d = {0};
+        struct err e = {0};
+        cr_assert_eq(bih_tracer.build(s, &d, &tr, &bs, &e), ERR_OK, "bih: %s", e.msg);
+        bih_tracer.destroy(tr);
+        scene_free(s);
+    }
+}
 
 /* A large quad across many cells in front of (or behind) small triangles in
  * later cells. The rays run nearly parallel to the quad, so the quad is in
@@ -1878,7 +1951,7 @@ static struct scene *spherebox(void)
 {
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load("spherebox:tris=5000", &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load("spherebox:tris=5000", NULL, &s, &e), ERR_OK, "%s", e.msg);
     return s;
 }
 

@@ -23,7 +23,9 @@
  * (entry cell, accumulated boundary distances) never misses a triangle. */
 #define CELL_PAD GRID_CELL_PAD
 /* The grid box is padded by this fraction of the scene's largest extent. */
-#define BOX_PAD 1e-5f
+#define BOX_PAD 1e-5
+/* No axis of the grid box is thinner than this fraction of the largest. */
+#define THIN 1e-3
 
 struct ref {
     uint32_t cell, tri;
@@ -98,7 +100,7 @@ static void choose_resolution(vec3 ext, uint32_t ntris, float lambda, uint32_t m
         uint64_t cells = 1;
         for (int a = 0; a < 3; a++) {
             double r = floor((double)v3_get(ext, a) * k + 0.5);
-            res[a] = (int32_t)(r < 1 ? 1 : r > GRID_MAX_RES ? GRID_MAX_RES : r);
+            res[a] = (int32_t)(!(r >= 1) ? 1 : r > GRID_MAX_RES ? GRID_MAX_RES : r);
             cells *= (uint64_t)res[a];
         }
         if (cells <= max_cells)
@@ -123,7 +125,10 @@ void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, 
 void grid_pad_lane(struct grid_packet *p, int k, const struct grid_params *gp)
 {
     for (int a = 0; a < 3; a++) {
-        float v = gp->hi[a] + 1.0f + fabsf(gp->hi[a]);
+        /* Beyond the grid box; at most FLT_MAX, so that no lane holds an
+         * infinity (the box's corner can be near FLT_MAX). */
+        float h = gp->hi[a];
+        float v = h > 0.25f * FLT_MAX ? FLT_MAX : h + 1.0f + fabsf(h);
         p->v0[a][k] = v;
         p->e1[a][k] = p->e2[a][k] = gp->watertight ? v : 0.0f;
     }
@@ -231,6 +236,52 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
     return code;
 }
 
+/* The grid's box: the scene's bounds padded by BOX_PAD of its largest
+ * extent (and a few ulps of its magnitude), each axis at least THIN of the
+ * largest extent thick. Worked in double, then checked as float, which is
+ * what the DDA computes in: an extent that overflows a float (coordinates
+ * of +-3e38 are finite, their difference is not) would make the resolution
+ * NaN, the cell count wrap and the build write past its arrays; a cell
+ * size below float's normal range would make its reciprocal infinite.
+ * Such a scene is refused; the BIH and Embree trace it. */
+static enum err_status grid_box(const struct scene *s, struct grid_params *p, struct err *e)
+{
+    double lo[3], hi[3], big = 0.0, mag = 0.0;
+    for (int a = 0; a < 3; a++) {
+        lo[a] = s->ntris ? (double)s->bounds_lo[a] : -1.0;
+        hi[a] = s->ntris ? (double)s->bounds_hi[a] : 1.0;
+        big = max_d(big, hi[a] - lo[a]);
+        mag = max_d(mag, max_d(fabs(lo[a]), fabs(hi[a])));
+    }
+    if (!(big > 0.0))
+        big = max_d(1.0, mag);
+    /* A flat scene still needs cells of some thickness. */
+    const double pad = big * BOX_PAD + 4.0 * (double)FLT_EPSILON * mag, thin = big * THIN;
+    for (int a = 0; a < 3; a++) {
+        double l = lo[a] - pad, h = hi[a] + pad;
+        if (h - l < thin) {
+            double mid = 0.5 * (l + h);
+            l = mid - 0.5 * thin;
+            h = mid + 0.5 * thin;
+        }
+        p->lo[a] = (float)l;
+        p->hi[a] = (float)h;
+        const float ext = p->hi[a] - p->lo[a];
+        if (!isfinite(p->lo[a]) || !isfinite(p->hi[a]) || !isfinite(ext))
+            return err_set(e, ERR_INPUT,
+                           "grid: scene '%s' spans %.4g along %c (from %.4g to %.4g), more than "
+                           "a float holds (%.4g): the grid's arithmetic would overflow; rescale "
+                           "the scene (bih and embree trace it as it is)",
+                           s->name, h - l, "xyz"[a], l, h, (double)FLT_MAX);
+        if (!(ext / (float)GRID_MAX_RES >= FLT_MIN))
+            return err_set(e, ERR_INPUT,
+                           "grid: scene '%s' spans only %.4g along %c: its cells would be "
+                           "smaller than float's normal range (%.4g); rescale the scene",
+                           s->name, (double)ext, "xyz"[a], (double)FLT_MIN);
+    }
+    return ERR_OK;
+}
+
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
                            struct err *e)
 {
@@ -239,29 +290,10 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     uint32_t max_cells = desc->grid_max_cells ? desc->grid_max_cells : GRID_DEFAULT_MAX_CELLS;
     bool watertight = desc->watertight;
 
-    vec3 lo = v3_load(s->bounds_lo), hi = v3_load(s->bounds_hi);
-    if (s->ntris == 0)
-        lo = v3(-1, -1, -1), hi = v3(1, 1, 1);
+    if (grid_box(s, &g->p, e) != ERR_OK)
+        return e->status;
+    vec3 lo = v3_load(g->p.lo), hi = v3_load(g->p.hi);
     vec3 ext = v3_sub(hi, lo);
-    float big = v3_maxc(ext);
-    if (!(big > 0.0f))
-        big = fmaxf(1.0f, v3_maxc(v3_max(v3_neg(lo), hi)));
-    /* A flat scene still needs cells of some thickness. */
-    float pad = big * BOX_PAD + 4.0f * FLT_EPSILON * v3_maxc(v3_max(v3_neg(lo), hi));
-    float thin = big * 1e-3f;
-    for (int a = 0; a < 3; a++) {
-        float l = v3_get(lo, a) - pad, h = v3_get(hi, a) + pad;
-        if (h - l < thin) {
-            float mid = 0.5f * (l + h);
-            l = mid - 0.5f * thin;
-            h = mid + 0.5f * thin;
-        }
-        g->p.lo[a] = l;
-        g->p.hi[a] = h;
-    }
-    lo = v3_load(g->p.lo);
-    hi = v3_load(g->p.hi);
-    ext = v3_sub(hi, lo);
     int32_t res[3];
     choose_resolution(ext, s->ntris, lambda, max_cells, res);
     uint32_t ncells = (uint32_t)res[0] * (uint32_t)res[1] * (uint32_t)res[2];
@@ -342,6 +374,15 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     uint64_t npackets = 0;
     for (uint32_t c = 0; c < ncells; c++)
         npackets += (count[c] + 3) / 4;
+    if (npackets > UINT32_MAX / 4) { /* lanes are numbered in 32 bits below */
+        free(count);
+        free(refs.r);
+        grid_free(g);
+        return err_set(e, ERR_LIMIT,
+                       "grid build: %llu triangle packets (%zu references), more than this "
+                       "build numbers; lower --grid-lambda",
+                       (unsigned long long)npackets, refs.n);
+    }
     g->packets = host_alloc((size_t)npackets * sizeof *g->packets, 128);
     uint32_t *fill = calloc(ncells + 1, sizeof *fill);
     if (!g->packets || !fill) {

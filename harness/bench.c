@@ -88,7 +88,7 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
     a.build_ms = times, a.render_ms = times + repeats, a.trace_ms = times + 2 * repeats;
     b.build_ms = times + 3 * repeats, b.render_ms = times + 4 * repeats;
     b.trace_ms = times + 5 * repeats;
-    enum err_status st = run_setup(c->scene, a.name, &c->desc, &a.s, e);
+    enum err_status st = run_setup(c->scene, &c->load, a.name, &c->desc, &a.s, e);
     if (st == ERR_OK)
         st = run_setup_same_scene(&a.s, b.name, &c->desc, &b.s, e);
     struct render_opts o = c->render;

@@ -23,7 +23,8 @@ enum opt_id {
     OPT_BLOCK_SKIP,
     OPT_WATERTIGHT, OPT_GRID_LAMBDA,
     OPT_GRID_MAX_CELLS, OPT_HGRID_THRESHOLD, OPT_BIH_LEAF, OPT_REPEATS, OPT_WARMUP, OPT_QUICK,
-    OPT_ONLY, OPT_TILES, OPT_VS, OPT_EMBREE_MAX_ISA, OPT_WORST, OPT_HELP,
+    OPT_ONLY, OPT_TILES, OPT_VS, OPT_EMBREE_MAX_ISA, OPT_WORST, OPT_IMPORT_TIMEOUT,
+    OPT_IMPORT_MEMORY, OPT_ALLOW_OUTSIDE, OPT_HELP,
 };
 
 struct opt {
@@ -89,6 +90,12 @@ static const struct opt opts[] = {
      "Embree references: widest instruction set, one of" EMBREE_ISA_LIST " (grid: sse4.2)"},
     {"worst", OPT_WORST, "FILE", CMD_VERIFY,
      "where to write the worst disagreeing rays (default verify-worst.json)"},
+    {"import-timeout", OPT_IMPORT_TIMEOUT, "S", CMD_TRACING,
+     "mesh files: seconds the importer (a child process) may take (default 30)"},
+    {"import-memory", OPT_IMPORT_MEMORY, "MB", CMD_TRACING,
+     "mesh files: resident memory the importer may use (default: half the machine's)"},
+    {"allow-outside-textures", OPT_ALLOW_OUTSIDE, NULL, CMD_TRACING,
+     "mesh files: read textures and other files they name outside their folder"},
     {"help", OPT_HELP, NULL, CMD_ALL, "this help"},
 };
 #define NOPTS (sizeof opts / sizeof opts[0])
@@ -259,6 +266,16 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
         d->embree_max_isa = v;
         return ERR_OK;
     case OPT_WORST: c->worst = v; return ERR_OK;
+    case OPT_IMPORT_TIMEOUT: {
+        float seconds = 0.0f;
+        if (parse_float(o->name, v, 0.1, 86400.0, &seconds, e) != ERR_OK)
+            return e->status;
+        c->load.import_timeout_s = (double)seconds;
+        return ERR_OK;
+    }
+    case OPT_IMPORT_MEMORY:
+        return parse_uint(o->name, v, 64, 16u << 20, &c->load.import_memory_mb, e);
+    case OPT_ALLOW_OUTSIDE: c->load.allow_outside_files = true; return ERR_OK;
     case OPT_HELP: c->help = true; return ERR_OK;
     }
     return err_set(e, ERR_USAGE, "internal: option --%s has no handler", o->name);

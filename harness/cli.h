@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "cell/err.h"
+#include "scenes/scene.h"
 #include "tracers/frame.h"
 #include "tracers/tracer.h"
 
@@ -31,6 +32,7 @@ struct cli {
     const char *tracer;       /* --tracer; default "grid" */
     struct render_opts render; /* --width --height --depth --workers --tile --dma --offset ... */
     struct tracer_desc desc;  /* --no-microcache --grid-lambda ... */
+    struct scene_load_desc load; /* --import-timeout --import-memory --allow-outside-textures */
     unsigned spes;            /* --spes: SPEs of the modelled Cell (default 6, a PS3) */
     const char *out;          /* --out: image file, or results folder for figures */
     const char *vs;           /* --vs: bench opponent (default "embree") */

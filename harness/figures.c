@@ -443,7 +443,7 @@ enum err_status figures_fig5(struct figures_ctx *f, struct err *e)
     enum err_status st = ERR_OK;
     for (size_t i = 0; st == ERR_OK && i < FIGURES_NSCENES; i++) {
         struct run_setup s, b;
-        st = run_setup(figures_scenes[i], "embree", &f->cli->desc, &s, e);
+        st = run_setup(figures_scenes[i], NULL, "embree", &f->cli->desc, &s, e);
         if (st != ERR_OK)
             break;
         struct render_opts o = figures_opts(f, FIG5_DEPTH);
@@ -641,7 +641,7 @@ void figures_ctx_init(struct figures_ctx *f, const struct cli *c)
 {
     memset(f, 0, sizeof *f);
     f->cli = c;
-    f->dir = c->out ? c->out : "results";
+    f->dir = figures_out_folder(c);
     f->quick = c->quick;
     f->width = c->render.width ? c->render.width : (c->quick ? QUICK_W : FRAME_DEFAULT_W);
     f->height = c->render.height ? c->render.height : (c->quick ? QUICK_H : FRAME_DEFAULT_H);
@@ -725,6 +725,8 @@ static enum err_status assemble(const struct figures_ctx *f, const char *loadavg
     figures_text_free(&h);
     return st;
 }
+
+const char *figures_out_folder(const struct cli *c) { return c->out ? c->out : "results"; }
 
 enum err_status cmd_figures(const struct cli *c, struct err *e)
 {

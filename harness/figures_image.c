@@ -115,7 +115,7 @@ enum err_status figures_images(struct figures_ctx *f, struct err *e)
     for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
         struct run_setup ref;
         struct img ref_img = {0};
-        st = run_setup(figures_scenes[s], "embree", &f->cli->desc, &ref, e);
+        st = run_setup(figures_scenes[s], NULL, "embree", &f->cli->desc, &ref, e);
         struct render_opts o = figures_opts(f, IMAGES_DEPTH);
         if (st == ERR_OK)
             st = render_image(f, &ref, &o, &ref_img, &cmp[s][3].rays, NULL, e);
@@ -284,7 +284,7 @@ enum err_status figures_fig7(struct figures_ctx *f, struct err *e)
     memset(d, 0, sizeof d);
     struct run_setup s;
     if (st == ERR_OK)
-        st = run_setup(FIG7_SCENE, FIG7_TRACER, &f->cli->desc, &s, e);
+        st = run_setup(FIG7_SCENE, NULL, FIG7_TRACER, &f->cli->desc, &s, e);
     else
         memset(&s, 0, sizeof s);
     figures_begin(f, ND);
@@ -353,9 +353,9 @@ enum err_status figures_fig7(struct figures_ctx *f, struct err *e)
             figures_cat(&gp, "set title 'depth %u%s: %llu rays, %s'\n", depths[i],
                         depths[i] == 0 ? " (ray casting)" : "", (unsigned long long)rays[i],
                         psnr);
-            figures_cat(&gp, "plot '%s/images/fig7_spherebox_depth%u.png' binary filetype=png "
+            figures_cat(&gp, "plot 'images/fig7_spherebox_depth%u.png' binary filetype=png "
                              "with rgbimage\n",
-                        f->dir, depths[i]);
+                        depths[i]);
         }
         figures_cat(&gp, "unset multiplot\n");
         st = gp.failed ? nomem(e)
@@ -456,7 +456,7 @@ enum err_status figures_accuracy(struct figures_ctx *f, struct err *e)
         memset(&grid, 0, sizeof grid);
         memset(&wt, 0, sizeof wt);
         struct img ref_img = {0};
-        st = run_setup(figures_scenes[s], "embree", &f->cli->desc, &ref, e);
+        st = run_setup(figures_scenes[s], NULL, "embree", &f->cli->desc, &ref, e);
         struct render_opts ro = figures_opts(f, ACC_REF_DEPTH);
         ro.shade.min_weight = -1.0f; /* every ray */
         if (st == ERR_OK)

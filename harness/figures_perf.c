@@ -82,7 +82,7 @@ enum err_status figures_fig2(struct figures_ctx *f, struct err *e)
         return set_fail(e);
     }
     struct run_setup base;
-    enum err_status st = run_setup(FIG2_SCENE, "grid", &f->cli->desc, &base, e);
+    enum err_status st = run_setup(FIG2_SCENE, NULL, "grid", &f->cli->desc, &base, e);
     figures_begin(f, 3 * (nw * (f->warmup + f->repeats) + 1));
     const struct cost_model *m = cost_paper();
     for (unsigned t = 0; st == ERR_OK && t < 3; t++) {
@@ -446,7 +446,7 @@ enum err_status figures_fig6(struct figures_ctx *f, struct err *e)
     for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
         struct run_setup su[FIGURES_NTRACERS];
         memset(su, 0, sizeof su);
-        st = run_setup(figures_scenes[s], figures_tracers[0], &descs[0], &su[0], e);
+        st = run_setup(figures_scenes[s], NULL, figures_tracers[0], &descs[0], &su[0], e);
         figures_step(f, "build");
         for (unsigned t = 1; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
             st = run_setup_same_scene(&su[0], figures_tracers[t], &descs[t], &su[t], e);
@@ -796,7 +796,7 @@ enum err_status figures_fig8(struct figures_ctx *f, struct err *e)
         return set_fail(e);
     struct run_setup su[FIGURES_NTRACERS];
     memset(su, 0, sizeof su);
-    enum err_status st = run_setup(FIG8_SCENE, figures_tracers[0], &f->cli->desc, &su[0], e);
+    enum err_status st = run_setup(FIG8_SCENE, NULL, figures_tracers[0], &f->cli->desc, &su[0], e);
     for (unsigned t = 1; st == ERR_OK && t < FIGURES_NTRACERS; t++)
         st = run_setup_same_scene(&su[0], figures_tracers[t], &f->cli->desc, &su[t], e);
     figures_begin(f, FIG8_DEPTHS * FIGURES_NTRACERS * (f->warmup + f->repeats_slow));
@@ -1178,7 +1178,7 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
     enum err_status st = ERR_OK;
     for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
         struct scene *scene = NULL;
-        st = scene_load(figures_scenes[s], &scene, e);
+        st = scene_load(figures_scenes[s], NULL, &scene, e);
         for (unsigned t = 0; st == ERR_OK && t < 2; t++) {
             struct run_setup su[NSWITCH + 1];
             struct run_setup host = {.scene = scene};

@@ -29,23 +29,32 @@ struct img {
 enum err_status img_write(const char *path, const float *pixels, uint32_t width,
                           uint32_t height, uint32_t channels, struct err *e);
 
+/* ERR_USAGE naming path unless OpenImageIO has a writer for its extension. */
+enum err_status img_check_format(const char *path, struct err *e);
+
 /* Reads any image OpenImageIO knows into *out (channels as in the file;
  * img_free releases it). A missing or malformed file is ERR_INPUT, with the
  * path and OpenImageIO's message. */
 enum err_status img_read(const char *path, struct img *out, struct err *e);
 
-/* Reads an image as RGBA8 (grey and RGB expanded, alpha 255 if absent), for textures.
- * *rgba is malloc'd, top row first; the caller frees it with free(). */
-enum err_status img_read_rgba8(const char *path, uint8_t **rgba, uint32_t *width,
-                               uint32_t *height, struct err *e);
+/* Reads an image as RGBA8 (grey and RGB expanded, alpha 255 if absent), for
+ * textures. *rgba is malloc'd, top row first; the caller frees it with
+ * free(). An image of more than max_texels pixels is ERR_INPUT, found from
+ * its header before anything is decoded or allocated for it. */
+enum err_status img_read_rgba8(const char *path, uint64_t max_texels, uint8_t **rgba,
+                               uint32_t *width, uint32_t *height, struct err *e);
 
 /* As img_read_rgba8, from an image file held in memory (a PNG or JPEG embedded
  * in a glTF binary). format ("png", "jpg"; NULL or "" if unknown) picks the
  * reader to try first, then every reader that can read from memory is tried;
  * name says in error messages where the bytes came from. */
 enum err_status img_read_rgba8_memory(const void *data, size_t size, const char *format,
-                                      const char *name, uint8_t **rgba, uint32_t *width,
-                                      uint32_t *height, struct err *e);
+                                      const char *name, uint64_t max_texels, uint8_t **rgba,
+                                      uint32_t *width, uint32_t *height, struct err *e);
+
+/* Has OpenImageIO decode on the calling thread only. A forked child needs
+ * it: the thread pool its parent may have started did not come along. */
+void img_use_one_thread(void);
 
 /* Differences of two images of the same size over their first channels
  * (the smaller channel count), from OpenImageIO's ImageBufAlgo::compare. */

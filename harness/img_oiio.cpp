@@ -25,6 +25,7 @@ extern "C" {
 #include "cell/err.h"
 }
 #include "harness/img.h"
+#include "harness/outpath.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
@@ -64,7 +65,6 @@ constexpr uint64_t IMG_MAX_VALUES = uint64_t(1) << 31;
 /* More channels than any image this project writes or reads sensibly. */
 constexpr uint32_t IMG_MAX_CHANNELS = 64;
 /* Attempts at finding an unused temporary name before giving up. */
-constexpr int IMG_TEMP_ATTEMPTS = 100;
 
 struct malloc_deleter {
     void operator()(void *p) const { std::free(p); }
@@ -144,36 +144,19 @@ std::string folder_of(const std::string &path)
     return slash == 0 ? std::string("/") : path.substr(0, slash);
 }
 
-/* Creates an unused file beside path (same folder, hidden, same extension so
- * nothing that looks at names is confused) and returns its name. Names mix
- * the process, the thread and the clock; O_EXCL makes a clash a retry, not a
- * shared file. */
+/* A new, empty file beside path (outpath_temp: same folder, hidden, same
+ * extension, never an existing file or a planted link); its name to tmp. */
 bool make_temp(const std::string &path, std::string &tmp, int &err_no)
 {
-    size_t slash = path.find_last_of('/');
-    std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-    std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    size_t dot = base.find_last_of('.');
-    std::string ext = dot == std::string::npos ? std::string() : base.substr(dot);
-    for (int attempt = 0; attempt < IMG_TEMP_ATTEMPTS; attempt++) {
-        struct timespec ts;
-        clock_gettime(CLOCK_MONOTONIC, &ts);
-        char tag[96];
-        std::snprintf(tag, sizeof tag, ".tmp-%ld-%ld-%lx-%d", (long)getpid(), (long)gettid(),
-                      (unsigned long)ts.tv_nsec, attempt);
-        tmp = dir + "." + base + tag + ext;
-        int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            close(fd);
-            return true;
-        }
-        if (errno != EEXIST) {
-            err_no = errno;
-            return false;
-        }
+    char name[4200];
+    int fd = outpath_temp(path.c_str(), name, sizeof name);
+    if (fd < 0) {
+        err_no = errno;
+        return false;
     }
-    err_no = EEXIST;
-    return false;
+    close(fd);
+    tmp = name;
+    return true;
 }
 
 /* Flushes a closed file's data to disk, so the rename that follows cannot
@@ -307,13 +290,16 @@ enum err_status read_impl(const char *path, struct img *out, struct err *e)
 
 /* Reads an opened image as RGBA8: grey is replicated, a missing alpha is 255,
  * channels beyond colour and alpha are dropped. */
-enum err_status rgba8_from(ImageInput &in, const char *name, uint8_t **rgba, uint32_t *width,
-                           uint32_t *height, struct err *e)
+enum err_status rgba8_from(ImageInput &in, const char *name, uint64_t max_texels, uint8_t **rgba,
+                           uint32_t *width, uint32_t *height, struct err *e)
 {
     const ImageSpec &spec = in.spec();
     uint64_t n = 0;
     if (check_spec(name, spec, &n, e) != ERR_OK)
         return e ? e->status : ERR_INPUT;
+    if (uint64_t(spec.width) * uint64_t(spec.height) > max_texels)
+        return err_set(e, ERR_INPUT, "image '%s' is %dx%d, more than %llu texels; not decoded",
+                       name, spec.width, spec.height, (unsigned long long)max_texels);
     const int nch = spec.nchannels;
     auto raw = malloc_array<uint8_t>(n);
     if (!in.read_image(0, 0, 0, nch, TypeDesc::UINT8, raw.get())) {
@@ -376,8 +362,8 @@ enum err_status img_read(const char *path, struct img *out, struct err *e)
     return guarded(e, path ? path : "img_read", [&] { return read_impl(path, out, e); });
 }
 
-enum err_status img_read_rgba8(const char *path, uint8_t **rgba, uint32_t *width,
-                               uint32_t *height, struct err *e)
+enum err_status img_read_rgba8(const char *path, uint64_t max_texels, uint8_t **rgba,
+                               uint32_t *width, uint32_t *height, struct err *e)
 {
     *rgba = nullptr;
     *width = *height = 0;
@@ -390,13 +376,13 @@ enum err_status img_read_rgba8(const char *path, uint8_t **rgba, uint32_t *width
             std::string why = global_error();
             return err_set(e, ERR_INPUT, "cannot read image '%s': %s", path, why.c_str());
         }
-        return rgba8_from(*in, path, rgba, width, height, e);
+        return rgba8_from(*in, path, max_texels, rgba, width, height, e);
     });
 }
 
 enum err_status img_read_rgba8_memory(const void *data, size_t size, const char *format,
-                                      const char *name, uint8_t **rgba, uint32_t *width,
-                                      uint32_t *height, struct err *e)
+                                      const char *name, uint64_t max_texels, uint8_t **rgba,
+                                      uint32_t *width, uint32_t *height, struct err *e)
 {
     *rgba = nullptr;
     *width = *height = 0;
@@ -420,7 +406,7 @@ enum err_status img_read_rgba8_memory(const void *data, size_t size, const char 
             return err_set(e, ERR_INPUT, "cannot decode image '%s' (%zu bytes in memory): %s",
                            label, size, why.c_str());
         }
-        return rgba8_from(*in, label, rgba, width, height, e);
+        return rgba8_from(*in, label, max_texels, rgba, width, height, e);
     });
 }
 
@@ -523,6 +509,26 @@ void img_free(struct img *im)
         return;
     std::free(im->pixels);
     *im = img{0, 0, 0, nullptr};
+}
+
+enum err_status img_check_format(const char *path, struct err *e)
+{
+    return guarded(e, path ? path : "img_check_format", [&]() -> enum err_status {
+        if (!path || !*path)
+            return err_set(e, ERR_USAGE, "img_check_format: no file name given");
+        if (!ImageOutput::create(std::string(path))) {
+            std::string why = global_error();
+            return err_set(e, ERR_USAGE, "cannot write image '%s': no image format for its "
+                                         "extension (%s)", path, why.c_str());
+        }
+        return ERR_OK;
+    });
+}
+
+void img_use_one_thread(void)
+{
+    OIIO::attribute("threads", 1);
+    OIIO::attribute("exr_threads", -1); /* OpenEXR's own pool: none */
 }
 
 } // extern "C"

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "harness/outpath.h"
 #include "harness/provenance.h"
 #include "harness/run.h"
 
@@ -41,10 +42,17 @@ enum err_status results_open(struct results_file *rf, const char *dir, const cha
     memset(rf, 0, sizeof *rf);
     if (snprintf(rf->path, sizeof rf->path, "%s/%s", dir, name) >= (int)sizeof rf->path)
         return err_set(e, ERR_USAGE, "path too long: '%s/%s'", dir, name);
-    snprintf(rf->tmp_path, sizeof rf->tmp_path, "%s.tmp%ld", rf->path, (long)getpid());
-    rf->f = fopen(rf->tmp_path, "w");
-    if (!rf->f)
-        return err_set(e, ERR_IO, "cannot write '%s': %s", rf->tmp_path, strerror(errno));
+    int fd = outpath_temp(rf->path, rf->tmp_path, sizeof rf->tmp_path);
+    if (fd < 0)
+        return err_set(e, ERR_IO, "cannot write '%s': cannot create a file beside it: %s",
+                       rf->path, strerror(errno));
+    rf->f = fdopen(fd, "w");
+    if (!rf->f) {
+        int err = errno;
+        close(fd);
+        remove(rf->tmp_path);
+        return err_set(e, ERR_IO, "cannot write '%s': %s", rf->path, strerror(err));
+    }
     return ERR_OK;
 }
 
@@ -107,12 +115,21 @@ enum err_status results_json_write(const char *dir, const char *name, cJSON *j, 
     return results_close(&rf, e);
 }
 
-/* Runs gnuplot on script; its output goes to our stderr. */
-static enum err_status run_gnuplot(const char *script, struct err *e)
+/* Runs gnuplot on script (a name in dir) with dir as its working folder, so
+ * that scripts name their data and outputs relative to their own folder and
+ * no path a user gave ever appears inside a script. Its output goes to our
+ * stderr. */
+static enum err_status run_gnuplot(const char *dir, const char *script, struct err *e)
 {
     char *argv[] = {"gnuplot", (char *)script, NULL};
     pid_t pid;
-    int rc = posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ);
+    posix_spawn_file_actions_t actions;
+    if (posix_spawn_file_actions_init(&actions) != 0)
+        return err_set(e, ERR_NOMEM, "cannot run gnuplot: out of memory");
+    int rc = posix_spawn_file_actions_addchdir_np(&actions, dir);
+    if (rc == 0)
+        rc = posix_spawnp(&pid, "gnuplot", &actions, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
     if (rc != 0)
         return err_set(e, ERR_EXTERNAL, "cannot run gnuplot: %s (install gnuplot-nox: make deps)",
                        strerror(rc));
@@ -143,24 +160,34 @@ enum err_status results_plot(const char *dir, const char *stem, const char *data
     provenance_line(&p, line, sizeof line);
     /* The script plots to whatever terminal and output the caller sets, so
      * one script serves the PNG and the SVG and a user can rerun it. */
-    fprintf(gp.f, "# %s\n# gnuplot -e \"set terminal pngcairo; set output 'x.png'\" %s\n",
+    fprintf(gp.f,
+            "# %s\n# run in this folder: gnuplot -e \"set terminal pngcairo; set output "
+            "'x.png'\" %s\n",
             line, name);
-    fprintf(gp.f, "datafile = '%s/%s'\n%s\n", dir, datafile, body);
+    fprintf(gp.f, "datafile = '%s'\n%s\n", datafile, body);
     st = results_close(&gp, e);
     for (size_t i = 0; st == ERR_OK && i < sizeof outputs / sizeof outputs[0]; i++) {
-        char out[1100], tmp[1120], wrapper_name[300];
+        /* Every name inside a script is one of ours, relative to dir. */
+        char out[1100], tmp[1200], wrapper_name[300];
         snprintf(out, sizeof out, "%s/%s.%s", dir, stem, outputs[i].ext);
-        snprintf(tmp, sizeof tmp, "%s.tmp%ld", out, (long)getpid());
+        int fd = outpath_temp(out, tmp, sizeof tmp);
+        if (fd < 0) {
+            st = err_set(e, ERR_IO, "cannot write '%s': cannot create a file beside it: %s", out,
+                         strerror(errno));
+            break;
+        }
+        close(fd); /* gnuplot writes it; it exists, so nothing can be planted in its place */
+        const char *tmp_name = strrchr(tmp, '/') ? strrchr(tmp, '/') + 1 : tmp;
         snprintf(wrapper_name, sizeof wrapper_name, "%s.%s.run.gp", stem, outputs[i].ext);
         struct results_file w;
         st = results_open(&w, dir, wrapper_name, e);
-        if (st != ERR_OK)
-            break;
-        fprintf(w.f, "set terminal %s\nset output '%s'\nload '%s'\nset output\n",
-                outputs[i].terminal, tmp, gp.path);
-        st = results_close(&w, e);
+        if (st == ERR_OK) {
+            fprintf(w.f, "set terminal %s\nset output '%s'\nload '%s'\nset output\n",
+                    outputs[i].terminal, tmp_name, name);
+            st = results_close(&w, e);
+        }
         if (st == ERR_OK)
-            st = run_gnuplot(w.path, e);
+            st = run_gnuplot(dir, wrapper_name, e);
         remove(w.path);
         if (st == ERR_OK && rename(tmp, out) != 0)
             st = err_set(e, ERR_IO, "cannot rename to '%s': %s", out, strerror(errno));

@@ -10,11 +10,12 @@
 
 #include "cell/err.h"
 
-/* A file being written: data goes to tmp_path until results_close renames it. */
+/* A file being written: data goes to tmp_path (a new file, see
+ * outpath_temp) until results_close renames it. */
 struct results_file {
     FILE *f;
     char path[1024];
-    char tmp_path[1040];
+    char tmp_path[1100];
 };
 
 /* Creates folder (and its parents) if missing. */
@@ -43,8 +44,10 @@ void results_json_number_or_null(cJSON *j, const char *key, double v);
 enum err_status results_json_write(const char *dir, const char *name, cJSON *j, struct err *e);
 
 /* Writes the gnuplot script dir/stem.gp, whose body plots to the terminal
- * the caller leaves unset, then runs it twice: to stem.png (pngcairo) and
- * stem.svg. The body may use the variable `datafile`. */
+ * the caller leaves unset, then runs it twice, in dir: to stem.png
+ * (pngcairo) and stem.svg. The body may use the variable `datafile` (the
+ * name datafile, relative to dir) and must name other files relative to
+ * dir: no path from the command line goes into a script. */
 enum err_status results_plot(const char *dir, const char *stem, const char *datafile,
                              const char *body, struct err *e);
 

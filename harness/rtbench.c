@@ -7,6 +7,8 @@
 
 #include "harness/cli.h"
 #include "harness/commands.h"
+#include "harness/img.h"
+#include "harness/outpath.h"
 #include "harness/run.h"
 #include "harness/table1.h"
 #include "scenes/scene.h"
@@ -30,7 +32,7 @@ static enum err_status cmd_scenes(const struct cli *c, struct err *e)
         printf("%-10s %10s  %-28s %s\n", "scene", "triangles", "effects", "character");
     for (unsigned i = 0; i < n; i++) {
         struct scene *s = NULL;
-        enum err_status st = scene_load(b[i].name, &s, e);
+        enum err_status st = scene_load(b[i].name, NULL, &s, e);
         if (st != ERR_OK) {
             cJSON_Delete(list);
             return st;
@@ -94,7 +96,7 @@ static void print_render(const struct run_setup *s, const struct render_opts *o,
 static enum err_status cmd_render(const struct cli *c, struct err *e)
 {
     struct run_setup s;
-    enum err_status st = run_setup(c->scene, c->tracer, &c->desc, &s, e);
+    enum err_status st = run_setup(c->scene, &c->load, c->tracer, &c->desc, &s, e);
     if (st != ERR_OK)
         return st;
     struct run_render r;
@@ -147,6 +149,25 @@ static enum err_status cmd_table1(const struct cli *c, struct err *e)
     return ERR_OK;
 }
 
+/* What the command will write, checked before it starts, so that a path
+ * that cannot be written fails at once, not after the render. */
+static enum err_status check_outputs(const struct cli *c, struct err *e)
+{
+    enum err_status st = ERR_OK;
+    if ((c->command & (CMD_RENDER | CMD_VERIFY)) && c->out) {
+        st = outpath_check_file("--out", c->out, e);
+        if (st == ERR_OK)
+            st = img_check_format(c->out, e);
+    }
+    if (st == ERR_OK && c->command == CMD_VERIFY)
+        st = outpath_check_file("--worst", verify_worst_path(c), e);
+    if (st == ERR_OK && c->command == CMD_TILES && c->out)
+        st = outpath_check_folder("--out", c->out, e);
+    if (st == ERR_OK && c->command == CMD_FIGURES)
+        st = outpath_check_folder("--out", figures_out_folder(c), e);
+    return st;
+}
+
 int main(int argc, char **argv)
 {
     struct cli c;
@@ -159,6 +180,11 @@ int main(int argc, char **argv)
     if (c.help) {
         cli_usage(c.command, stdout);
         return 0;
+    }
+    st = check_outputs(&c, &e);
+    if (st != ERR_OK) {
+        fprintf(stderr, "rtbench %s: %s\n", c.command_name, e.msg);
+        return exit_code(st);
     }
     switch (c.command) {
     case CMD_RENDER: st = cmd_render(&c, &e); break;

@@ -27,13 +27,14 @@ static enum err_status build_tracer(struct run_setup *out, const char *tracer_na
     return st;
 }
 
-enum err_status run_setup(const char *scene_spec, const char *tracer_name,
-                          const struct tracer_desc *desc, struct run_setup *out, struct err *e)
+enum err_status run_setup(const char *scene_spec, const struct scene_load_desc *load,
+                          const char *tracer_name, const struct tracer_desc *desc,
+                          struct run_setup *out, struct err *e)
 {
     memset(out, 0, sizeof *out);
     if (!registry_find(tracer_name))
         return err_set(e, ERR_USAGE, "unknown tracer '%s'", tracer_name);
-    enum err_status st = scene_load(scene_spec, &out->scene, e);
+    enum err_status st = scene_load(scene_spec, load, &out->scene, e);
     if (st != ERR_OK)
         return st;
     out->owns_scene = true;

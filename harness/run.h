@@ -14,6 +14,7 @@
 #include "tracers/tracer.h"
 
 struct scene;
+struct scene_load_desc;
 
 /* A scene and a tracer built over it. */
 struct run_setup {
@@ -34,9 +35,11 @@ struct run_render {
     double modelled_cycles;      /* MODELLED total SPE cycles; < 0 for host-side tracers */
 };
 
-/* Loads scene_spec (or reuses *scene if not NULL) and builds tracer_name over it. */
-enum err_status run_setup(const char *scene_spec, const char *tracer_name,
-                          const struct tracer_desc *desc, struct run_setup *out, struct err *e);
+/* Loads scene_spec (a mesh file imported as load says; NULL: the defaults)
+ * and builds tracer_name over it. */
+enum err_status run_setup(const char *scene_spec, const struct scene_load_desc *load,
+                          const char *tracer_name, const struct tracer_desc *desc,
+                          struct run_setup *out, struct err *e);
 
 /* Builds another tracer over the scene of base (which keeps owning it). */
 enum err_status run_setup_same_scene(const struct run_setup *base, const char *tracer_name,

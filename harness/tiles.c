@@ -309,7 +309,7 @@ enum err_status cmd_tiles(const struct cli *c, struct err *e)
         return st;
     }
     struct run_setup s;
-    st = run_setup(c->scene, c->tracer, &c->desc, &s, e);
+    st = run_setup(c->scene, &c->load, c->tracer, &c->desc, &s, e);
     if (st == ERR_OK) {
         sw->scene = s.scene->name;
         st = sweep_run(&f, &s, sw, e);
@@ -462,7 +462,7 @@ enum err_status figures_fig3(struct figures_ctx *f, struct err *e)
     sw->base = figures_opts(f, FIG3_DEPTH);
     sweep_shapes(sw, paper_shapes, NPAPER);
     struct run_setup s;
-    enum err_status st = run_setup(FIG3_SCENE, FIG3_TRACER, &f->cli->desc, &s, e);
+    enum err_status st = run_setup(FIG3_SCENE, NULL, FIG3_TRACER, &f->cli->desc, &s, e);
     if (st == ERR_OK)
         st = sweep_run(f, &s, sw, e);
     if (st == ERR_OK)

@@ -78,12 +78,12 @@ static cJSON *ray_json(const struct ray *r)
     cJSON *j = cJSON_CreateObject();
     cJSON *o = cJSON_AddArrayToObject(j, "org"), *d = cJSON_AddArrayToObject(j, "dir");
     for (int k = 0; k < 3; k++) {
-        cJSON_AddItemToArray(o, cJSON_CreateNumber(r->org[k]));
-        cJSON_AddItemToArray(d, cJSON_CreateNumber(r->dir[k]));
+        cJSON_AddItemToArray(o, cJSON_CreateNumber((double)r->org[k]));
+        cJSON_AddItemToArray(d, cJSON_CreateNumber((double)r->dir[k]));
     }
-    cJSON_AddNumberToObject(j, "tmin", r->tmin);
+    cJSON_AddNumberToObject(j, "tmin", (double)r->tmin);
     if (isfinite(r->tmax))
-        cJSON_AddNumberToObject(j, "tmax", r->tmax);
+        cJSON_AddNumberToObject(j, "tmax", (double)r->tmax);
     else
         cJSON_AddStringToObject(j, "tmax", "inf");
     cJSON_AddNumberToObject(j, "depth", r->depth);
@@ -103,9 +103,9 @@ static cJSON *hit_json(const struct hit *h)
         cJSON_AddStringToObject(j, "result", "occluded");
         return j;
     }
-    cJSON_AddNumberToObject(j, "t", h->t);
-    cJSON_AddNumberToObject(j, "u", h->u);
-    cJSON_AddNumberToObject(j, "v", h->v);
+    cJSON_AddNumberToObject(j, "t", (double)h->t);
+    cJSON_AddNumberToObject(j, "u", (double)h->u);
+    cJSON_AddNumberToObject(j, "v", (double)h->v);
     cJSON_AddNumberToObject(j, "prim", h->prim);
     return j;
 }
@@ -203,10 +203,15 @@ cJSON *verify_worst_json(const struct verify_report *rep)
     return a;
 }
 
+const char *verify_worst_path(const struct cli *c)
+{
+    return c->worst ? c->worst : "verify-worst.json";
+}
+
 enum err_status cmd_verify(const struct cli *c, struct err *e)
 {
     struct run_setup s, oracle;
-    enum err_status st = run_setup(c->scene, c->tracer, &c->desc, &s, e);
+    enum err_status st = run_setup(c->scene, &c->load, c->tracer, &c->desc, &s, e);
     if (st != ERR_OK)
         return st;
     st = run_setup_same_scene(&s, "embree", &c->desc, &oracle, e);
@@ -223,7 +228,7 @@ enum err_status cmd_verify(const struct cli *c, struct err *e)
         st = run_write_image(&r, c->out, e);
     if (st == ERR_OK)
         st = verify_rays(&oracle, &r.res.log, &o, &rep, e);
-    const char *worst_path = c->worst ? c->worst : "verify-worst.json";
+    const char *worst_path = verify_worst_path(c);
     if (st == ERR_OK && rep.nworst) {
         cJSON *w = cJSON_CreateObject();
         cJSON_AddStringToObject(w, "scene", s.scene->name);

@@ -63,6 +63,7 @@
 
 #include <assimp/GltfMaterial.h>
 #include <assimp/ObjMaterial.h>
+#include <assimp/cfileio.h>
 #include <assimp/cimport.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
@@ -81,6 +82,8 @@
 #include <sys/stat.h>
 
 #include "harness/img.h"
+#include "scenes/mesh_files.h"
+#include "scenes/mesh_import.h"
 
 /* Normals Assimp generates are smoothed across edges flatter than this. */
 #define MESH_SMOOTHING_ANGLE_DEG 80.0f
@@ -98,8 +101,6 @@
 #define MESH_DEFAULT_ASPECT 1.25f
 /* Most triangles one file may bring, as scene_reserve() allows. */
 #define MESH_MAX_TRIS (UINT32_MAX / 2)
-/* Smallest number of bytes one vertex or one face takes in a text OFF file. */
-#define MESH_OFF_MIN_LINE 2
 
 /* One texture already loaded, by the resolved file path or "*N". */
 struct mesh_tex {
@@ -112,12 +113,15 @@ struct mesh_loader {
     char dir[PATH_MAX];            /* the mesh file's folder, with a trailing '/' */
     int gltf;                      /* the file is glTF (its camera conventions differ) */
     const struct scene_params *params;
+    const struct scene_load_desc *desc;
+    struct mesh_files files;       /* what the mesh may make us read */
     const struct aiScene *ai;
     struct scene *s;
     int32_t *materials;            /* aiScene material -> scene material, -1 until used */
     struct mesh_tex *tex;
     uint32_t ntex, cap_tex;
     uint64_t ntris;                /* triangles counted in the node graph */
+    uint64_t skeleton_tris;        /* of which in skeletons Assimp made up (not added) */
     int have_camera;
     struct err *e;
 };
@@ -154,70 +158,6 @@ static struct aiVector3D xform_dir(const struct aiMatrix4x4 *m, struct aiVector3
     aiMatrix3FromMatrix4(&r, m);
     aiTransformVecByMatrix3(&d, &r);
     return d;
-}
-
-/* Assimp 5.2.5's OFF reader trusts the vertex count in the header and
- * allocates for it before reading a line (invalid/OutOfMemory.off asks for
- * 16 GB and keeps the machine busy for minutes). A file cannot hold more
- * vertices or faces than it has lines, so a header that claims more is
- * rejected here, before Assimp sees it. Files that neither start with the
- * OFF keyword nor are named .off pass unchecked. */
-static enum err_status check_off_header(const char *path, long long size, struct err *e)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return ERR_OK; /* Assimp will say why it cannot be opened */
-    char buf[4096];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    const char *p = buf;
-    /* Comments and blank space before the header keyword. */
-    for (;;) {
-        while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
-            p++;
-        if (*p != '#')
-            break;
-        while (*p && *p != '\n')
-            p++;
-    }
-    /* The keyword: [ST][C][N][4][n]OFF. */
-    const char *k = p;
-    if (k[0] == 'S' && k[1] == 'T')
-        k += 2;
-    if (*k == 'C')
-        k++;
-    if (*k == 'N')
-        k++;
-    if (*k == '4')
-        k++;
-    const int dimension = *k == 'n';
-    if (dimension)
-        k++;
-    if (strncmp(k, "OFF", 3) == 0)
-        p = k + 3;
-    else if (!ends_with_ci(path, ".off"))
-        return ERR_OK; /* Assimp also reads an OFF file without its keyword, by name */
-    char *end = NULL;
-    if (dimension) {
-        strtoull(p, &end, 10); /* the number of coordinates per vertex */
-        p = end;
-    }
-    errno = 0;
-    unsigned long long nv = strtoull(p, &end, 10);
-    if (end == p)
-        return ERR_OK;
-    p = end;
-    unsigned long long nf = strtoull(p, &end, 10);
-    if (end == p)
-        return ERR_OK;
-    unsigned long long most = (unsigned long long)size / MESH_OFF_MIN_LINE;
-    if (errno == ERANGE || nv > most || nf > most || nv + nf > most)
-        return err_set(e, ERR_INPUT,
-                       "mesh '%s': its OFF header claims %llu vertices and %llu faces, more than "
-                       "a file of %lld bytes can hold",
-                       path, nv, nf, size);
-    return ERR_OK;
 }
 
 /* Counts the triangles the node graph places (instances count again). */
@@ -310,23 +250,28 @@ static int is_file(const char *p)
     return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+enum texture_file { TEXTURE_FOUND, TEXTURE_NOT_FOUND, TEXTURE_OUTSIDE };
+
 /* Finds the texture file a mesh names as ref: ref itself, relative to the
- * mesh's folder unless absolute ('\\' read as '/'); else ref's file name in
- * the mesh's folder, in any case: exporters write paths of the author's
- * machine, and Windows tools write names in whatever case. Returns 1 with the
- * path in out, or 0 with the first path tried in out. */
-static int find_texture_file(const struct mesh_loader *L, const char *ref, char *out,
-                             size_t size)
+ * mesh's folder unless absolute ('\\' read as '/'), if it lies in the
+ * mesh's folder (mesh_files.h); else ref's file name in the mesh's folder,
+ * in any case: exporters write paths of the author's machine, and Windows
+ * tools write names in whatever case. Returns TEXTURE_FOUND with the path
+ * in out; else out holds the first path tried, and TEXTURE_OUTSIDE says it
+ * lay outside the folder and was not looked at. */
+static enum texture_file find_texture_file(const struct mesh_loader *L, const char *ref,
+                                           char *out, size_t size)
 {
     char rel[PATH_MAX], cand[PATH_MAX];
     out[0] = '\0';
     if (!join(rel, sizeof rel, "", ref))
-        return 0;
+        return TEXTURE_NOT_FOUND;
     slashes(rel);
     if (!join(out, size, rel[0] == '/' ? "" : L->dir, rel))
-        return 0;
-    if (is_file(out))
-        return 1;
+        return TEXTURE_NOT_FOUND;
+    const bool inside = mesh_files_inside(&L->files, out);
+    if (inside && is_file(out) && mesh_files_really_inside(&L->files, out))
+        return TEXTURE_FOUND;
     const char *base = strrchr(rel, '/');
     base = base ? base + 1 : rel;
     int found = join(cand, sizeof cand, L->dir, base) && is_file(cand);
@@ -337,9 +282,9 @@ static int find_texture_file(const struct mesh_loader *L, const char *ref, char 
                     join(cand, sizeof cand, L->dir, de->d_name) && is_file(cand);
         closedir(d);
     }
-    if (found)
-        found = join(out, size, "", cand);
-    return found;
+    if (found && mesh_files_really_inside(&L->files, cand) && join(out, size, "", cand))
+        return TEXTURE_FOUND;
+    return inside ? TEXTURE_NOT_FOUND : TEXTURE_OUTSIDE;
 }
 
 /* Remembers a texture's index under key (so each file is decoded once). */
@@ -388,8 +333,8 @@ static enum err_status tex_embedded(struct mesh_loader *L, unsigned n, int32_t *
         char name[PATH_MAX + 64];
         snprintf(name, sizeof name, "%s, embedded texture %u", L->path, n);
         struct err te = {0};
-        if (img_read_rgba8_memory(t->pcData, t->mWidth, t->achFormatHint, name, &rgba, &w, &h,
-                                  &te) != ERR_OK) {
+        if (img_read_rgba8_memory(t->pcData, t->mWidth, t->achFormatHint, name,
+                                  SCENE_MAX_TEXELS, &rgba, &w, &h, &te) != ERR_OK) {
             if (te.status == ERR_NOMEM)
                 return err_set(L->e, ERR_NOMEM, "mesh '%s': %s", L->path, te.msg);
             warn(L, "texture %s not used: %s", what, te.msg);
@@ -399,8 +344,9 @@ static enum err_status tex_embedded(struct mesh_loader *L, unsigned n, int32_t *
         /* Uncompressed: mWidth x mHeight texels, B, G, R, A. */
         w = t->mWidth;
         h = t->mHeight;
-        if ((uint64_t)w * h > (1u << 26)) {
-            warn(L, "an embedded texture is too large; not used");
+        if ((uint64_t)w * h > SCENE_MAX_TEXELS) {
+            warn(L, "embedded texture %u is %ux%u, more than %llu texels; not used", n, w, h,
+                 (unsigned long long)SCENE_MAX_TEXELS);
             return ERR_OK;
         }
         rgba = malloc((size_t)w * h * 4);
@@ -440,7 +386,7 @@ static enum err_status texture_for(struct mesh_loader *L, const char *material, 
                 embedded = t;
         }
     }
-    int found = 1;
+    enum texture_file found = TEXTURE_FOUND;
     if (embedded != UINT_MAX)
         snprintf(key, sizeof key, "*%u", embedded);
     else
@@ -453,7 +399,12 @@ static enum err_status texture_for(struct mesh_loader *L, const char *material, 
     enum err_status st = ERR_OK;
     if (embedded != UINT_MAX) {
         st = tex_embedded(L, embedded, index);
-    } else if (!found) {
+    } else if (found == TEXTURE_OUTSIDE) {
+        warn(L, "material '%s': texture '%s' lies outside the mesh's folder and is not read "
+                "(--allow-outside-textures reads it), and its file name is not in '%s'; the "
+                "material is untextured",
+             material, ref, L->dir[0] ? L->dir : "./");
+    } else if (found == TEXTURE_NOT_FOUND) {
         warn(L, "material '%s': texture '%s' not found (looked for '%s', and for its file name "
                 "in any case in '%s'); the material is untextured",
              material, ref, key, L->dir[0] ? L->dir : "./");
@@ -461,7 +412,7 @@ static enum err_status texture_for(struct mesh_loader *L, const char *material, 
         uint8_t *rgba = NULL;
         uint32_t w = 0, h = 0;
         struct err te = {0};
-        if (img_read_rgba8(key, &rgba, &w, &h, &te) == ERR_OK) {
+        if (img_read_rgba8(key, SCENE_MAX_TEXELS, &rgba, &w, &h, &te) == ERR_OK) {
             st = tex_add(L, key, rgba, w, h, index);
         } else if (te.status == ERR_NOMEM) {
             st = err_set(L->e, ERR_NOMEM, "mesh '%s': %s", L->path, te.msg);
@@ -591,12 +542,29 @@ static enum err_status convert_material(struct mesh_loader *L, unsigned i, int32
     return *out < 0 ? (L->e->status) : ERR_OK;
 }
 
+/* Whether mesh m is one Assimp made up to show a skeleton (its
+ * SkeletonMeshBuilder, for BVH motion, MD5 and SMD animation files): bones,
+ * and the one material it creates. Such a mesh is not geometry to render. */
+static int is_made_up_skeleton(const struct mesh_loader *L, const struct aiMesh *m)
+{
+    if (m->mNumBones == 0 || m->mMaterialIndex >= L->ai->mNumMaterials)
+        return 0;
+    struct aiString name = {0};
+    return aiGetMaterialString(L->ai->mMaterials[m->mMaterialIndex], AI_MATKEY_NAME, &name) ==
+               aiReturn_SUCCESS &&
+           strcmp(name.data, "SkeletonMaterial") == 0;
+}
+
 /* Adds the triangles of mesh mi placed with world transform w. */
 static enum err_status add_mesh(struct mesh_loader *L, unsigned mi, const struct aiMatrix4x4 *w)
 {
     const struct aiMesh *m = L->ai->mMeshes[mi];
     if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !m->mVertices)
         return ERR_OK;
+    if (is_made_up_skeleton(L, m)) {
+        L->skeleton_tris += m->mNumFaces;
+        return ERR_OK;
+    }
     if (m->mMaterialIndex >= L->ai->mNumMaterials)
         return err_set(L->e, ERR_INPUT, "mesh '%s': mesh %u uses material %u of %u", L->path, mi,
                        m->mMaterialIndex, L->ai->mNumMaterials);
@@ -762,41 +730,70 @@ static void loader_free(struct mesh_loader *L)
         aiReleaseImport(L->ai);
 }
 
+/* The first non-finite vertex of Assimp's meshes as read from the file,
+ * before any post-processing: JoinIdenticalVertices can merge a NaN vertex
+ * into a neighbour (whether it does depends on the vertex order), which
+ * would turn a file with NaN into a silently degenerate triangle. */
+static enum err_status check_finite_vertices(struct mesh_loader *L)
+{
+    for (unsigned m = 0; m < L->ai->mNumMeshes; m++) {
+        const struct aiMesh *mesh = L->ai->mMeshes[m];
+        for (unsigned v = 0; mesh->mVertices && v < mesh->mNumVertices; v++)
+            if (!finite_v(&mesh->mVertices[v]))
+                return err_set(L->e, ERR_INPUT,
+                               "mesh '%s': vertex %u of its mesh %u has a non-finite "
+                               "coordinate (%g, %g, %g)",
+                               L->path, v, m, (double)mesh->mVertices[v].x,
+                               (double)mesh->mVertices[v].y, (double)mesh->mVertices[v].z);
+    }
+    return ERR_OK;
+}
+
 static enum err_status load(struct mesh_loader *L)
 {
     const char *path = L->path;
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return err_set(L->e, ERR_INPUT, "mesh '%s': %s", path, strerror(errno));
-    if (!S_ISREG(st.st_mode))
-        return err_set(L->e, ERR_INPUT, "mesh '%s' is not a regular file", path);
-    if (st.st_size == 0)
-        return err_set(L->e, ERR_INPUT, "mesh '%s' is empty (0 bytes)", path);
-    if (check_off_header(path, (long long)st.st_size, L->e) != ERR_OK)
-        return ERR_INPUT;
     const char *slash = strrchr(path, '/');
     if (slash)
         snprintf(L->dir, sizeof L->dir, "%.*s/", (int)(slash - path), path);
     L->gltf = ends_with_ci(path, ".gltf") || ends_with_ci(path, ".glb");
+    if (!mesh_files_init(&L->files, path, L->desc && L->desc->allow_outside_files))
+        return err_set(L->e, ERR_INPUT, "mesh '%s': cannot resolve its folder: %s", path,
+                       strerror(errno));
 
     /* SortByPType splits points and lines off into meshes of their own, which
      * add_mesh skips; removing them inside Assimp would turn a file of only
-     * lines into Assimp's "No meshes remaining" instead of our "no triangles". */
+     * lines into Assimp's "No meshes remaining" instead of our "no triangles".
+     * The file is read and validated first, post-processed after its
+     * vertices are checked (check_finite_vertices). No skeleton meshes:
+     * a motion file is not geometry. Assimp reads only through mesh_files. */
     struct aiPropertyStore *props = aiCreatePropertyStore();
     if (!props)
         return err_set(L->e, ERR_NOMEM, "mesh '%s': out of memory", path);
     aiSetImportPropertyFloat(props, AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE,
                              MESH_SMOOTHING_ANGLE_DEG);
-    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                           aiProcess_GenSmoothNormals | aiProcess_SortByPType |
-                           aiProcess_ValidateDataStructure;
-    L->ai = aiImportFileExWithProperties(path, flags, NULL, props);
+    aiSetImportPropertyInteger(props, AI_CONFIG_IMPORT_NO_SKELETON_MESHES, 1);
+    struct aiFileIO io = mesh_files_assimp_io(&L->files);
+    L->ai = aiImportFileExWithProperties(path, aiProcess_ValidateDataStructure, &io, props);
     aiReleasePropertyStore(props);
+    if (!L->ai && strstr(aiGetErrorString(), "mNumMeshes is 0"))
+        return err_set(L->e, ERR_INPUT,
+                       "mesh '%s' has no triangles: Assimp found no meshes in it (only nodes, "
+                       "skeletons, materials, cameras, lights or animation)",
+                       path);
     if (!L->ai)
         return err_set(L->e, ERR_INPUT, "cannot load mesh '%s': %s", path, aiGetErrorString());
+    if (check_finite_vertices(L) != ERR_OK)
+        return L->e->status;
+    const unsigned steps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                           aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+    const struct aiScene *done = aiApplyPostProcessing(L->ai, steps);
+    if (!done) {
+        L->ai = NULL; /* released by Assimp on failure */
+        return err_set(L->e, ERR_INPUT, "cannot load mesh '%s': %s", path, aiGetErrorString());
+    }
+    L->ai = done;
     /* Assimp marks a file incomplete when it holds no geometry (only nodes,
-     * materials, cameras or animation); for a Collada file of that kind it
-     * even makes up a mesh to show the skeleton, which is not ours to render. */
+     * materials, cameras or animation). */
     if ((L->ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !L->ai->mRootNode)
         return err_set(L->e, ERR_INPUT,
                        "mesh '%s' has no triangles: Assimp found no geometry in it (only "
@@ -823,45 +820,48 @@ static enum err_status load(struct mesh_loader *L)
     if (add_node(L, L->ai->mRootNode, &id, 0) != ERR_OK)
         return L->e->status;
     if (L->s->ntris == 0)
-        return err_set(L->e, ERR_INPUT, "mesh '%s' has no triangles", path);
+        return err_set(L->e, ERR_INPUT, "mesh '%s' has no triangles%s", path,
+                       L->skeleton_tris ? ": it holds only a skeleton, which Assimp shows as "
+                                          "made-up bones (a motion or animation file)"
+                                        : "");
     take_camera(L);
-    if (take_lights(L) != ERR_OK)
-        return L->e->status;
-    if (scene_finalize(L->s, L->e) != ERR_OK)
-        return L->e->status;
-    /* The defaults need the bounds scene_finalize computed. */
-    if (!L->have_camera)
-        scene_default_camera(L->s);
-    if (L->s->nlights == 0) {
-        if (scene_default_light(L->s, L->e) != ERR_OK)
-            return L->e->status;
-        if (L->params && L->params->shadows == 1) {
-            L->s->lights[0].casts_shadows = 1;
-            L->s->effects |= EFFECT_SHADOWS; /* finalize ran before this light existed */
-        }
-    }
-    return ERR_OK;
+    return take_lights(L);
 }
 
-enum err_status scene_load_mesh(const char *path, const struct scene_params *params,
-                                struct scene **out, struct err *e)
+enum err_status mesh_import(const char *path, const struct scene_params *params,
+                            const struct scene_load_desc *desc, struct scene **out,
+                            bool *have_camera, struct err *e)
 {
     *out = NULL;
-    if (!path || !*path)
-        return err_set(e, ERR_USAGE, "scene_load_mesh: no file name given");
-    if (params && params->tris != 0)
-        return err_set(e, ERR_USAGE,
-                       "mesh '%s': the tris parameter is for built-in scenes; a mesh file has "
-                       "its own triangles",
-                       path);
+    *have_camera = false;
     struct err local; /* so that every step can read back the status it set */
-    struct mesh_loader L = {.path = path, .params = params, .e = e ? e : &local};
+    struct mesh_loader L = {.path = path, .params = params, .desc = desc, .e = e ? e : &local};
     enum err_status st = load(&L);
     if (st != ERR_OK) {
         scene_free(L.s);
         L.s = NULL;
     }
     *out = L.s;
+    *have_camera = L.have_camera;
     loader_free(&L);
     return st;
+}
+
+enum err_status mesh_finish(struct scene *s, bool have_camera, const struct scene_params *params,
+                            struct err *e)
+{
+    if (scene_finalize(s, e) != ERR_OK)
+        return e->status;
+    /* The defaults need the bounds scene_finalize computed. */
+    if (!have_camera && scene_default_camera(s, e) != ERR_OK)
+        return e->status;
+    if (s->nlights == 0) {
+        if (scene_default_light(s, e) != ERR_OK)
+            return e->status;
+        if (params && params->shadows == 1) {
+            s->lights[0].casts_shadows = 1;
+            s->effects |= EFFECT_SHADOWS; /* finalize ran before this light existed */
+        }
+    }
+    return ERR_OK;
 }

@@ -517,8 +517,9 @@ enum err_status procgen_geosphere(struct scene *s, unsigned freq, procgen_star_f
                         p[k] = pos[q];
                         n[k] = nrm[q];
                         vec3 d = dir[q];
-                        uv[k][0] = (float)(atan2(d.z, d.x) / procgen_two_pi) + 0.5f;
-                        uv[k][1] = (float)(acos(fmax(-1.0, fmin(1.0, d.y))) / M_PI);
+                        uv[k][0] = (float)(atan2((double)d.z, (double)d.x) / procgen_two_pi) +
+                                   0.5f;
+                        uv[k][1] = (float)(acos(fmax(-1.0, fmin(1.0, (double)d.y))) / M_PI);
                         umin = fminf(umin, uv[k][0]);
                         umax = fmaxf(umax, uv[k][0]);
                     }

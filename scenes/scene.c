@@ -2,6 +2,7 @@
  * See scene.h for the layout contract the tracers rely on. */
 #include "scenes/scene.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -126,9 +127,10 @@ static int32_t add_texture(struct scene *s, const struct texture *t, uint8_t *bl
 int32_t scene_add_texture_image(struct scene *s, uint32_t width, uint32_t height,
                                 const uint8_t *rgba, struct err *e)
 {
-    if (width == 0 || height == 0 || (uint64_t)width * height > (1u << 26)) {
-        err_set(e, ERR_INPUT, "scene '%s': texture of %ux%u texels is empty or too large",
-                s->name, width, height);
+    if (width == 0 || height == 0 || (uint64_t)width * height > SCENE_MAX_TEXELS) {
+        err_set(e, ERR_INPUT,
+                "scene '%s': texture of %ux%u texels is empty or more than %llu texels",
+                s->name, width, height, (unsigned long long)SCENE_MAX_TEXELS);
         return -1;
     }
     size_t bytes = (size_t)width * height * 4;
@@ -257,33 +259,65 @@ enum err_status scene_finalize(struct scene *s, struct err *e)
     return ERR_OK;
 }
 
-void scene_default_camera(struct scene *s)
+/* The scene's bounding sphere, in double: the extent of finite float
+ * coordinates (+-3e38) can overflow a float. */
+static double bounds_radius(const struct scene *s, double centre[3])
 {
-    vec3 lo = v3_load(s->bounds_lo), hi = v3_load(s->bounds_hi);
-    vec3 centre = v3_scale(v3_add(lo, hi), 0.5f);
-    float radius = 0.5f * v3_len(v3_sub(hi, lo));
-    if (!(radius > 0.0f))
-        radius = 1.0f;
-    float fov = 45.0f;
+    double r2 = 0.0;
+    for (int a = 0; a < 3; a++) {
+        double lo = (double)s->bounds_lo[a], hi = (double)s->bounds_hi[a];
+        centre[a] = 0.5 * (lo + hi);
+        r2 += 0.25 * (hi - lo) * (hi - lo);
+    }
+    return sqrt(r2);
+}
+
+static int finite_float3(const double p[3])
+{
+    for (int a = 0; a < 3; a++)
+        if (!(fabs(p[a]) <= (double)FLT_MAX))
+            return 0;
+    return 1;
+}
+
+enum err_status scene_default_camera(struct scene *s, struct err *e)
+{
+    double centre[3];
+    double radius = bounds_radius(s, centre);
+    if (!(radius > 0.0))
+        radius = 1.0;
+    const double fov = 45.0;
     /* Far enough that the bounding sphere fills the vertical field of view. */
-    float dist = radius / sinf(0.5f * fov * (float)M_PI / 180.0f);
-    vec3 eye = v3(centre.x, centre.y, centre.z + dist);
-    s->camera = (struct camera){{eye.x, eye.y, eye.z},
-                                {centre.x, centre.y, centre.z},
+    double dist = radius / sin(0.5 * fov * M_PI / 180.0);
+    double eye[3] = {centre[0], centre[1], centre[2] + dist};
+    if (!finite_float3(eye))
+        return err_set(e, ERR_INPUT,
+                       "scene '%s' spans %.4g: a camera that sees all of it would stand at "
+                       "z = %.4g, beyond float range; give the scene a camera or rescale it",
+                       s->name, 2.0 * radius, eye[2]);
+    s->camera = (struct camera){{(float)eye[0], (float)eye[1], (float)eye[2]},
+                                {(float)centre[0], (float)centre[1], (float)centre[2]},
                                 {0, 1, 0},
-                                fov};
+                                (float)fov};
+    return ERR_OK;
 }
 
 enum err_status scene_default_light(struct scene *s, struct err *e)
 {
-    vec3 lo = v3_load(s->bounds_lo), hi = v3_load(s->bounds_hi);
-    vec3 eye = v3_load(s->camera.eye);
-    float size = v3_len(v3_sub(hi, lo));
-    if (!(size > 0.0f))
-        size = 1.0f;
-    float pos[3] = {eye.x + 0.3f * size, eye.y + 0.6f * size, eye.z};
-    float color[3] = {0.9f, 0.9f, 0.9f};
-    return scene_add_light(s, pos, color, 0, e);
+    double centre[3];
+    double size = 2.0 * bounds_radius(s, centre);
+    if (!(size > 0.0))
+        size = 1.0;
+    const float *eye = s->camera.eye;
+    double pos[3] = {(double)eye[0] + 0.3 * size, (double)eye[1] + 0.6 * size, (double)eye[2]};
+    if (!finite_float3(pos))
+        return err_set(e, ERR_INPUT,
+                       "scene '%s' spans %.4g: a light above its camera would stand beyond "
+                       "float range; give the scene a light or rescale it",
+                       s->name, size);
+    const float p[3] = {(float)pos[0], (float)pos[1], (float)pos[2]};
+    const float color[3] = {0.9f, 0.9f, 0.9f};
+    return scene_add_light(s, p, color, 0, e);
 }
 
 uint64_t scene_bytes(const struct scene *s)
@@ -398,14 +432,15 @@ enum err_status scene_parse_params(const char *text, struct scene_params *p, str
     return ERR_OK;
 }
 
-enum err_status scene_load(const char *spec, struct scene **out, struct err *e)
+enum err_status scene_load(const char *spec, const struct scene_load_desc *desc,
+                           struct scene **out, struct err *e)
 {
     *out = NULL;
     struct stat st;
     /* An existing file is a mesh; "name:params" otherwise. */
     if (stat(spec, &st) == 0) {
         struct scene_params p = {.tris = 0, .shadows = -1};
-        return scene_load_mesh(spec, &p, out, e);
+        return scene_load_mesh(spec, &p, desc, out, e);
     }
     char name[64];
     const char *colon = strchr(spec, ':');

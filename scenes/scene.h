@@ -12,6 +12,7 @@
 #ifndef CELLRT_SCENE_H
 #define CELLRT_SCENE_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "cell/ea.h"
@@ -87,6 +88,31 @@ struct camera {
     float fov_y_deg; /* vertical field of view */
 };
 
+/* Most texels one image texture may have (256 MB of RGBA8); a texture file
+ * is measured by its header and refused above this before it is decoded. */
+#define SCENE_MAX_TEXELS ((uint64_t)1 << 26)
+
+/* How a mesh file is imported (scenes/import.c); zero fields mean the defaults. */
+struct scene_load_desc {
+    double import_timeout_s;   /* the importer's time limit; 0: SCENE_IMPORT_TIMEOUT_S */
+    uint32_t import_memory_mb; /* its resident-memory limit; 0: half the machine's memory */
+    bool allow_outside_files;  /* read textures and other files the mesh names outside its folder */
+    bool in_process;           /* import in this process, not a child (the fuzzer's way:
+                                  it must see the import's coverage and its crashes) */
+};
+
+/* Default time limit of a mesh import, in seconds. */
+#define SCENE_IMPORT_TIMEOUT_S 30.0
+
+/* How a scene was imported (all zero for built-in scenes). */
+struct scene_import {
+    bool sandboxed;          /* imported in a child process */
+    double total_ms;         /* from the request to the scene in this process */
+    double importer_ms;      /* of which the import itself (Assimp, textures) took */
+    uint64_t peak_rss_bytes; /* the child's peak resident memory (0 in process) */
+    uint64_t transfer_bytes; /* the scene as handed back from the child */
+};
+
 /* Parameters of a scene specification "name:key=value,...". */
 struct scene_params {
     uint32_t tris;  /* target triangle count; 0: the scene's default */
@@ -106,6 +132,7 @@ struct scene {
     struct camera camera;
     float bounds_lo[3], bounds_hi[3]; /* of all triangles; set by scene_finalize */
     unsigned effects;              /* enum scene_effect bits; set by scene_finalize */
+    struct scene_import import;    /* mesh files: how the import went */
     /* builder state */
     uint32_t cap_tris, cap_materials, cap_textures;
     uint8_t **texel_blocks;        /* owned texel storage, one per texture */
@@ -122,8 +149,10 @@ struct scene_builtin {
 /* The built-in scenes, in a fixed order; *count receives their number. */
 const struct scene_builtin *scene_builtins(unsigned *count);
 
-/* Loads "spherebox", "eye:tris=200000,shadows=1", or a mesh file's path. */
-enum err_status scene_load(const char *spec, struct scene **out, struct err *e);
+/* Loads "spherebox", "eye:tris=200000,shadows=1", or a mesh file's path
+ * (imported as desc says; NULL: the defaults). */
+enum err_status scene_load(const char *spec, const struct scene_load_desc *desc,
+                           struct scene **out, struct err *e);
 
 /* Parses "key=value,..." into *p (defaults first). */
 enum err_status scene_parse_params(const char *text, struct scene_params *p, struct err *e);
@@ -159,9 +188,10 @@ enum err_status scene_finalize(struct scene *s, struct err *e);
 
 /* A camera looking at the scene's bounds from the front (the +z side looking
  * towards -z, y up: the OpenGL convention), for meshes that bring none. */
-void scene_default_camera(struct scene *s);
+enum err_status scene_default_camera(struct scene *s, struct err *e);
 
-/* A light above and behind the default camera, for meshes that bring none. */
+/* A light above and behind the default camera, for meshes that bring none.
+ * Both are ERR_INPUT when the place they need is beyond float range. */
 enum err_status scene_default_light(struct scene *s, struct err *e);
 
 /* Bytes of main memory the scene occupies. */
@@ -180,8 +210,12 @@ enum err_status scene_make_spherebox(const struct scene_params *, struct scene *
 enum err_status scene_make_eye(const struct scene_params *, struct scene **, struct err *);
 enum err_status scene_make_forest(const struct scene_params *, struct scene **, struct err *);
 
-/* Loads a mesh file through Assimp, with its materials and textures (scenes/mesh.c). */
-enum err_status scene_load_mesh(const char *path, const struct scene_params *, struct scene **,
-                                struct err *);
+/* Loads a mesh file through Assimp, with its materials and textures
+ * (scenes/mesh.c), in a child process under desc's time and memory limits
+ * (scenes/import.c): a crash, hang or abort of the importer is an
+ * ERR_INPUT that names the file and what happened. desc NULL: the defaults. */
+enum err_status scene_load_mesh(const char *path, const struct scene_params *params,
+                                const struct scene_load_desc *desc, struct scene **out,
+                                struct err *e);
 
 #endif

@@ -68,7 +68,7 @@ static struct scene *load(const char *spec)
 {
     struct scene *s;
     struct err e = {0};
-    cr_assert_eq(scene_load(spec, &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load(spec, NULL, &s, &e), ERR_OK, "%s", e.msg);
     return s;
 }
 

@@ -694,7 +694,7 @@ Test(hgrid_build, invariants_on_forest, .timeout = 60)
 {
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load("forest:tris=20000", &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load("forest:tris=20000", NULL, &s, &e), ERR_OK, "%s", e.msg);
     const struct tracer_desc descs[] = {{0}, {.grid_lambda = 1.0f, .hgrid_threshold = 8}};
     for (size_t i = 0; i < sizeof descs / sizeof descs[0]; i++) {
         struct build_seen seen;
@@ -1511,7 +1511,7 @@ static struct scene *load(const char *spec)
 {
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load(spec, &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load(spec, NULL, &s, &e), ERR_OK, "%s", e.msg);
     return s;
 }
 

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "harness/img.h"
+#include "scenes/scene.h"
 #include "tests/tmpdir.h"
 
 /* A texture shipped by Debian's assimp-testmodels (installed by make deps). */
@@ -139,7 +140,7 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     const float grey[2] = {0.0f, 200.0f / 255.0f};
     tmpdir_path(path, sizeof path, dir, "grey.png");
     cr_assert_eq(img_write(path, grey, 2, 1, 1, &e), ERR_OK, "%s", e.msg);
-    cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(img_read_rgba8(path, SCENE_MAX_TEXELS, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(w, 2);
     cr_assert_eq(h, 1);
     const uint8_t want_grey[8] = {0, 0, 0, 255, 200, 200, 200, 255};
@@ -149,7 +150,7 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     const float rgb[6] = {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f};
     tmpdir_path(path, sizeof path, dir, "rgb.png");
     cr_assert_eq(img_write(path, rgb, 1, 2, 3, &e), ERR_OK, "%s", e.msg);
-    cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(img_read_rgba8(path, SCENE_MAX_TEXELS, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(w, 1);
     cr_assert_eq(h, 2);
     const uint8_t want_rgb[8] = {255, 0, 0, 255, 0, 0, 255, 255}; /* top row first */
@@ -159,7 +160,7 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     const float rgba[4] = {0.0f, 1.0f, 0.0f, 51.0f / 255.0f};
     tmpdir_path(path, sizeof path, dir, "rgba.png");
     cr_assert_eq(img_write(path, rgba, 1, 1, 4, &e), ERR_OK, "%s", e.msg);
-    cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(img_read_rgba8(path, SCENE_MAX_TEXELS, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     const uint8_t want_rgba[4] = {0, 255, 0, 51};
     cr_assert_arr_eq(t, want_rgba, 4);
     free(t);
@@ -167,7 +168,7 @@ Test(img, rgba8_expands_grey_rgb_and_keeps_alpha)
     const float grey_alpha[2] = {100.0f / 255.0f, 20.0f / 255.0f};
     tmpdir_path(path, sizeof path, dir, "ga.png");
     cr_assert_eq(img_write(path, grey_alpha, 1, 1, 2, &e), ERR_OK, "%s", e.msg);
-    cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(img_read_rgba8(path, SCENE_MAX_TEXELS, &t, &w, &h, &e), ERR_OK, "%s", e.msg);
     const uint8_t want_ga[4] = {100, 100, 100, 20};
     cr_assert_arr_eq(t, want_ga, 4);
     free(t);
@@ -179,32 +180,32 @@ Test(img, rgba8_from_memory_matches_the_file)
     struct err e = {0};
     uint8_t *from_file = NULL, *from_mem = NULL;
     uint32_t w1 = 0, h1 = 0, w2 = 0, h2 = 0;
-    cr_assert_eq(img_read_rgba8(SPIDER_JPG, &from_file, &w1, &h1, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(img_read_rgba8(SPIDER_JPG, SCENE_MAX_TEXELS, &from_file, &w1, &h1, &e), ERR_OK, "%s", e.msg);
     size_t n = 0;
     void *bytes = read_bytes(SPIDER_JPG, &n);
-    cr_assert_eq(img_read_rgba8_memory(bytes, n, "jpg", "spider", &from_mem, &w2, &h2, &e),
+    cr_assert_eq(img_read_rgba8_memory(bytes, n, "jpg", "spider", SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e),
                  ERR_OK, "%s", e.msg);
     cr_assert_eq(w1, w2);
     cr_assert_eq(h1, h2);
     cr_assert_eq(memcmp(from_file, from_mem, (size_t)w1 * h1 * 4), 0);
     free(from_mem);
     /* A wrong or missing format hint only changes which reader is tried first. */
-    cr_assert_eq(img_read_rgba8_memory(bytes, n, "png", "spider", &from_mem, &w2, &h2, &e),
+    cr_assert_eq(img_read_rgba8_memory(bytes, n, "png", "spider", SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e),
                  ERR_OK, "%s", e.msg);
     cr_assert_eq(memcmp(from_file, from_mem, (size_t)w1 * h1 * 4), 0);
     free(from_mem);
-    cr_assert_eq(img_read_rgba8_memory(bytes, n, NULL, "spider", &from_mem, &w2, &h2, &e),
+    cr_assert_eq(img_read_rgba8_memory(bytes, n, NULL, "spider", SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e),
                  ERR_OK, "%s", e.msg);
     free(from_mem);
     /* A truncated JPEG and bytes that are no image are errors naming the source. */
-    cr_assert_eq(img_read_rgba8_memory(bytes, 100, "jpg", "spider-cut", &from_mem, &w2, &h2, &e),
+    cr_assert_eq(img_read_rgba8_memory(bytes, 100, "jpg", "spider-cut", SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e),
                  ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, "spider-cut"), "%s", e.msg);
     cr_assert_null(from_mem);
-    cr_assert_eq(img_read_rgba8_memory("not an image", 12, "png", "junk", &from_mem, &w2, &h2, &e),
+    cr_assert_eq(img_read_rgba8_memory("not an image", 12, "png", "junk", SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e),
                  ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, "junk"), "%s", e.msg);
-    cr_assert_eq(img_read_rgba8_memory(bytes, 0, "jpg", "nothing", &from_mem, &w2, &h2, &e),
+    cr_assert_eq(img_read_rgba8_memory(bytes, 0, "jpg", "nothing", SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e),
                  ERR_INPUT);
     free(bytes);
     free(from_file);
@@ -216,7 +217,7 @@ Test(img, rgba8_from_memory_matches_the_file)
     const float rgba[8] = {1.0f, 0.5f, 0.0f, 0.2f, 0.0f, 0.0f, 1.0f, 1.0f};
     cr_assert_eq(img_write(path, rgba, 2, 1, 4, &e), ERR_OK, "%s", e.msg);
     bytes = read_bytes(path, &n);
-    cr_assert_eq(img_read_rgba8_memory(bytes, n, "png", path, &from_mem, &w2, &h2, &e), ERR_OK,
+    cr_assert_eq(img_read_rgba8_memory(bytes, n, "png", path, SCENE_MAX_TEXELS, &from_mem, &w2, &h2, &e), ERR_OK,
                  "%s", e.msg);
     const uint8_t want[8] = {255, 128, 0, 51, 0, 0, 255, 255};
     cr_assert_eq(w2, 2);
@@ -447,7 +448,7 @@ Test(img, missing_and_garbage_files_are_input_errors_naming_them)
     cr_assert_eq(img_read(path, &im, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     cr_assert_null(im.pixels);
-    cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_INPUT);
+    cr_assert_eq(img_read_rgba8(path, SCENE_MAX_TEXELS, &t, &w, &h, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     cr_assert_null(t);
 
@@ -456,7 +457,7 @@ Test(img, missing_and_garbage_files_are_input_errors_naming_them)
     write_bytes(path, junk, sizeof junk);
     cr_assert_eq(img_read(path, &im, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
-    cr_assert_eq(img_read_rgba8(path, &t, &w, &h, &e), ERR_INPUT);
+    cr_assert_eq(img_read_rgba8(path, SCENE_MAX_TEXELS, &t, &w, &h, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
 
     tmpdir_path(path, sizeof path, dir, "empty.exr");

@@ -11,10 +11,13 @@
 #include <criterion/redirect.h>
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "harness/img.h"
 #include "scenes/scene.h"
@@ -37,7 +40,7 @@ static struct scene *load_ok(const char *path)
 {
     struct scene *s = NULL;
     struct err e = {0};
-    enum err_status st = scene_load_mesh(path, NULL, &s, &e);
+    enum err_status st = scene_load_mesh(path, NULL, NULL, &s, &e);
     cr_assert_eq(st, ERR_OK, "%s: %s", path, e.msg);
     cr_assert_not_null(s);
     return s;
@@ -48,7 +51,7 @@ static void load_fails(const char *path, enum err_status want, const char *needl
 {
     struct scene *s = (struct scene *)1;
     struct err e = {0};
-    enum err_status st = scene_load_mesh(path, NULL, &s, &e);
+    enum err_status st = scene_load_mesh(path, NULL, NULL, &s, &e);
     cr_assert_eq(st, want, "%s: status %d (%s), want %d", path, st, e.msg, want);
     cr_assert_null(s, "%s: no scene may come back with an error", path);
     cr_assert_not_null(strstr(e.msg, path), "%s: the message does not name it: %s", path, e.msg);
@@ -193,7 +196,7 @@ Test(mesh, spider_obj_with_mtl_textures)
     uint8_t *want = NULL;
     uint32_t w = 0, h = 0;
     struct err e = {0};
-    cr_assert_eq(img_read_rgba8(MODELS "OBJ/wal67ar_small.jpg", &want, &w, &h, &e), ERR_OK, "%s",
+    cr_assert_eq(img_read_rgba8(MODELS "OBJ/wal67ar_small.jpg", SCENE_MAX_TEXELS, &want, &w, &h, &e), ERR_OK, "%s",
                  e.msg);
     const struct texture *t = &s->textures[skin->texture];
     cr_assert_eq(t->kind, TEXTURE_IMAGE);
@@ -360,7 +363,7 @@ Test(mesh, node_transforms_camera_and_light)
 
     struct scene_params p = {.tris = 0, .shadows = 1};
     struct err e = {0};
-    cr_assert_eq(scene_load_mesh(path, &p, &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load_mesh(path, &p, NULL, &s, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(s->lights[0].casts_shadows, 1);
     cr_assert(s->effects & EFFECT_SHADOWS);
     scene_free(s);
@@ -527,6 +530,149 @@ Test(mesh, missing_texture_warns_and_leaves_the_material_untextured, .init = cr_
     tmpdir_remove(dir);
 }
 
+/* What a test printed on stderr (redirected by cr_redirect_stderr). */
+static void read_stderr(char *buf, size_t size)
+{
+    fflush(stderr);
+    FILE *f = cr_get_redirected_stderr();
+    size_t n = fread(buf, 1, size - 1, f);
+    buf[n] = '\0';
+}
+
+/* Textures and material libraries are read from the mesh's folder (and
+ * below) only: "../secret.png", an absolute path and a link that leads out
+ * are not followed, and the warning for a file outside is the same whether
+ * it exists or not. --allow-outside-textures (allow_outside_files) reads
+ * them. */
+Test(mesh, files_outside_the_mesh_folder_are_not_read, .init = cr_redirect_stderr)
+{
+    char dir[64], sub[128], path[256], line[512];
+    tmpdir_make(dir, sizeof dir, "mesh");
+    write_texture(dir, "secret.png");
+    write_text(dir, "outside.mtl", "newmtl tex\nKd 0.7 1 1\nmap_Kd secret.png\n");
+    tmpdir_path(sub, sizeof sub, dir, "model");
+    cr_assert_eq(mkdir(sub, 0777), 0);
+    char secret[256], link[256];
+    tmpdir_path(secret, sizeof secret, dir, "secret.png");
+    tmpdir_path(link, sizeof link, sub, "link.png");
+    cr_assert_eq(symlink(secret, link), 0);
+    snprintf(line, sizeof line,
+             "newmtl a\nKd 0.2 1 1\nmap_Kd ../secret.png\n\n"
+             "newmtl b\nKd 0.3 1 1\nmap_Kd ../missing.png\n\n"
+             "newmtl c\nKd 0.4 1 1\nmap_Kd %s\n\n"
+             "newmtl d\nKd 0.5 1 1\nmap_Kd link.png\n",
+             secret);
+    write_text(sub, "quad.mtl", line);
+    write_text(sub, "quad.obj",
+               "mtllib quad.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+               "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+               "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n"
+               "usemtl c\nf 2/1 5/2 6/3\nusemtl d\nf 2/1 6/3 3/4\n");
+    write_text(sub, "lib.obj", "mtllib ../outside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                               "usemtl tex\nf 1 2 3\n");
+    tmpdir_path(path, sizeof path, sub, "quad.obj");
+    struct scene *s = load_ok(path);
+    for (float red = 0.2f; red < 0.55f; red += 0.1f)
+        cr_assert_eq(material_by_red(s, red)->texture, -1, "material %g is textured",
+                     (double)red);
+    scene_free(s);
+    char buf[8192];
+    read_stderr(buf, sizeof buf);
+    /* The same words for the file that is there and the one that is not. */
+    char there[256], missing[256];
+    snprintf(there, sizeof there, "texture '../secret.png' lies outside the mesh's folder");
+    snprintf(missing, sizeof missing, "texture '../missing.png' lies outside the mesh's folder");
+    cr_assert(strstr(buf, there) && strstr(buf, missing), "stderr: %s", buf);
+    cr_assert(strstr(buf, "--allow-outside-textures"), "stderr: %s", buf);
+
+    tmpdir_path(path, sizeof path, sub, "lib.obj");
+    s = load_ok(path);
+    for (uint32_t m = 0; m < s->nmaterials; m++)
+        cr_assert(fabsf(s->materials[m].diffuse[0] - 0.7f) > 1e-5f,
+                  "the material library outside the folder was read");
+    scene_free(s);
+
+    const struct scene_load_desc allow = {.allow_outside_files = true};
+    struct err e = {0};
+    tmpdir_path(path, sizeof path, sub, "quad.obj");
+    cr_assert_eq(scene_load_mesh(path, NULL, &allow, &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_geq(material_by_red(s, 0.2f)->texture, 0);
+    cr_assert_eq(material_by_red(s, 0.3f)->texture, -1);
+    cr_assert_geq(material_by_red(s, 0.4f)->texture, 0);
+    cr_assert_geq(material_by_red(s, 0.5f)->texture, 0);
+    scene_free(s);
+    tmpdir_path(path, sizeof path, sub, "lib.obj");
+    cr_assert_eq(scene_load_mesh(path, NULL, &allow, &s, &e), ERR_OK, "%s", e.msg);
+    material_by_red(s, 0.7f); /* the library outside was read */
+    scene_free(s);
+    tmpdir_remove(dir);
+}
+
+static uint32_t crc32_of(const unsigned char *p, size_t n)
+{
+    uint32_t c = 0xffffffffu;
+    for (size_t i = 0; i < n; i++) {
+        c ^= p[i];
+        for (int k = 0; k < 8; k++)
+            c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    }
+    return ~c;
+}
+
+/* Appends a PNG chunk (length, type, data, CRC) to buf at *n. */
+static void png_chunk(unsigned char *buf, size_t *n, const char *type, const unsigned char *data,
+                      uint32_t len)
+{
+    unsigned char *p = buf + *n;
+    p[0] = (unsigned char)(len >> 24), p[1] = (unsigned char)(len >> 16);
+    p[2] = (unsigned char)(len >> 8), p[3] = (unsigned char)len;
+    memcpy(p + 4, type, 4);
+    memcpy(p + 8, data, len);
+    uint32_t crc = crc32_of(p + 4, 4 + len);
+    p[8 + len] = (unsigned char)(crc >> 24), p[9 + len] = (unsigned char)(crc >> 16);
+    p[10 + len] = (unsigned char)(crc >> 8), p[11 + len] = (unsigned char)crc;
+    *n += 12 + len;
+}
+
+/* A PNG whose header says 16384 x 16384 (1 GB of RGBA8) is refused from
+ * its header: it used to be decoded first (1.97 GB and 5.5 s for a 783 KB
+ * file) and only then found too large. The file here is 70 bytes. */
+Test(mesh, textures_too_large_are_refused_from_their_header, .init = cr_redirect_stderr)
+{
+    char dir[64], path[128];
+    tmpdir_make(dir, sizeof dir, "mesh");
+    unsigned char png[128];
+    size_t n = 0;
+    memcpy(png, "\x89PNG\r\n\x1a\n", 8);
+    n = 8;
+    const unsigned char ihdr[13] = {0, 0, 0x40, 0, 0, 0, 0x40, 0, 8, 6, 0, 0, 0};
+    png_chunk(png, &n, "IHDR", ihdr, sizeof ihdr);
+    const unsigned char idat[8] = {0x78, 0x9c, 0x63, 0, 0, 0, 0, 1};
+    png_chunk(png, &n, "IDAT", idat, sizeof idat);
+    png_chunk(png, &n, "IEND", NULL, 0);
+    tmpdir_path(path, sizeof path, dir, "huge.png");
+    FILE *f = fopen(path, "wb");
+    cr_assert_not_null(f);
+    fwrite(png, 1, n, f);
+    fclose(f);
+    write_text(dir, "quad.mtl", "newmtl tex\nKd 1 1 1\nmap_Kd huge.png\n");
+    write_text(dir, "quad.obj", quad_obj);
+    tmpdir_path(path, sizeof path, dir, "quad.obj");
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    struct scene *s = load_ok(path);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    cr_assert_eq(s->ntextures, 0);
+    scene_free(s);
+    char buf[4096];
+    read_stderr(buf, sizeof buf);
+    cr_assert(strstr(buf, "16384x16384, more than 67108864 texels; not decoded"), "stderr: %s",
+              buf);
+    double secs = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    cr_assert_lt(secs, 5.0, "took %g s: was the texture decoded?", secs);
+    tmpdir_remove(dir);
+}
+
 /* ---- files that must be refused, cleanly ---- */
 
 Test(mesh, gltf_with_infinite_vertices_is_refused)
@@ -535,22 +681,55 @@ Test(mesh, gltf_with_infinite_vertices_is_refused)
                "non-finite");
 }
 
-Test(mesh, obj_with_nan_or_huge_vertex_is_refused)
+/* NaN and infinite coordinates are refused in every format, named by the
+ * vertex Assimp read, before any post-processing step sees them: Assimp's
+ * JoinIdenticalVertices merged a NaN vertex into a neighbour when it came
+ * second among a face's vertices, so an OFF (or OBJ) file with NaN loaded
+ * as a degenerate triangle and rendered nothing, with exit status 0. */
+Test(mesh, nan_or_infinite_vertices_are_refused_in_every_format)
 {
     char dir[64], path[128];
     tmpdir_make(dir, sizeof dir, "mesh");
-    write_text(dir, "nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nv 1 2 0\nv 0 2 0\n"
-                               "f 1 2 3\nf 4 5 6\n");
-    tmpdir_path(path, sizeof path, dir, "nan.obj");
-    load_fails(path, ERR_INPUT, "non-finite");
-    struct scene *s = NULL;
-    struct err e = {0};
-    scene_load_mesh(path, NULL, &s, &e);
-    cr_assert_not_null(strstr(e.msg, "triangle 1 vertex 0"), "%s", e.msg);
-    /* 1e39 does not fit a float: infinity. */
-    write_text(dir, "big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
-    tmpdir_path(path, sizeof path, dir, "big.obj");
-    load_fails(path, ERR_INPUT, "non-finite");
+    static const struct {
+        const char *name, *text, *needle;
+    } files[] = {
+        {"nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nv 1 2 0\nv 0 2 0\nf 1 2 3\nf 4 5 6\n",
+         "vertex 3 of its mesh 0"},
+        /* The NaN vertex second in its face: the case the join step hid. */
+        {"nan2.obj", "v 0 0 0\nv nan 1 0\nv 0 1 0\nf 1 2 3\n", "(nan, 1, 0)"},
+        {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 1 0\n0 1 0\n3 0 1 2\n", "(nan, 1, 0)"},
+        {"inf.off", "OFF\n3 1 0\n0 0 0\ninf 1 0\n0 1 0\n3 0 1 2\n", "(inf, 1, 0)"},
+        {"nan.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+         "end_header\n0 0 0\nnan 1 0\n0 1 0\n3 0 1 2\n",
+         "(nan, 1, 0)"},
+        {"nan.stl",
+         "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 1 0\n"
+         "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n",
+         "non-finite"},
+        /* 1e39 does not fit a float: infinity. */
+        {"big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"},
+    };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        write_text(dir, files[i].name, files[i].text);
+        tmpdir_path(path, sizeof path, dir, files[i].name);
+        load_fails(path, ERR_INPUT, "non-finite");
+        load_fails(path, ERR_INPUT, files[i].needle);
+    }
+    tmpdir_remove(dir);
+}
+
+/* A scene whose extent overflows a float (+-3e38 are finite, their
+ * difference is not) has no place for a default camera that sees it: it is
+ * refused, where it used to get a camera at infinity and a black image. */
+Test(mesh, extent_beyond_float_range_without_camera_is_refused)
+{
+    char dir[64], path[128];
+    tmpdir_make(dir, sizeof dir, "mesh");
+    write_text(dir, "huge.obj", "v -3e38 -3e38 0\nv 3e38 -3e38 0\nv 0 3e38 1\nf 1 2 3\n");
+    tmpdir_path(path, sizeof path, dir, "huge.obj");
+    load_fails(path, ERR_INPUT, "beyond float range");
     tmpdir_remove(dir);
 }
 
@@ -615,7 +794,7 @@ Test(mesh, damaged_files_that_still_load)
         char path[256];
         snprintf(path, sizeof path, MODELS "%s", files[i]);
         struct err e = {0};
-        enum err_status st = scene_load_mesh(path, NULL, &s, &e);
+        enum err_status st = scene_load_mesh(path, NULL, NULL, &s, &e);
         cr_assert(st == ERR_OK || st == ERR_INPUT, "%s: %d %s", path, st, e.msg);
         if (st == ERR_OK) {
             cr_assert_gt(s->ntris, 0);
@@ -629,7 +808,7 @@ Test(mesh, missing_file_is_an_input_error_naming_it)
     load_fails("/nonexistent-cellrt/teapot.obj", ERR_INPUT, "No such file");
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load("/nonexistent-cellrt/teapot.obj", &s, &e), ERR_INPUT);
+    cr_assert_eq(scene_load("/nonexistent-cellrt/teapot.obj", NULL, &s, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, "/nonexistent-cellrt/teapot.obj"), "%s", e.msg);
     cr_assert_null(s);
 }
@@ -651,7 +830,7 @@ Test(mesh, empty_folder_and_text_files_are_input_errors)
     /* scene_load() sends an existing file to the mesh loader. */
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load(path, &s, &e), ERR_INPUT);
+    cr_assert_eq(scene_load(path, NULL, &s, &e), ERR_INPUT);
     cr_assert_not_null(strstr(e.msg, path), "%s", e.msg);
     tmpdir_remove(dir);
 }
@@ -660,7 +839,7 @@ Test(mesh, scene_load_takes_a_mesh_file)
 {
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load(MODELS "OBJ/box.obj", &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load(MODELS "OBJ/box.obj", NULL, &s, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(s->ntris, 12);
     scene_free(s);
 }
@@ -670,7 +849,7 @@ Test(mesh, tris_parameter_does_not_apply_to_files)
     struct scene_params p = {.tris = 5000, .shadows = -1};
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load_mesh(MODELS "OBJ/box.obj", &p, &s, &e), ERR_USAGE);
+    cr_assert_eq(scene_load_mesh(MODELS "OBJ/box.obj", &p, NULL, &s, &e), ERR_USAGE);
     cr_assert_not_null(strstr(e.msg, "tris"), "%s", e.msg);
     cr_assert_null(s);
 }
@@ -680,7 +859,7 @@ Test(mesh, shadows_parameter_reaches_the_default_light)
     struct scene_params p = {.tris = 0, .shadows = 1};
     struct scene *s = NULL;
     struct err e = {0};
-    cr_assert_eq(scene_load_mesh(MODELS "OBJ/box.obj", &p, &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load_mesh(MODELS "OBJ/box.obj", &p, NULL, &s, &e), ERR_OK, "%s", e.msg);
     cr_assert_eq(s->nlights, 1);
     cr_assert_eq(s->lights[0].casts_shadows, 1);
     cr_assert(s->effects & EFFECT_SHADOWS);

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "tests/rtbench_run.h"
@@ -130,4 +131,95 @@ Test(rtbench, scenes_lists_the_three_scenes, .timeout = 120)
         cr_assert_gt(cJSON_GetObjectItem(s, "triangles")->valuedouble, 1000);
     }
     cJSON_Delete(j);
+}
+
+/* An --out that cannot be written is refused before anything runs: exit 2
+ * and a message naming it. The image asked for is 8192 x 8192 at depth 9,
+ * which takes minutes to render, so a check made after the render (as it
+ * was) times the test out. */
+Test(rtbench, outputs_that_cannot_be_written_fail_before_the_render, .timeout = 60)
+{
+    char dir[] = "/tmp/rtbench-out-XXXXXX";
+    cr_assert_not_null(mkdtemp(dir));
+    char folder[256], fifo[256], link[256], target[256];
+    snprintf(folder, sizeof folder, "%s/folder.png", dir);
+    snprintf(fifo, sizeof fifo, "%s/fifo.png", dir);
+    snprintf(link, sizeof link, "%s/link.png", dir);
+    snprintf(target, sizeof target, "%s/target.png", dir);
+    cr_assert_eq(mkdir(folder, 0777), 0);
+    cr_assert_eq(mkfifo(fifo, 0666), 0);
+    FILE *f = fopen(target, "wb");
+    cr_assert_not_null(f);
+    fputs("precious", f);
+    fclose(f);
+    cr_assert_eq(symlink(target, link), 0);
+    const struct {
+        const char *out, *says;
+    } cases[] = {
+        {"/nonexistent-cellrt/x.png", "does not exist"},
+        {folder, "is a folder"},
+        {fifo, "not a regular file"},
+        {link, "symbolic link"},
+        {"x.nosuchformat", "no image format"},
+    };
+    const char *const commands[] = {"render", "verify"};
+    for (size_t c = 0; c < 2; c++)
+        for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+            char args[512];
+            snprintf(args, sizeof args, "%s --scene spherebox --width 8192 --height 8192 "
+                                        "--depth 9 --out %s",
+                     commands[c], cases[i].out);
+            expect_usage_error(args, cases[i].says);
+            expect_usage_error(args, cases[i].out);
+        }
+    char args[512];
+    snprintf(args, sizeof args, "verify --width 8192 --height 8192 --worst %s", folder);
+    expect_usage_error(args, "--worst");
+    snprintf(args, sizeof args, "figures --out %s", target);
+    expect_usage_error(args, "is not a folder");
+    snprintf(args, sizeof args, "tiles --width 8192 --height 8192 --out %s/target.png/x", dir);
+    expect_usage_error(args, "is not a folder");
+    struct stat st;
+    cr_assert_eq(stat(target, &st), 0);
+    cr_assert_eq(st.st_size, 8, "the link's target was touched");
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    cr_assert_eq(system(cmd), 0);
+}
+
+/* A mesh the importer crashes on, aborts on or hangs on is exit status 2
+ * with a message that says so, and an existing image named by --out is
+ * untouched. */
+Test(rtbench, importer_failures_exit_2_and_keep_existing_files, .timeout = 120)
+{
+    char dir[] = "/tmp/rtbench-import-XXXXXX";
+    cr_assert_not_null(mkdtemp(dir));
+    char cut[256], image[256];
+    snprintf(cut, sizeof cut, "%s/cut.ply", dir);
+    snprintf(image, sizeof image, "%s/keep.png", dir);
+    /* cube_uv.ply cut in its vertices: Assimp asserts and aborts. */
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "head -c 896 /usr/share/assimp/models/PLY/cube_uv.ply > %s", cut);
+    cr_assert_eq(system(cmd), 0);
+    FILE *f = fopen(image, "wb");
+    cr_assert_not_null(f);
+    fputs("precious", f);
+    fclose(f);
+    const struct {
+        const char *scene, *says;
+    } cases[] = {
+        {cut, "the importer aborted"},
+        {"tests/data/importer/crash.ply", "the importer crashed"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char args[600];
+        snprintf(args, sizeof args, "render --scene %s --width 8 --height 8 --out %s",
+                 cases[i].scene, image);
+        expect_usage_error(args, cases[i].says);
+    }
+    struct stat st;
+    cr_assert_eq(stat(image, &st), 0);
+    cr_assert_eq(st.st_size, 8, "the existing image was touched");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    cr_assert_eq(system(cmd), 0);
 }

@@ -27,7 +27,7 @@ static struct scene *load(const char *spec)
 {
     struct err e = {0};
     struct scene *s = NULL;
-    enum err_status st = scene_load(spec, &s, &e);
+    enum err_status st = scene_load(spec, NULL, &s, &e);
     cr_assert_eq(st, ERR_OK, "scene_load(\"%s\"): %s", spec, e.msg);
     cr_assert_not_null(s);
     return s;
@@ -269,7 +269,7 @@ static void expect_usage(const char *spec, const char *needle)
 {
     struct err e = {0};
     struct scene *s = (struct scene *)&e; /* must be reset to NULL */
-    enum err_status st = scene_load(spec, &s, &e);
+    enum err_status st = scene_load(spec, NULL, &s, &e);
     cr_expect_eq(st, ERR_USAGE, "%s: status %d (%s)", spec, st, e.msg);
     cr_expect_null(s, "%s: a scene came back with an error", spec);
     cr_expect(strstr(e.msg, needle) != NULL, "%s: message '%s' does not name '%s'", spec, e.msg,

@@ -53,7 +53,7 @@ Test(tracers, invalid_rays_miss_and_valid_ones_agree, .timeout = 120)
 {
     struct err e = {0};
     struct scene *s = NULL;
-    cr_assert_eq(scene_load("spherebox:tris=5000", &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load("spherebox:tris=5000", NULL, &s, &e), ERR_OK, "%s", e.msg);
     struct ray rays[NRAYS];
     make_rays(rays);
     struct hit ref[NRAYS];
@@ -114,7 +114,7 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
 {
     struct err e = {0};
     struct scene *s = NULL;
-    cr_assert_eq(scene_load("spherebox:tris=5000", &s, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(scene_load("spherebox:tris=5000", NULL, &s, &e), ERR_OK, "%s", e.msg);
     enum { N = 4096 };
     static struct ray rays[N];
     static struct hit ref[N], h[N];

@@ -196,7 +196,7 @@ static void add_part_in_box(double v[3][3], const double clo[3], const double ch
 uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool watertight,
                        const float lo[3], const float size[3])
 {
-    double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double blo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, bhi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     /* The cell padded as the uniform grid inserts into it (a sub-grid pads
      * its sub-cells more; what lies beyond this padding ends in the clamp
      * to the cell below, as it would anyway). */
@@ -212,7 +212,8 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
                 continue;
             double v[3][3];
             for (int a = 0; a < 3; a++) {
-                double v0 = p[i].v0[a][k], e1 = p[i].e1[a][k], e2 = p[i].e2[a][k];
+                double v0 = (double)p[i].v0[a][k], e1 = (double)p[i].e1[a][k],
+                       e2 = (double)p[i].e2[a][k];
                 v[0][a] = v0;
                 v[1][a] = watertight ? e1 : v0 + e1;
                 v[2][a] = watertight ? e2 : v0 + e2;
@@ -223,7 +224,7 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
         return GRID_BOX_FULL;
     uint32_t code = 0;
     for (int a = 0; a < 3; a++) {
-        double l = lo[a], w = size[a];
+        double l = (double)lo[a], w = (double)size[a];
         double margin = (double)GRID_BOX_MARGIN * w +
                         8.0 * (double)FLT_EPSILON * max_d(fabs(l), fabs(l + w));
         double steps = GRID_BOX_STEPS, top = steps - 1.0;

@@ -49,10 +49,11 @@ LDLIBS   := -lembree3 -lOpenImageIO -lOpenImageIO_Util -lassimp -lcjson \
 TEST_LDLIBS := -lcriterion
 
 # Debian packages: libraries, tools the harness calls, the test framework,
-# and third-party meshes (valid and malformed) the tests load.
+# and third-party meshes (valid and malformed) the tests load; clang and its
+# runtime libraries for libFuzzer (make fuzz, which CI runs too).
 DEBIAN_PACKAGES := build-essential libembree-dev libopenimageio-dev \
     openimageio-tools gnuplot-nox libassimp-dev libcjson-dev \
-    libcriterion-dev assimp-testmodels
+    libcriterion-dev assimp-testmodels clang libclang-rt-14-dev
 
 SRC_DIRS := cell tracers tracers/grid tracers/hgrid tracers/bih_packet \
             scenes harness
@@ -69,7 +70,8 @@ HEADERS  := $(wildcard $(addsuffix /*.h,$(SRC_DIRS)))
 
 RTBENCH  := $(BUILD)/rtbench
 
-.PHONY: FORCE all deps test test-run headers figures figures-quick asan tsan scalar clean
+.PHONY: FORCE all deps test test-run headers figures figures-quick asan tsan scalar fuzz \
+        fuzz-build clean
 
 all: $(RTBENCH)
 
@@ -178,6 +180,25 @@ $(BUILD)/stress_runtime: $(BUILD)/tests/tsan/stress_runtime.o $(BUILD)/libcellrt
 
 scalar:
 	$(MAKE) BUILD=build/scalar SIMD=scalar test
+
+# libFuzzer (clang) over our mesh loading and validation, the scene's
+# finalisation and every tracer's build and render (tests/fuzz/), for
+# FUZZ_SECONDS in all, from the seed corpus in tests/fuzz/corpus/.
+# scripts/fuzz-run runs the targets and replays every crash the mesh target
+# finds inside Assimp through the sandboxed importer of an ASan rtbench,
+# which must end it with exit status 2.
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD := build/fuzz
+fuzz: | deps
+	$(MAKE) BUILD=$(FUZZ_BUILD) CC=clang CXX=clang++ SAN=fuzzer-no-link,address,undefined \
+	  OPT=-O1 fuzz-build
+	$(MAKE) BUILD=build/asan SAN=address,undefined OPT=-O1 build/asan/rtbench
+	scripts/fuzz-run $(FUZZ_BUILD) build/asan/rtbench $(FUZZ_SECONDS)
+
+fuzz-build: $(BUILD)/fuzz-scene $(BUILD)/fuzz-mesh
+
+$(BUILD)/fuzz-%: $(BUILD)/tests/fuzz/fuzz_%.o $(BUILD)/tests/fuzz/fuzz_common.o $(BUILD)/libcellrt.a
+	$(CXX) $(COMMON) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
 
 clean:
 	rm -rf build

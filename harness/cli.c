@@ -24,7 +24,7 @@ enum opt_id {
     OPT_WATERTIGHT, OPT_GRID_LAMBDA,
     OPT_GRID_MAX_CELLS, OPT_HGRID_THRESHOLD, OPT_BIH_LEAF, OPT_REPEATS, OPT_WARMUP, OPT_QUICK,
     OPT_ONLY, OPT_TILES, OPT_VS, OPT_EMBREE_MAX_ISA, OPT_WORST, OPT_IMPORT_TIMEOUT,
-    OPT_IMPORT_MEMORY, OPT_ALLOW_OUTSIDE, OPT_HELP,
+    OPT_IMPORT_MEMORY, OPT_ALLOW_OUTSIDE, OPT_IMPORT_IN_PROCESS, OPT_HELP,
 };
 
 struct opt {
@@ -91,11 +91,14 @@ static const struct opt opts[] = {
     {"worst", OPT_WORST, "FILE", CMD_VERIFY,
      "where to write the worst disagreeing rays (default verify-worst.json)"},
     {"import-timeout", OPT_IMPORT_TIMEOUT, "S", CMD_TRACING,
-     "mesh files: seconds the importer (a child process) may take (default 30)"},
+     "mesh files: seconds the importer (a child process) may take (default 30, plus 1 per MB)"},
     {"import-memory", OPT_IMPORT_MEMORY, "MB", CMD_TRACING,
      "mesh files: resident memory the importer may use (default: half the machine's)"},
     {"allow-outside-textures", OPT_ALLOW_OUTSIDE, NULL, CMD_TRACING,
      "mesh files: read textures and other files they name outside their folder"},
+    {"import-in-process", OPT_IMPORT_IN_PROCESS, NULL, CMD_TRACING,
+     "mesh files: import in rtbench itself, to measure what the sandbox costs (a crash or "
+     "hang of the importer then stops rtbench)"},
     {"help", OPT_HELP, NULL, CMD_ALL, "this help"},
 };
 #define NOPTS (sizeof opts / sizeof opts[0])
@@ -276,6 +279,7 @@ static enum err_status apply(struct cli *c, const struct opt *o, const char *v, 
     case OPT_IMPORT_MEMORY:
         return parse_uint(o->name, v, 64, 16u << 20, &c->load.import_memory_mb, e);
     case OPT_ALLOW_OUTSIDE: c->load.allow_outside_files = true; return ERR_OK;
+    case OPT_IMPORT_IN_PROCESS: c->load.in_process = true; return ERR_OK;
     case OPT_HELP: c->help = true; return ERR_OK;
     }
     return err_set(e, ERR_USAGE, "internal: option --%s has no handler", o->name);

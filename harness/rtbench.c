@@ -72,6 +72,11 @@ static void print_render(const struct run_setup *s, const struct render_opts *o,
     printf("%s (%u triangles; effects %s) with %s: %ux%u, depth %u, %u workers\n",
            s->scene->name, s->scene->ntris, fx, s->ops->name, r->res.width, r->res.height,
            o->shade.max_depth, r->workers);
+    const struct scene_import *im = &s->scene->import;
+    if (im->total_ms > 0.0)
+        printf("  import         %10.2f ms  (%.2f ms in the importer%s, peak %.0f MB)\n",
+               im->total_ms, im->importer_ms, im->sandboxed ? ", a child process" : "",
+               (double)im->peak_rss_bytes / 1048576.0);
     printf("  build          %10.2f ms  (%s; %.1f MB)\n", s->build.build_ms, s->build.detail,
            (double)s->build.bytes / 1e6);
     printf("  render         %10.2f ms  (%.2f Mrays/s)\n", r->render_ms,

@@ -152,6 +152,21 @@ void run_embree_isa_json(cJSON *j, const struct tracer_desc *d)
         cJSON_AddNullToObject(j, "embree_max_isa");
 }
 
+cJSON *run_import_json(const struct scene *s)
+{
+    const struct scene_import *im = &s->import;
+    if (!(im->total_ms > 0.0))
+        return cJSON_CreateNull(); /* a built-in scene: nothing was imported */
+    cJSON *j = cJSON_CreateObject();
+    cJSON_AddBoolToObject(j, "sandboxed", im->sandboxed);
+    cJSON_AddNumberToObject(j, "total_ms", im->total_ms);
+    cJSON_AddNumberToObject(j, "importer_ms", im->importer_ms);
+    cJSON_AddNumberToObject(j, "sandbox_overhead_ms", im->total_ms - im->importer_ms);
+    cJSON_AddNumberToObject(j, "importer_peak_rss_mb", (double)im->peak_rss_bytes / 1048576.0);
+    cJSON_AddNumberToObject(j, "transfer_mb", (double)im->transfer_bytes / 1048576.0);
+    return j;
+}
+
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r)
 {
@@ -176,6 +191,7 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
     for (unsigned i = 0; i < 4; i++)
         if (effects & (1u << i))
             cJSON_AddItemToArray(fx, cJSON_CreateString(names[i]));
+    cJSON_AddItemToObject(j, "import", run_import_json(s->scene));
     cJSON_AddNumberToObject(j, "build_ms", s->build.build_ms);
     cJSON_AddNumberToObject(j, "render_ms", r->render_ms);
     cJSON_AddNumberToObject(j, "tti_ms", s->build.build_ms + r->render_ms);

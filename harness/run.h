@@ -58,6 +58,11 @@ void run_render_free(struct run_render *r);
 /* Writes the frame of r to path as RGB (format from the extension). */
 enum err_status run_write_image(const struct run_render *r, const char *path, struct err *e);
 
+/* How a mesh file was imported (scene.h struct scene_import): its times,
+ * the sandbox's share of them, the importer's peak memory; null for a
+ * built-in scene. */
+cJSON *run_import_json(const struct scene *s);
+
 /* The render as the contract's JSON object (DESIGN.md "rtbench render --json"). */
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r);

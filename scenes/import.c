@@ -130,7 +130,7 @@ static int answer(int fd, enum err_status st, const struct err *ce, const struct
 }
 
 static _Noreturn void child(const char *path, const struct scene_params *params,
-                            const struct scene_load_desc *desc, int fd, pid_t parent)
+                            const struct scene_load_desc *desc, int fd, int done, pid_t parent)
 {
     /* If this process dies, the importer goes with it. */
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -153,8 +153,13 @@ static _Noreturn void child(const char *path, const struct scene_params *params,
     double t0 = now_ms();
     enum err_status st = mesh_import(path, params, desc, &s, &have_camera, &ce);
     double ms = now_ms() - t0;
-    /* _exit: no atexit handlers, no flushing of stdio buffers the parent owns. */
-    _exit(answer(fd, st, &ce, s, have_camera, ms) ? 0 : CHILD_CANNOT_ANSWER);
+    if (!answer(fd, st, &ce, s, have_camera, ms))
+        _exit(CHILD_CANNOT_ANSWER);
+    /* Answered: the parent may read it now, while this process tears down
+     * its memory (tens of milliseconds for a big mesh). _exit: no atexit
+     * handlers, no flushing of stdio buffers the parent owns. */
+    const char byte = 1;
+    _exit(write(done, &byte, 1) == 1 ? 0 : CHILD_CANNOT_ANSWER);
 }
 
 /* ---- this process ---- */
@@ -290,17 +295,22 @@ static enum err_status receive(const char *path, const struct scene_params *para
 }
 
 /* Why the watch ended. */
-enum watch { WATCH_EXITED, WATCH_TIMED_OUT, WATCH_TOO_BIG };
+enum watch { WATCH_ANSWERED, WATCH_EXITED, WATCH_TIMED_OUT, WATCH_TOO_BIG };
 
-/* Waits for the child to close its end of alive (it exits), killing it past
- * either limit. */
+/* Waits for the child's byte on alive (it has answered) or for its end of
+ * alive to close (it exited without answering), killing it past either
+ * limit. */
 static enum watch watch(pid_t pid, int alive, double timeout_ms, uint64_t memory_limit)
 {
     const double t0 = now_ms();
     struct pollfd pfd = {.fd = alive, .events = POLLIN};
     for (;;) {
         int r = poll(&pfd, 1, WATCH_MS);
-        if (r > 0 || (r < 0 && errno != EINTR))
+        if (r > 0) {
+            char byte;
+            return read(alive, &byte, 1) == 1 ? WATCH_ANSWERED : WATCH_EXITED;
+        }
+        if (r < 0 && errno != EINTR)
             return WATCH_EXITED;
         if (now_ms() - t0 > timeout_ms) {
             kill(pid, SIGKILL);
@@ -313,12 +323,21 @@ static enum watch watch(pid_t pid, int alive, double timeout_ms, uint64_t memory
     }
 }
 
+/* The time limit for path: desc's, or the default for its size. */
+static double timeout_for(const char *path, const struct scene_load_desc *desc)
+{
+    if (desc && desc->import_timeout_s > 0.0)
+        return desc->import_timeout_s;
+    struct stat st;
+    double mb = stat(path, &st) == 0 ? (double)st.st_size / 1048576.0 : 0.0;
+    return SCENE_IMPORT_TIMEOUT_S + SCENE_IMPORT_TIMEOUT_S_PER_MB * mb;
+}
+
 static enum err_status import_in_child(const char *path, const struct scene_params *params,
                                        const struct scene_load_desc *desc, struct scene **out,
                                        struct err *e)
 {
-    const double timeout_s = desc && desc->import_timeout_s > 0.0 ? desc->import_timeout_s
-                                                                   : SCENE_IMPORT_TIMEOUT_S;
+    const double timeout_s = timeout_for(path, desc);
     const uint64_t limit = desc && desc->import_memory_mb
                                ? (uint64_t)desc->import_memory_mb << 20
                                : default_memory_limit();
@@ -336,7 +355,7 @@ static enum err_status import_in_child(const char *path, const struct scene_para
     pid_t pid = fork();
     if (pid == 0) {
         close(alive[0]);
-        child(path, params, desc, fd, parent);
+        child(path, params, desc, fd, alive[1], parent);
     }
     close(alive[1]);
     if (pid < 0) {
@@ -348,17 +367,34 @@ static enum err_status import_in_child(const char *path, const struct scene_para
     }
     enum watch why = watch(pid, alive[0], timeout_s * 1e3, limit);
     close(alive[0]);
+    enum err_status st = ERR_OK;
+    double importer_ms = 0.0;
+    size_t size = 0;
+    if (why == WATCH_ANSWERED) {
+        /* Read while the child tears down its memory; reaped below. */
+        struct stat sb;
+        void *map = MAP_FAILED;
+        if (fstat(fd, &sb) == 0 && sb.st_size > 0) {
+            size = (size_t)sb.st_size;
+            map = mmap(NULL, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        }
+        if (map == MAP_FAILED)
+            st = err_set(e, ERR_INPUT, "mesh '%s': the importer handed nothing back", path);
+        else {
+            st = receive(path, params, map, size, out, &importer_ms, e);
+            munmap(map, size);
+        }
+    }
     int status = 0;
     struct rusage ru;
     memset(&ru, 0, sizeof ru);
     while (wait4(pid, &status, 0, &ru) < 0 && errno == EINTR)
         ;
-    enum err_status st = ERR_OK;
-    double importer_ms = 0.0;
-    size_t size = 0;
-    if (why == WATCH_TIMED_OUT) {
+    if (why == WATCH_ANSWERED) {
+        /* The answer is whole; how the child ended after it does not matter. */
+    } else if (why == WATCH_TIMED_OUT) {
         st = err_set(e, ERR_INPUT,
-                     "the importer gave no answer on mesh '%s' in %g s and was stopped "
+                     "the importer gave no answer on mesh '%s' in %.3g s and was stopped "
                      "(--import-timeout S allows longer)",
                      path, timeout_s);
     } else if (why == WATCH_TOO_BIG) {
@@ -375,25 +411,12 @@ static enum err_status import_in_child(const char *path, const struct scene_para
                      sig == SIGABRT   ? ": an assertion or abort inside Assimp; its message is above"
                      : sig == SIGKILL ? ", not by rtbench: perhaps the system's out-of-memory killer"
                                       : "");
-    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    } else {
         st = err_set(e, ERR_INPUT, "the importer failed on mesh '%s' (exit status %d%s)", path,
                      WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-                     WEXITSTATUS(status) == CHILD_CANNOT_ANSWER
+                     WIFEXITED(status) && WEXITSTATUS(status) == CHILD_CANNOT_ANSWER
                          ? ": it could not hand the scene back"
                          : "; a sanitizer report above, if any, says why");
-    } else {
-        struct stat sb;
-        void *map = MAP_FAILED;
-        if (fstat(fd, &sb) == 0 && sb.st_size > 0) {
-            size = (size_t)sb.st_size;
-            map = mmap(NULL, size, PROT_READ, MAP_PRIVATE, fd, 0);
-        }
-        if (map == MAP_FAILED)
-            st = err_set(e, ERR_INPUT, "mesh '%s': the importer handed nothing back", path);
-        else {
-            st = receive(path, params, map, size, out, &importer_ms, e);
-            munmap(map, size);
-        }
     }
     close(fd);
     if (st == ERR_OK)

@@ -94,15 +94,21 @@ struct camera {
 
 /* How a mesh file is imported (scenes/import.c); zero fields mean the defaults. */
 struct scene_load_desc {
-    double import_timeout_s;   /* the importer's time limit; 0: SCENE_IMPORT_TIMEOUT_S */
+    double import_timeout_s;   /* the importer's time limit; 0: SCENE_IMPORT_TIMEOUT_S, plus
+                                  SCENE_IMPORT_TIMEOUT_S_PER_MB for each MB of the file */
     uint32_t import_memory_mb; /* its resident-memory limit; 0: half the machine's memory */
     bool allow_outside_files;  /* read textures and other files the mesh names outside its folder */
-    bool in_process;           /* import in this process, not a child (the fuzzer's way:
-                                  it must see the import's coverage and its crashes) */
+    bool in_process;           /* import in this process, not a child: the fuzzer's way (it
+                                  must see the import's coverage and crashes), and a way to
+                                  measure what the child costs */
 };
 
-/* Default time limit of a mesh import, in seconds. */
+/* Default time limit of a mesh import, in seconds, and what each MB of the
+ * file adds to it: Assimp took 9 s for a 30 MB OBJ of a million triangles
+ * here, so an honest import of a big file stays well inside the limit and a
+ * small file that hangs is stopped after half a minute. */
 #define SCENE_IMPORT_TIMEOUT_S 30.0
+#define SCENE_IMPORT_TIMEOUT_S_PER_MB 1.0
 
 /* How a scene was imported (all zero for built-in scenes). */
 struct scene_import {

@@ -1,7 +1,7 @@
 /* rtbench's command line: one option table for every command, so names,
- * parsing, range checks and --help text live in one place (DESIGN.md
- * "Command-line contract"). Bad values are ERR_USAGE errors naming the
- * option and the value; the caller exits with status 2. */
+ * parsing, range checks and --help text live in one place (the contract is
+ * docs/cli-contract.md). Bad values are ERR_USAGE errors naming the option
+ * and the value; the caller exits with status 2. */
 #ifndef CELLRT_CLI_H
 #define CELLRT_CLI_H
 

@@ -1,6 +1,6 @@
 /* rtbench figures: regenerates the paper's figures and tables, and the
  * studies it lacked, into a results folder, with results/REPORT.md setting
- * each of the paper's claims beside what was measured (issue 7).
+ * each of the paper's claims beside what was measured.
  *
  * Each figure is an entry of one table (name for --only, title, the
  * function that measures it and writes its CSV, JSON, plot and report

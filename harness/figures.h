@@ -3,7 +3,7 @@
  * interleaved repeats and medians, progress lines with the time left, the
  * paper's series names, and a text buffer for gnuplot scripts.
  *
- * Timing rules (issue 7 "How it runs"): every timed point has warm-up runs
+ * Timing rules: every timed point has warm-up runs
  * and repeats, and is reported as a median with its spread; the points of
  * one figure that are compared with each other are measured in one call of
  * figures_time(), which runs them in rounds, each round in the order

@@ -1,4 +1,4 @@
-/* rtbench: the harness's command-line tool (DESIGN.md "The harness").
+/* rtbench: the harness's command-line tool (docs/cli-contract.md).
  * Each command is a function here; shared steps live in run.c, options in
  * cli.c. Exit status: 0 success, 2 bad usage or bad input, 1 otherwise. */
 #include <stdio.h>

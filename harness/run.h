@@ -63,7 +63,7 @@ enum err_status run_write_image(const struct run_render *r, const char *path, st
  * built-in scene. */
 cJSON *run_import_json(const struct scene *s);
 
-/* The render as the contract's JSON object (DESIGN.md "rtbench render --json"). */
+/* The render as the contract's JSON object (docs/cli-contract.md). */
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r);
 

@@ -19,7 +19,7 @@
 #include "tracers/bih_packet/bih.h"
 #include "tracers/frame.h"
 
-/* Distances agree to this relative difference (DESIGN.md, rtbench verify). */
+/* Distances agree to this relative difference (docs/cli-contract.md, rtbench verify). */
 #define REL_T 1e-4f
 
 /* --- helpers ---------------------------------------------------------------- */
@@ -310,7 +310,7 @@ Test(bih, random_rays_agree_with_embree)
         hits += he[i].prim != HIT_NONE;
     }
     cr_expect_gt(hits, N / 4, "the rays should mostly hit something (%u of %u)", hits, N);
-    /* DESIGN.md's bar is 99.99 %: at most 0 of 4096 may disagree. */
+    /* The bar is 99.99 %: at most 0 of 4096 may disagree. */
     cr_expect_geq((double)agree / N, 0.9999, "%u of %u rays agree", agree, N);
     free(rays);
     free(hb);

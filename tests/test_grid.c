@@ -1,7 +1,7 @@
 /* Hard cases of the uniform-grid tracer (tracers/grid/), against brute force.
  *
- * Two kinds of brute force (DESIGN.md "Algorithm notes worth getting right",
- * "Accuracy and numerical stability"):
+ * Two kinds of brute force (the pitfalls grid_dda.h lists, and the hard
+ * cases of numerical stability):
  *   1. cell sequences: the SIMD 3D-DDA (grid_dda.h) walked over an all-ones
  *      bit array must visit exactly the cells a double-precision slab
  *      computation says the ray passes through. A cell counts as "required"
@@ -12,7 +12,7 @@
  *      stops in exactly the occupied cells the ray crosses.
  *   2. nearest hits: rays traced by the grid tracer through frame_trace
  *      (JOB_TRACE) against a double-precision loop over all triangles and
- *      against Embree, with DESIGN.md's agreement rule (verify_classify). The
+ *      against Embree, with the agreement rule of docs/cli-contract.md (verify_classify). The
  *      loop knows when float rounding could decide a ray (a hit within a few
  *      ulp of an edge or of tmin/tmax, a nearer hit that is only possible)
  *      and leaves such rays out; everything else must agree exactly.

@@ -14,7 +14,7 @@
  *      top grid's lists.
  *   3. Nearest hits through frame_trace (JOB_TRACE) against a
  *      double-precision loop over all triangles and against Embree with
- *      DESIGN.md's agreement rule (verify_classify): random rays, rays from
+ *      the agreement rule of docs/cli-contract.md (verify_classify): random rays, rays from
  *      inside dense cells (secondary-ray-like), rays through top-cell edges
  *      and corners and along top-cell walls with signed zeros, shadow rays,
  *      a candidate in a later sub-cell behind a big triangle, a top cell whose

@@ -1,6 +1,6 @@
 /* The rtbench command line, run as a user runs it: bad input gives a
  * message naming the problem and exit status 2; render --json prints the
- * contract's keys (DESIGN.md "Command-line contract"). make test sets
+ * contract's keys (docs/cli-contract.md). make test sets
  * RTBENCH to the binary's path. */
 #include <criterion/criterion.h>
 #include <cjson/cJSON.h>

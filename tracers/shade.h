@@ -1,4 +1,4 @@
-/* Shading, written once and used by every tracer (DESIGN.md "Shading").
+/* Shading, written once and used by every tracer (so images differ only where the tracers differ).
  *
  * Phong shading with point lights, textures, mirror reflection, refraction
  * (Snell's law, total internal reflection, Schlick's Fresnel weight) and

@@ -9,7 +9,7 @@
  * of stalling (the paper's compare picks no lane when all three tie). Lane 3
  * of tMax is NaN, so it is never equal to the minimum.
  *
- * Pitfalls handled (DESIGN.md "Algorithm notes"): a ±0 direction component
+ * Pitfalls handled: a ±0 direction component
  * has an infinite tMax and tDelta and no step, tested as == 0 so that -0
  * never steps the ray out of the grid; an origin on a slab plane with a zero
  * component decides by "inside the slab", never by a NaN; rays starting

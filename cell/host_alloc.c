@@ -30,7 +30,7 @@ size_t host_alloc_size(size_t bytes, size_t align)
     align = line_align(align);
     if (bytes > SIZE_MAX - HUGE_PAGE - align)
         return 0;
-    return ((bytes ? bytes : 1) + align - 1) & ~(align - 1);
+    return ((bytes ? bytes : 1) + HOST_ALLOC_LINE - 1) & ~(HOST_ALLOC_LINE - 1);
 }
 
 void *host_alloc(size_t bytes, size_t align)

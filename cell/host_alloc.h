@@ -19,8 +19,8 @@
 /* Arrays of at least this many bytes go on huge pages (host_alloc.c). */
 #define HOST_ALLOC_HUGE ((size_t)4 << 20)
 
-/* bytes rounded up to whole lines and whole aligns (align: a power of two;
- * raised to HOST_ALLOC_LINE), aligned to align, or NULL; release with free(). */
+/* bytes rounded up to whole lines, aligned to align (a power of two; raised
+ * to HOST_ALLOC_LINE), or NULL; release with free(). */
 void *host_alloc(size_t bytes, size_t align);
 
 /* host_alloc, zeroed up to the end of its last line. */

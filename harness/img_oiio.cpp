@@ -144,21 +144,6 @@ std::string folder_of(const std::string &path)
     return slash == 0 ? std::string("/") : path.substr(0, slash);
 }
 
-/* A new, empty file beside path (outpath_temp: same folder, hidden, same
- * extension, never an existing file or a planted link); its name to tmp. */
-bool make_temp(const std::string &path, std::string &tmp, int &err_no)
-{
-    char name[4200];
-    int fd = outpath_temp(path.c_str(), name, sizeof name);
-    if (fd < 0) {
-        err_no = errno;
-        return false;
-    }
-    close(fd);
-    tmp = name;
-    return true;
-}
-
 /* Flushes a closed file's data to disk, so the rename that follows cannot
  * publish a file whose contents are still only in the page cache. */
 bool sync_file(const std::string &name)
@@ -211,12 +196,14 @@ enum err_status write_impl(const char *path, const float *pixels, uint32_t width
         data = clean.get();
     }
 
-    std::string tmp;
-    int err_no = 0;
-    if (!make_temp(target, tmp, err_no))
-        return err_set(e, ERR_IO, "cannot write image '%s': cannot create a file in '%s': %s",
-                       path, folder_of(target).c_str(), std::strerror(err_no));
-    /* From here on the temporary file exists; every failure removes it. */
+    /* OpenImageIO opens its output by name: it writes into a private folder
+     * beside the target (outpath_temp_folder), so nothing can be planted
+     * where it writes, and the finished file is renamed over the target. */
+    char dir[4200], tmp[4500];
+    if (!outpath_temp_folder(path, dir, sizeof dir, tmp, sizeof tmp))
+        return err_set(e, ERR_IO, "cannot write image '%s': cannot create a folder in '%s': %s",
+                       path, folder_of(target).c_str(), std::strerror(errno));
+    /* From here on the temporary folder exists; every failure removes it. */
     std::string why;
     bool ok = out->open(tmp, spec);
     if (ok)
@@ -224,19 +211,21 @@ enum err_status write_impl(const char *path, const float *pixels, uint32_t width
     bool closed = out->close();
     if (!ok || !closed) {
         why = one_line(out->geterror());
-        unlink(tmp.c_str());
+        outpath_discard(tmp, dir);
         return err_set(e, ERR_IO, "cannot write image '%s' (%s, %ux%u, %u channels): %s", path,
                        format, width, height, channels, why.c_str());
     }
     out.reset();
     struct stat old;
     if (stat(path, &old) == 0 && S_ISREG(old.st_mode))
-        chmod(tmp.c_str(), old.st_mode & 07777); /* a rewrite keeps the file's permissions */
-    if (!sync_file(tmp) || rename(tmp.c_str(), path) != 0) {
+        chmod(tmp, old.st_mode & 07777); /* a rewrite keeps the file's permissions */
+    if (!sync_file(tmp)) {
         int saved = errno;
-        unlink(tmp.c_str());
+        outpath_discard(tmp, dir);
         return err_set(e, ERR_IO, "cannot write image '%s': %s", path, std::strerror(saved));
     }
+    if (outpath_publish(tmp, dir, path) != 0)
+        return err_set(e, ERR_IO, "cannot write image '%s': %s", path, std::strerror(errno));
     return ERR_OK;
 }
 

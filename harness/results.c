@@ -167,17 +167,17 @@ enum err_status results_plot(const char *dir, const char *stem, const char *data
     fprintf(gp.f, "datafile = '%s'\n%s\n", datafile, body);
     st = results_close(&gp, e);
     for (size_t i = 0; st == ERR_OK && i < sizeof outputs / sizeof outputs[0]; i++) {
-        /* Every name inside a script is one of ours, relative to dir. */
-        char out[1100], tmp[1200], wrapper_name[300];
+        /* gnuplot opens its output by name: it writes into a private folder
+         * (outpath_temp_folder) named relative to dir, like every name
+         * inside a script, and the plot is renamed into place. */
+        char out[1100], tmp_dir[1200], tmp[1400], wrapper_name[300];
         snprintf(out, sizeof out, "%s/%s.%s", dir, stem, outputs[i].ext);
-        int fd = outpath_temp(out, tmp, sizeof tmp);
-        if (fd < 0) {
-            st = err_set(e, ERR_IO, "cannot write '%s': cannot create a file beside it: %s", out,
-                         strerror(errno));
+        if (!outpath_temp_folder(out, tmp_dir, sizeof tmp_dir, tmp, sizeof tmp)) {
+            st = err_set(e, ERR_IO, "cannot write '%s': cannot create a folder beside it: %s",
+                         out, strerror(errno));
             break;
         }
-        close(fd); /* gnuplot writes it; it exists, so nothing can be planted in its place */
-        const char *tmp_name = strrchr(tmp, '/') ? strrchr(tmp, '/') + 1 : tmp;
+        const char *tmp_name = tmp + strlen(dir) + 1; /* relative to dir */
         snprintf(wrapper_name, sizeof wrapper_name, "%s.%s.run.gp", stem, outputs[i].ext);
         struct results_file w;
         st = results_open(&w, dir, wrapper_name, e);
@@ -185,14 +185,14 @@ enum err_status results_plot(const char *dir, const char *stem, const char *data
             fprintf(w.f, "set terminal %s\nset output '%s'\nload '%s'\nset output\n",
                     outputs[i].terminal, tmp_name, name);
             st = results_close(&w, e);
+            if (st == ERR_OK)
+                st = run_gnuplot(dir, wrapper_name, e);
+            remove(w.path);
         }
-        if (st == ERR_OK)
-            st = run_gnuplot(dir, wrapper_name, e);
-        remove(w.path);
-        if (st == ERR_OK && rename(tmp, out) != 0)
+        if (st == ERR_OK && outpath_publish(tmp, tmp_dir, out) != 0)
             st = err_set(e, ERR_IO, "cannot rename to '%s': %s", out, strerror(errno));
-        if (st != ERR_OK)
-            remove(tmp);
+        else if (st != ERR_OK)
+            outpath_discard(tmp, tmp_dir);
     }
     return st;
 }

@@ -1,6 +1,7 @@
 /* rtbench: the harness's command-line tool (docs/cli-contract.md).
  * Each command is a function here; shared steps live in run.c, options in
- * cli.c. Exit status: 0 success, 2 bad usage or bad input, 1 otherwise. */
+ * cli.c. Exit status: 0 success, 2 bad usage or bad input (a limit the
+ * input or the options pass included), 1 otherwise. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +19,8 @@ static int exit_code(enum err_status st)
     switch (st) {
     case ERR_OK: return 0;
     case ERR_USAGE:
-    case ERR_INPUT: return 2;
+    case ERR_INPUT:
+    case ERR_LIMIT: return 2; /* an input or a request beyond what the tool handles */
     default: return 1;
     }
 }

@@ -1,27 +1,36 @@
 /* Mesh files imported in a child process: scene_load_mesh (scene.h).
  *
- * Assimp is third-party code that a malformed file can crash (its binary
- * PLY reader), abort (its own assertions, e.g. in TriangulateProcess) or
- * keep busy for ever (2 million coincident triangles in its SpatialSort).
- * None of that may crash, hang or corrupt the process a measurement runs
- * in. So after the cheap header checks (mesh_check.c), the import itself
- * (Assimp, our conversion of its scene, the textures' decoding) runs in a
- * forked child, which this process watches: past the time limit, or past
- * the resident-memory limit (read from /proc every WATCH_MS), the child is
+ * Assimp is third-party code that a malformed file can crash (its PLY
+ * reader and post-processing steps), abort (its own assertions, e.g. in
+ * TriangulateProcess) or keep busy for ever (2 million coincident
+ * triangles in its SpatialSort). None of that may crash, hang or corrupt
+ * the process a measurement runs in. So after the cheap header checks
+ * (mesh_check.c), the import itself (Assimp, our conversion of its scene,
+ * the textures' decoding) runs in a forked child, which this process
+ * watches: past the time limit, or past the memory limit, the child is
  * killed; a signal or a non-zero exit becomes an ERR_INPUT that names the
  * file and what happened. Nothing this process has written is touched.
  *
- * The child hands the scene back through a memory file (memfd_create):
- * a header, then the arrays as the scene holds them. This process believes
- * none of it: every count is checked against the bytes received, the scene
- * is rebuilt through the builder calls (which check texture sizes) and
- * then validated and finished here (mesh_finish: finite coordinates, valid
- * indices, default camera and light), so a child that went wrong before it
- * finished cannot hand over a scene that breaks a build.
+ * The child is a fault boundary, not a security boundary: it runs as the
+ * same user. It keeps only its standard streams and the two descriptors it
+ * answers through, offers itself first to the out-of-memory killer, and
+ * dies with this process.
  *
- * The memory limit is on resident memory, watched from outside, not an
+ * The child hands the scene back through a memory file (memfd_create) and
+ * then one byte on a pipe. This process seals the file against any further
+ * change, so that a child still running cannot shrink it under the mapping
+ * (which would be SIGBUS here), then believes none of it: every count is
+ * checked against the bytes received (scene_import_receive), the scene is
+ * rebuilt through the builder calls (which check texture sizes) and
+ * finished here (mesh_finish, scene_finalize: finite coordinates, camera,
+ * materials, lights; valid indices), so a child that went wrong cannot hand
+ * over a scene that breaks a build or a render.
+ *
+ * The memory limit is on what the child adds to the resident memory it
+ * starts with (this process's pages, shared after the fork) plus the answer
+ * it has written so far, watched from outside every WATCH_MS, not an
  * rlimit: an address-space limit would also count the sanitizers' shadow
- * memory and every thread stack and library mapping, and a child that
+ * memory and every thread stack and library mapping. A child that
  * allocates fast can pass the limit by what it touches in WATCH_MS. */
 #include "scenes/scene.h"
 
@@ -40,6 +49,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cell/clock.h"
 #include "cell/ea.h"
 #include "harness/img.h"
 #include "scenes/mesh_import.h"
@@ -51,32 +61,9 @@
 /* Smallest default memory limit, whatever the machine. */
 #define MIN_DEFAULT_MEMORY ((uint64_t)1 << 30)
 
-static const char WIRE_MAGIC[8] = "cellrtS1";
-
-/* What the child writes first; the arrays follow in this order: tris,
- * shading, materials, textures, then each image texture's texels. */
-struct wire_header {
-    char magic[8];          /* WIRE_MAGIC once everything after it is written */
-    int32_t status;         /* of the import */
-    char msg[sizeof(((struct err *)0)->msg)];
-    uint32_t have_camera;
-    uint32_t ntris, nmaterials, ntextures, nlights;
-    double importer_ms;
-    struct light lights[SCENE_MAX_LIGHTS];
-    float ambient[3], background[3];
-    struct camera camera;
-};
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
 /* ---- the child ---- */
 
-static int write_all(int fd, const void *data, size_t n)
+static bool write_all(int fd, const void *data, size_t n)
 {
     const char *p = data;
     while (n) {
@@ -91,12 +78,10 @@ static int write_all(int fd, const void *data, size_t n)
     return 1;
 }
 
-/* Writes the import's outcome to fd: the header (its magic last), then the
- * scene's arrays if there is one. */
-static int answer(int fd, enum err_status st, const struct err *ce, const struct scene *s,
-                  bool have_camera, double importer_ms)
+bool scene_import_answer(int fd, enum err_status st, const struct err *ce,
+                         const struct scene *s, bool have_camera, double importer_ms)
 {
-    struct wire_header h;
+    struct scene_wire_header h;
     memset(&h, 0, sizeof h);
     h.status = st;
     snprintf(h.msg, sizeof h.msg, "%s", ce->msg);
@@ -125,8 +110,20 @@ static int answer(int fd, enum err_status st, const struct err *ce, const struct
                 return 0;
         }
     }
-    memcpy(h.magic, WIRE_MAGIC, sizeof h.magic);
+    memcpy(h.magic, SCENE_WIRE_MAGIC, sizeof h.magic);
     return pwrite(fd, h.magic, sizeof h.magic, 0) == (ssize_t)sizeof h.magic;
+}
+
+/* Keeps only the standard streams and the two descriptors the child
+ * answers through (as 3 and 4; their numbers to *fd and *done). */
+static void keep_only(int *fd, int *done)
+{
+    int a = fcntl(*fd, F_DUPFD, 10), b = fcntl(*done, F_DUPFD, 10);
+    if (a < 0 || b < 0 || dup2(a, 3) != 3 || dup2(b, 4) != 4)
+        _exit(CHILD_CANNOT_ANSWER);
+    close_range(5, ~0u, 0);
+    *fd = 3;
+    *done = 4;
 }
 
 static _Noreturn void child(const char *path, const struct scene_params *params,
@@ -136,11 +133,19 @@ static _Noreturn void child(const char *path, const struct scene_params *params,
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent)
         _exit(CHILD_CANNOT_ANSWER);
+    keep_only(&fd, &done);
+    /* Under memory pressure the importer goes first (best effort). */
+    int oom = open("/proc/self/oom_score_adj", O_WRONLY | O_CLOEXEC);
+    if (oom >= 0) {
+        (void)!write(oom, "1000", 4);
+        close(oom);
+    }
     /* A crash is the parent's to report, as a signal: no core file, and the
      * default actions (a sanitizer's handler would turn a crash inside
      * Assimp, which is not instrumented, into a report and an exit status;
      * memory errors in our own code are still reported by the
-     * instrumentation itself). */
+     * instrumentation itself, and scripts/mutation-run replays every crash
+     * in process to tell whose it was). */
     const struct rlimit no_core = {0, 0};
     setrlimit(RLIMIT_CORE, &no_core);
     static const int crashes[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
@@ -150,10 +155,10 @@ static _Noreturn void child(const char *path, const struct scene_params *params,
     struct scene *s = NULL;
     bool have_camera = false;
     struct err ce = {0};
-    double t0 = now_ms();
+    double t0 = clock_now_ms();
     enum err_status st = mesh_import(path, params, desc, &s, &have_camera, &ce);
-    double ms = now_ms() - t0;
-    if (!answer(fd, st, &ce, s, have_camera, ms))
+    double ms = clock_now_ms() - t0;
+    if (!scene_import_answer(fd, st, &ce, s, have_camera, ms))
         _exit(CHILD_CANNOT_ANSWER);
     /* Answered: the parent may read it now, while this process tears down
      * its memory (tens of milliseconds for a big mesh). _exit: no atexit
@@ -201,17 +206,17 @@ static const char *signal_name(int sig, char *buf, size_t size)
     return buf;
 }
 
-/* Rebuilds the scene the child wrote into map[0, size) and finishes it. */
-static enum err_status receive(const char *path, const struct scene_params *params,
-                               const unsigned char *map, size_t size, struct scene **out,
-                               double *importer_ms, struct err *e)
+enum err_status scene_import_receive(const char *path, const struct scene_params *params,
+                                     const unsigned char *map, size_t size, struct scene **out,
+                                     double *importer_ms, struct err *e)
 {
-    struct wire_header h;
+    *out = NULL;
+    struct scene_wire_header h;
     if (size < sizeof h)
         return err_set(e, ERR_INPUT,
                        "mesh '%s': the importer ended without handing the scene back", path);
     memcpy(&h, map, sizeof h);
-    if (memcmp(h.magic, WIRE_MAGIC, sizeof h.magic) != 0)
+    if (memcmp(h.magic, SCENE_WIRE_MAGIC, sizeof h.magic) != 0)
         return err_set(e, ERR_INPUT,
                        "mesh '%s': the importer ended before it finished handing the scene back",
                        path);
@@ -227,7 +232,7 @@ static enum err_status receive(const char *path, const struct scene_params *para
                                                 sizeof(struct scene_shading)) +
                            (uint64_t)h.nmaterials * sizeof(struct material) +
                            (uint64_t)h.ntextures * sizeof(struct texture);
-    if (h.nlights > SCENE_MAX_LIGHTS || fixed > size - sizeof h)
+    if (h.ntris == 0 || h.nlights > SCENE_MAX_LIGHTS || fixed > size - sizeof h)
         return err_set(e, ERR_INPUT, "mesh '%s': the importer handed back a damaged scene", path);
     const unsigned char *at = map + sizeof h;
     /* Byte positions only: records in the map are copied out, never read in place. */
@@ -258,24 +263,17 @@ static enum err_status receive(const char *path, const struct scene_params *para
     for (uint32_t t = 0; st == ERR_OK && t < h.ntextures; t++) {
         struct texture tx;
         memcpy(&tx, textures + (size_t)t * sizeof tx, sizeof tx);
-        int32_t added = -1;
-        if (tx.kind == TEXTURE_IMAGE) {
-            const uint64_t bytes = (uint64_t)tx.width * tx.height * 4;
-            if ((uint64_t)tx.width * tx.height > SCENE_MAX_TEXELS ||
-                bytes > (uint64_t)(map + size - at))
-                st = err_set(e, ERR_INPUT,
-                             "mesh '%s': the importer handed back a damaged texture", path);
-            else
-                added = scene_add_texture_image(s, tx.width, tx.height, at, e);
-            at += bytes;
-        } else if (tx.kind == TEXTURE_CHECKER) {
-            added = scene_add_texture_checker(s, tx.scale, tx.color_a, tx.color_b, e);
-        } else {
-            st = err_set(e, ERR_INPUT, "mesh '%s': the importer handed back a texture of "
-                                       "unknown kind %u", path, tx.kind);
+        /* Mesh files bring image textures only. */
+        const uint64_t bytes = (uint64_t)tx.width * tx.height * 4;
+        if (tx.kind != TEXTURE_IMAGE || (uint64_t)tx.width * tx.height > SCENE_MAX_TEXELS ||
+            bytes > (uint64_t)(map + size - at)) {
+            st = err_set(e, ERR_INPUT, "mesh '%s': the importer handed back a damaged texture",
+                         path);
+            break;
         }
-        if (st == ERR_OK && added < 0)
+        if (scene_add_texture_image(s, tx.width, tx.height, at, e) < 0)
             st = e->status;
+        at += bytes;
     }
     for (uint32_t l = 0; st == ERR_OK && l < h.nlights; l++)
         st = scene_add_light(s, h.lights[l].pos, h.lights[l].color, h.lights[l].casts_shadows,
@@ -298,11 +296,11 @@ static enum err_status receive(const char *path, const struct scene_params *para
 enum watch { WATCH_ANSWERED, WATCH_EXITED, WATCH_TIMED_OUT, WATCH_TOO_BIG };
 
 /* Waits for the child's byte on alive (it has answered) or for its end of
- * alive to close (it exited without answering), killing it past either
- * limit. */
-static enum watch watch(pid_t pid, int alive, double timeout_ms, uint64_t memory_limit)
+ * alive to close (it exited, or closed it, without answering), killing it
+ * past either limit: the memory it adds to base, and the answer in fd. */
+static enum watch watch(pid_t pid, int alive, int fd, double deadline_ms, uint64_t base,
+                        uint64_t limit)
 {
-    const double t0 = now_ms();
     struct pollfd pfd = {.fd = alive, .events = POLLIN};
     for (;;) {
         int r = poll(&pfd, 1, WATCH_MS);
@@ -310,16 +308,38 @@ static enum watch watch(pid_t pid, int alive, double timeout_ms, uint64_t memory
             char byte;
             return read(alive, &byte, 1) == 1 ? WATCH_ANSWERED : WATCH_EXITED;
         }
-        if (r < 0 && errno != EINTR)
+        if (r < 0 && errno != EINTR) {
+            kill(pid, SIGKILL);
             return WATCH_EXITED;
-        if (now_ms() - t0 > timeout_ms) {
+        }
+        if (clock_now_ms() > deadline_ms) {
             kill(pid, SIGKILL);
             return WATCH_TIMED_OUT;
         }
-        if (resident_bytes(pid) > memory_limit) {
+        struct stat sb;
+        uint64_t rss = resident_bytes(pid), answer = 0;
+        if (fstat(fd, &sb) == 0 && sb.st_size > 0)
+            answer = (uint64_t)sb.st_size;
+        if ((rss > base ? rss - base : 0) + answer > limit) {
             kill(pid, SIGKILL);
             return WATCH_TOO_BIG;
         }
+    }
+}
+
+/* Reaps the child, killing it at the deadline if it has not ended by then
+ * (a child that closed its pipe and went on). */
+static void reap(pid_t pid, double deadline_ms, int *status, struct rusage *ru)
+{
+    memset(ru, 0, sizeof *ru);
+    for (;;) {
+        pid_t r = wait4(pid, status, WNOHANG, ru);
+        if (r == pid || (r < 0 && errno != EINTR))
+            return;
+        if (clock_now_ms() > deadline_ms)
+            kill(pid, SIGKILL);
+        struct timespec nap = {0, WATCH_MS * 1000000L};
+        nanosleep(&nap, NULL);
     }
 }
 
@@ -333,6 +353,26 @@ static double timeout_for(const char *path, const struct scene_load_desc *desc)
     return SCENE_IMPORT_TIMEOUT_S + SCENE_IMPORT_TIMEOUT_S_PER_MB * mb;
 }
 
+/* Reads the answer in fd, after sealing it: no write, shrink or grow can
+ * follow, whatever the child does next. */
+static enum err_status read_answer(const char *path, const struct scene_params *params, int fd,
+                                   struct scene **out, double *importer_ms, size_t *size,
+                                   struct err *e)
+{
+    struct stat sb;
+    if (fcntl(fd, F_ADD_SEALS, F_SEAL_SHRINK | F_SEAL_GROW | F_SEAL_WRITE | F_SEAL_SEAL) != 0 ||
+        fstat(fd, &sb) != 0 || sb.st_size <= 0)
+        return err_set(e, ERR_INPUT, "mesh '%s': the importer handed nothing back", path);
+    *size = (size_t)sb.st_size;
+    void *map = mmap(NULL, *size, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (map == MAP_FAILED)
+        return err_set(e, ERR_NOMEM, "mesh '%s': cannot map the importer's answer (%zu bytes): %s",
+                       path, *size, strerror(errno));
+    enum err_status st = scene_import_receive(path, params, map, *size, out, importer_ms, e);
+    munmap(map, *size);
+    return st;
+}
+
 static enum err_status import_in_child(const char *path, const struct scene_params *params,
                                        const struct scene_load_desc *desc, struct scene **out,
                                        struct err *e)
@@ -341,9 +381,9 @@ static enum err_status import_in_child(const char *path, const struct scene_para
     const uint64_t limit = desc && desc->import_memory_mb
                                ? (uint64_t)desc->import_memory_mb << 20
                                : default_memory_limit();
-    const double t0 = now_ms();
+    const double t0 = clock_now_ms(), deadline = t0 + timeout_s * 1e3;
     int alive[2] = {-1, -1};
-    int fd = memfd_create("cellrt-import", MFD_CLOEXEC);
+    int fd = memfd_create("cellrt-import", MFD_CLOEXEC | MFD_ALLOW_SEALING);
     if (fd < 0 || pipe2(alive, O_CLOEXEC) != 0) {
         int err = errno;
         if (fd >= 0)
@@ -351,7 +391,10 @@ static enum err_status import_in_child(const char *path, const struct scene_para
         return err_set(e, ERR_EXTERNAL, "mesh '%s': cannot set up the importer's process: %s",
                        path, strerror(err));
     }
+    /* The child starts with this process's resident pages; they are not its. */
+    const uint64_t base = resident_bytes(getpid());
     const pid_t parent = getpid();
+    fflush(NULL); /* nothing buffered here may be written twice */
     pid_t pid = fork();
     if (pid == 0) {
         close(alive[0]);
@@ -365,34 +408,25 @@ static enum err_status import_in_child(const char *path, const struct scene_para
         return err_set(e, ERR_EXTERNAL, "mesh '%s': cannot start the importer's process: %s",
                        path, strerror(err));
     }
-    enum watch why = watch(pid, alive[0], timeout_s * 1e3, limit);
+    enum watch why = watch(pid, alive[0], fd, deadline, base, limit);
     close(alive[0]);
     enum err_status st = ERR_OK;
     double importer_ms = 0.0;
     size_t size = 0;
     if (why == WATCH_ANSWERED) {
-        /* Read while the child tears down its memory; reaped below. */
-        struct stat sb;
-        void *map = MAP_FAILED;
-        if (fstat(fd, &sb) == 0 && sb.st_size > 0) {
-            size = (size_t)sb.st_size;
-            map = mmap(NULL, size, PROT_READ, MAP_PRIVATE, fd, 0);
-        }
-        if (map == MAP_FAILED)
-            st = err_set(e, ERR_INPUT, "mesh '%s': the importer handed nothing back", path);
-        else {
-            st = receive(path, params, map, size, out, &importer_ms, e);
-            munmap(map, size);
-        }
+        /* Read while the child tears down its memory; it has nothing more to
+         * do, so it is killed rather than waited for. */
+        st = read_answer(path, params, fd, out, &importer_ms, &size, e);
+        kill(pid, SIGKILL);
     }
     int status = 0;
     struct rusage ru;
-    memset(&ru, 0, sizeof ru);
-    while (wait4(pid, &status, 0, &ru) < 0 && errno == EINTR)
-        ;
+    reap(pid, deadline, &status, &ru);
+    close(fd);
     if (why == WATCH_ANSWERED) {
         /* The answer is whole; how the child ended after it does not matter. */
-    } else if (why == WATCH_TIMED_OUT) {
+    } else if (why == WATCH_TIMED_OUT || (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL &&
+                                          clock_now_ms() > deadline)) {
         st = err_set(e, ERR_INPUT,
                      "the importer gave no answer on mesh '%s' in %.3g s and was stopped "
                      "(--import-timeout S allows longer)",
@@ -418,13 +452,14 @@ static enum err_status import_in_child(const char *path, const struct scene_para
                          ? ": it could not hand the scene back"
                          : "; a sanitizer report above, if any, says why");
     }
-    close(fd);
-    if (st == ERR_OK)
+    if (st == ERR_OK) {
+        const uint64_t peak = (uint64_t)ru.ru_maxrss << 10;
         (*out)->import = (struct scene_import){.sandboxed = true,
-                                               .total_ms = now_ms() - t0,
+                                               .total_ms = clock_now_ms() - t0,
                                                .importer_ms = importer_ms,
-                                               .peak_rss_bytes = (uint64_t)ru.ru_maxrss << 10,
+                                               .peak_rss_bytes = peak > base ? peak - base : 0,
                                                .transfer_bytes = size};
+    }
     return st;
 }
 
@@ -447,18 +482,18 @@ enum err_status scene_load_mesh(const char *path, const struct scene_params *par
         return e->status;
     if (!desc || !desc->in_process)
         return import_in_child(path, params, desc, out, e);
-    const double t0 = now_ms();
+    const double t0 = clock_now_ms();
     bool have_camera = false;
     struct scene *s = NULL;
     enum err_status st = mesh_import(path, params, desc, &s, &have_camera, e);
-    const double importer_ms = now_ms() - t0;
+    const double importer_ms = clock_now_ms() - t0;
     if (st == ERR_OK)
         st = mesh_finish(s, have_camera, params, e);
     if (st != ERR_OK) {
         scene_free(s);
         return st;
     }
-    s->import = (struct scene_import){.total_ms = now_ms() - t0, .importer_ms = importer_ms};
+    s->import = (struct scene_import){.total_ms = clock_now_ms() - t0, .importer_ms = importer_ms};
     *out = s;
     return ERR_OK;
 }

@@ -14,9 +14,9 @@
  *     transpose, and to cameras and lights the same way. A mirroring
  *     transform reverses the triangle's vertex order so that its geometric
  *     normal keeps pointing the way its vertex normals do.
- *   - Non-finite coordinates are copied through untouched (no Assimp step
- *     that would repair or drop them is enabled), so scene_finalize() reports
- *     them by triangle and vertex.
+ *   - Non-finite coordinates are refused as Assimp read them, before any
+ *     post-processing step runs (check_finite_vertices): its
+ *     JoinIdenticalVertices would merge a NaN vertex into a neighbour.
  *   - Texture coordinates: channel 0, as Assimp delivers them: (0, 0) is the
  *     bottom-left of the image (OpenGL), which is what scene.h and the shader
  *     expect. Assimp's glTF importer already flips glTF's top-left v, so no
@@ -55,8 +55,9 @@
  *     scene_default_light(). Lights cast shadows when params->shadows is 1.
  *
  * Errors (ERR_INPUT unless said): a missing, empty, unreadable or malformed
- * file (with Assimp's message); no triangles; non-finite coordinates (from
- * scene_finalize); a node graph deeper than MESH_MAX_NODE_DEPTH; more
+ * file (with Assimp's message); no triangles, or only a skeleton;
+ * non-finite coordinates (as read, and after transforms in scene_finalize);
+ * a node graph deeper than MESH_MAX_NODE_DEPTH; more
  * triangles than the scene model holds (ERR_LIMIT). Nothing leaks on any path:
  * the Assimp scene is released and the half-built scene freed. */
 #include "scenes/scene.h"
@@ -95,6 +96,8 @@
 #define MESH_DEFAULT_DIFFUSE 0.8f
 /* Phong exponent of a material that gives none (or 0). */
 #define MESH_DEFAULT_SHININESS 32.0f
+/* Largest texture file read (a float EXR of SCENE_MAX_TEXELS is 1 GiB). */
+#define MESH_MAX_TEXTURE_FILE ((size_t)1 << 30)
 /* Deepest node graph followed; deeper is taken for a malformed file. */
 #define MESH_MAX_NODE_DEPTH 1024
 /* Aspect ratio assumed for a camera whose file gives none (the paper's 1280x1024). */
@@ -126,11 +129,6 @@ struct mesh_loader {
     struct err *e;
 };
 
-static int ends_with_ci(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), m = strlen(suffix);
-    return n >= m && strcasecmp(s + n - m, suffix) == 0;
-}
 
 static int is_identity(const struct aiMatrix4x4 *m)
 {
@@ -270,7 +268,7 @@ static enum texture_file find_texture_file(const struct mesh_loader *L, const ch
     if (!join(out, size, rel[0] == '/' ? "" : L->dir, rel))
         return TEXTURE_NOT_FOUND;
     const bool inside = mesh_files_inside(&L->files, out);
-    if (inside && is_file(out) && mesh_files_really_inside(&L->files, out))
+    if (inside && is_file(out))
         return TEXTURE_FOUND;
     const char *base = strrchr(rel, '/');
     base = base ? base + 1 : rel;
@@ -282,7 +280,7 @@ static enum texture_file find_texture_file(const struct mesh_loader *L, const ch
                     join(cand, sizeof cand, L->dir, de->d_name) && is_file(cand);
         closedir(d);
     }
-    if (found && mesh_files_really_inside(&L->files, cand) && join(out, size, "", cand))
+    if (found && join(out, size, "", cand))
         return TEXTURE_FOUND;
     return inside ? TEXTURE_NOT_FOUND : TEXTURE_OUTSIDE;
 }
@@ -409,16 +407,26 @@ static enum err_status texture_for(struct mesh_loader *L, const char *material, 
                 "in any case in '%s'); the material is untextured",
              material, ref, key, L->dir[0] ? L->dir : "./");
     } else {
+        /* Read through mesh_files (what was found is what is opened, and
+         * inside the folder), decoded from memory. */
         uint8_t *rgba = NULL;
         uint32_t w = 0, h = 0;
         struct err te = {0};
-        if (img_read_rgba8(key, SCENE_MAX_TEXELS, &rgba, &w, &h, &te) == ERR_OK) {
+        size_t n = 0;
+        unsigned char *bytes = mesh_files_read(&L->files, key, MESH_MAX_TEXTURE_FILE, &n);
+        const char *dot = strrchr(key, '.');
+        if (!bytes)
+            warn(L, "material '%s': texture '%s' cannot be read (%s); the material is untextured",
+                 material, key,
+                 errno == EACCES ? "not a regular file in the mesh's folder" : strerror(errno));
+        else if (img_read_rgba8_memory(bytes, n, dot ? dot + 1 : NULL, key, SCENE_MAX_TEXELS,
+                                       &rgba, &w, &h, &te) == ERR_OK)
             st = tex_add(L, key, rgba, w, h, index);
-        } else if (te.status == ERR_NOMEM) {
+        else if (te.status == ERR_NOMEM)
             st = err_set(L->e, ERR_NOMEM, "mesh '%s': %s", L->path, te.msg);
-        } else {
+        else
             warn(L, "material '%s': %s; the material is untextured", material, te.msg);
-        }
+        free(bytes);
     }
     if (st != ERR_OK)
         return st;
@@ -542,12 +550,14 @@ static enum err_status convert_material(struct mesh_loader *L, unsigned i, int32
     return *out < 0 ? (L->e->status) : ERR_OK;
 }
 
-/* Whether mesh m is one Assimp made up to show a skeleton (its
- * SkeletonMeshBuilder, for BVH motion, MD5 and SMD animation files): bones,
- * and the one material it creates. Such a mesh is not geometry to render. */
+/* Whether mesh m is one Assimp made up to show a skeleton: MD5 and SMD
+ * animation files ignore AI_CONFIG_IMPORT_NO_SKELETON_MESHES, and their
+ * SkeletonMeshBuilder leaves a scene of that one mesh, with bones, and the
+ * one material it creates, "SkeletonMaterial". Not geometry to render. */
 static int is_made_up_skeleton(const struct mesh_loader *L, const struct aiMesh *m)
 {
-    if (m->mNumBones == 0 || m->mMaterialIndex >= L->ai->mNumMaterials)
+    if (L->ai->mNumMeshes != 1 || L->ai->mNumMaterials != 1 || m->mNumBones == 0 ||
+        m->mMaterialIndex != 0)
         return 0;
     struct aiString name = {0};
     return aiGetMaterialString(L->ai->mMaterials[m->mMaterialIndex], AI_MATKEY_NAME, &name) ==
@@ -596,10 +606,8 @@ static enum err_status add_mesh(struct mesh_loader *L, unsigned mi, const struct
                                "mesh '%s': mesh %u face %u uses vertex %u of %u", L->path, mi, f,
                                idx, m->mNumVertices);
             struct aiVector3D p = m->mVertices[idx];
-            /* A non-finite vertex stays as the file has it, so the error
-             * scene_finalize reports shows the file's numbers, not the NaNs
-             * a rotation would make of them. */
-            if (!identity && finite_v(&p))
+            if (!identity) /* finite here (check_finite_vertices); a transform that
+                              overflows is scene_finalize's to report */
                 p = xform_point(w, p);
             v[k][0] = p.x, v[k][1] = p.y, v[k][2] = p.z;
             if (m->mNormals) {
@@ -672,21 +680,16 @@ static void take_camera(struct mesh_loader *L)
         /* A node's scale (Collada's unit conversion, say) scales dir and up too. */
         float len = sqrtf(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z);
         float up_len = sqrtf(up.x * up.x + up.y * up.y + up.z * up.z);
-        struct aiVector3D side;
-        aiVector3CrossProduct(&side, &dir, &up);
-        float fov = camera_fov_y(L, c);
-        if (!finite_v(&eye) || !finite_v(&dir) || !finite_v(&up) || !(len > 0.0f) ||
-            !(up_len > 0.0f) || !(aiVector3Length(&side) > 1e-6f * len * up_len) ||
-            !(fov > 0.0f && fov < 180.0f)) {
+        const struct camera cam = {{eye.x, eye.y, eye.z},
+                                   {eye.x + dir.x / len, eye.y + dir.y / len, eye.z + dir.z / len},
+                                   {up.x / up_len, up.y / up_len, up.z / up_len},
+                                   camera_fov_y(L, c)};
+        if (!(len > 0.0f && up_len > 0.0f) || !scene_camera_valid(&cam)) {
             warn(L, "its camera has a non-finite or degenerate placement or field of view; "
                     "using the default camera");
             continue;
         }
-        L->s->camera = (struct camera){{eye.x, eye.y, eye.z},
-                                       {eye.x + dir.x / len, eye.y + dir.y / len,
-                                        eye.z + dir.z / len},
-                                       {up.x / up_len, up.y / up_len, up.z / up_len},
-                                       fov};
+        L->s->camera = cam;
         L->have_camera = 1;
         return;
     }
@@ -722,6 +725,7 @@ static enum err_status take_lights(struct mesh_loader *L)
 
 static void loader_free(struct mesh_loader *L)
 {
+    mesh_files_release(&L->files);
     for (uint32_t i = 0; i < L->ntex; i++)
         free(L->tex[i].key);
     free(L->tex);
@@ -755,7 +759,7 @@ static enum err_status load(struct mesh_loader *L)
     const char *slash = strrchr(path, '/');
     if (slash)
         snprintf(L->dir, sizeof L->dir, "%.*s/", (int)(slash - path), path);
-    L->gltf = ends_with_ci(path, ".gltf") || ends_with_ci(path, ".glb");
+    L->gltf = mesh_ends_with_ci(path, ".gltf") || mesh_ends_with_ci(path, ".glb");
     if (!mesh_files_init(&L->files, path, L->desc && L->desc->allow_outside_files))
         return err_set(L->e, ERR_INPUT, "mesh '%s': cannot resolve its folder: %s", path,
                        strerror(errno));
@@ -835,7 +839,8 @@ enum err_status mesh_import(const char *path, const struct scene_params *params,
     *out = NULL;
     *have_camera = false;
     struct err local; /* so that every step can read back the status it set */
-    struct mesh_loader L = {.path = path, .params = params, .desc = desc, .e = e ? e : &local};
+    struct mesh_loader L = {.path = path, .params = params, .desc = desc, .e = e ? e : &local,
+                           .files = {.root_fd = -1}};
     enum err_status st = load(&L);
     if (st != ERR_OK) {
         scene_free(L.s);

@@ -22,11 +22,6 @@
 /* Smallest number of bytes one value takes in an ASCII PLY body ("0 "). */
 #define PLY_ASCII_MIN_VALUE 2
 
-static int ends_with_ci(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), m = strlen(suffix);
-    return n >= m && strcasecmp(s + n - m, suffix) == 0;
-}
 
 /* Reads up to size - 1 bytes of the file's start into buf (NUL-terminated);
  * returns the bytes read, or -1 (Assimp will say why it cannot be opened). */
@@ -83,7 +78,7 @@ static enum err_status check_off(const char *path, const char *buf, long long si
         k++;
     if (strncmp(k, "OFF", 3) == 0)
         p = k + 3;
-    else if (!ends_with_ci(path, ".off"))
+    else if (!mesh_ends_with_ci(path, ".off"))
         return ERR_OK; /* Assimp also reads an OFF file without its keyword, by name */
     char *end = NULL;
     if (dimension) {
@@ -154,19 +149,16 @@ static int ply_line(char **at, char **w, int max)
  * "ply\nformat ascii 1.0\n", are enough), crashes on some of them in its
  * binary reader, and allocates for element counts before reading them. A
  * header must therefore be complete and declare no more elements than the
- * bytes after it can hold: in binary each element takes
- * its scalars' bytes and its lists' count bytes at least, in ASCII two
- * bytes per value. Files that neither start with "ply" nor are named .ply
- * pass unchecked; a .ply file that does not start with "ply" is not PLY. */
+ * bytes after it can hold: in binary each element takes its scalars' bytes
+ * and its lists' count bytes at least, in ASCII two bytes per value, and
+ * every element one byte at least. The check applies to every file that
+ * starts as Assimp's PLY reader wants ("ply" in any case, whatever follows
+ * on the line), whatever its name; Assimp refuses the rest as PLY itself. */
 static enum err_status check_ply(const char *path, char *buf, long n, long long size,
                                  struct err *e)
 {
-    if (strncmp(buf, "ply", 3) != 0 || (buf[3] != '\n' && buf[3] != '\r')) {
-        if (ends_with_ci(path, ".ply"))
-            return err_set(e, ERR_INPUT, "mesh '%s' is named .ply but does not start with "
-                                         "the line \"ply\"", path);
+    if (n < 3 || strncasecmp(buf, "ply", 3) != 0)
         return ERR_OK;
-    }
     /* The header is text up to its end_header line; binary data may follow. */
     const char *stop = memmem(buf, (size_t)n, "\nend_header", 11);
     if (stop && memchr(buf, '\0', (size_t)(stop - buf)))
@@ -193,8 +185,9 @@ static enum err_status check_ply(const char *path, char *buf, long n, long long 
                                path, line, nw < 2 ? "" : w[1]);
             binary = strcmp(w[1], "ascii") != 0;
         } else if (strcmp(w[0], "element") == 0 || strcmp(w[0], "end_header") == 0) {
-            /* The element before, now that its properties are known. */
-            need = add_sat(need, mul_sat(count, per_item));
+            /* The element before, now that its properties are known; one
+             * without properties is still a line or a byte per item. */
+            need = add_sat(need, mul_sat(count, per_item ? per_item : 1));
             per_item = count = 0;
             if (strcmp(w[0], "end_header") == 0) {
                 ended = 1;

@@ -4,6 +4,8 @@
 #include <assimp/cfileio.h>
 
 #include <errno.h>
+#include <linux/openat2.h>
+#include <sys/syscall.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -70,6 +72,7 @@ static bool with_slash(char *dir, size_t size)
 bool mesh_files_init(struct mesh_files *f, const char *mesh_path, bool allow_outside)
 {
     memset(f, 0, sizeof *f);
+    f->root_fd = -1;
     f->allow_outside = allow_outside;
     char file[PATH_MAX];
     if (!normalise(mesh_path, file, sizeof file))
@@ -79,27 +82,54 @@ bool mesh_files_init(struct mesh_files *f, const char *mesh_path, bool allow_out
         return false;
     slash[1] = '\0';
     snprintf(f->root, sizeof f->root, "%s", file);
-    char real[PATH_MAX];
-    if (!realpath(mesh_path, f->real_mesh) || !realpath(f->root, real))
+    /* The folder as the kernel finds it from the path given (a "link/.."
+     * in it resolves as the kernel says, not as text). */
+    char dir[PATH_MAX];
+    const char *last = strrchr(mesh_path, '/');
+    if (!last)
+        snprintf(dir, sizeof dir, ".");
+    else if (last == mesh_path)
+        snprintf(dir, sizeof dir, "/");
+    else
+        snprintf(dir, sizeof dir, "%.*s", (int)(last - mesh_path), mesh_path);
+    if (!realpath(mesh_path, f->real_mesh) || !realpath(dir, f->real_root) ||
+        !with_slash(f->real_root, sizeof f->real_root))
         return false;
-    snprintf(f->real_root, sizeof f->real_root, "%s", real);
-    return with_slash(f->real_root, sizeof f->real_root);
+    f->root_fd = open(dir, O_PATH | O_DIRECTORY | O_CLOEXEC);
+    return f->root_fd >= 0;
+}
+
+void mesh_files_release(struct mesh_files *f)
+{
+    if (f->root_fd >= 0)
+        close(f->root_fd);
+    f->root_fd = -1;
+}
+
+/* path below the folder, as a relative path into rel: path lexically
+ * normalised, with the folder (as given, or through its real name) taken
+ * off its front. Returns false for a place outside. */
+static bool relative_to_root(const struct mesh_files *f, const char *path, char *rel,
+                             size_t size)
+{
+    char p[PATH_MAX];
+    if (!normalise(path, p, sizeof p))
+        return false;
+    const char *roots[] = {f->root, f->real_root};
+    for (int i = 0; i < 2; i++) {
+        size_t n = strlen(roots[i]);
+        if (strncmp(p, roots[i], n) == 0 && p[n]) {
+            snprintf(rel, size, "%s", p + n);
+            return true;
+        }
+    }
+    return false;
 }
 
 bool mesh_files_inside(const struct mesh_files *f, const char *path)
 {
-    if (f->allow_outside)
-        return true;
-    char p[PATH_MAX];
-    return normalise(path, p, sizeof p) && strncmp(p, f->root, strlen(f->root)) == 0;
-}
-
-bool mesh_files_really_inside(const struct mesh_files *f, const char *path)
-{
-    if (f->allow_outside)
-        return true;
-    char real[PATH_MAX];
-    return realpath(path, real) && strncmp(real, f->real_root, strlen(f->real_root)) == 0;
+    char rel[PATH_MAX];
+    return f->allow_outside || relative_to_root(f, path, rel, sizeof rel);
 }
 
 /* Whether path is the mesh file itself (through any link). */
@@ -109,23 +139,65 @@ static bool is_mesh(const struct mesh_files *f, const char *path)
     return realpath(path, real) && strcmp(real, f->real_mesh) == 0;
 }
 
-int mesh_files_open(const struct mesh_files *f, const char *path)
+/* Keeps fd if it is a regular file, switched back to blocking reads. */
+static int regular_only(int fd)
 {
-    const bool mesh = is_mesh(f, path);
-    if (!mesh && !mesh_files_inside(f, path))
-        return -1;
-    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-    if (fd < 0)
-        return -1;
     struct stat st;
-    int flags = fcntl(fd, F_GETFL);
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || flags < 0 ||
-        fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0 ||
-        !(mesh || mesh_files_really_inside(f, path))) {
+    int flags = fd >= 0 ? fcntl(fd, F_GETFL) : -1;
+    if (fd >= 0 && (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || flags < 0 ||
+                    fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0)) {
         close(fd);
+        errno = EACCES;
         return -1;
     }
     return fd;
+}
+
+int mesh_files_open(const struct mesh_files *f, const char *path)
+{
+    const int flags = O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY;
+    if (f->allow_outside || is_mesh(f, path))
+        return regular_only(open(path, flags));
+    char rel[PATH_MAX];
+    if (!relative_to_root(f, path, rel, sizeof rel)) {
+        errno = EACCES;
+        return -1;
+    }
+    struct open_how how = {.flags = (uint64_t)flags,
+                           .resolve = RESOLVE_BENEATH | RESOLVE_NO_MAGICLINKS};
+    return regular_only((int)syscall(SYS_openat2, f->root_fd, rel, &how, sizeof how));
+}
+
+unsigned char *mesh_files_read(const struct mesh_files *f, const char *path, size_t max,
+                               size_t *size)
+{
+    int fd = mesh_files_open(f, path);
+    struct stat st;
+    if (fd < 0)
+        return NULL;
+    if (fstat(fd, &st) != 0 || (uint64_t)st.st_size > max) {
+        close(fd);
+        errno = EFBIG;
+        return NULL;
+    }
+    size_t n = (size_t)st.st_size, got = 0;
+    unsigned char *buf = malloc(n ? n : 1);
+    while (buf && got < n) {
+        ssize_t r = read(fd, buf + got, n - got);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0)
+            break;
+        got += (size_t)r;
+    }
+    close(fd);
+    if (buf && got != n) {
+        free(buf);
+        errno = EIO;
+        return NULL;
+    }
+    *size = n;
+    return buf;
 }
 
 /* ---- the Assimp file system ---- */

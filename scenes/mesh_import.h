@@ -5,9 +5,47 @@
 #define CELLRT_SCENES_MESH_IMPORT_H
 
 #include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+#include <strings.h>
 
 #include "cell/err.h"
 #include "scenes/scene.h"
+
+/* Whether s ends with suffix, in any case. */
+static inline bool mesh_ends_with_ci(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && strcasecmp(s + n - m, suffix) == 0;
+}
+
+/* How the importer's child hands its outcome back (import.c): this header,
+ * then the arrays as the scene holds them: tris, shading, materials,
+ * textures, then each image texture's texels. */
+#define SCENE_WIRE_MAGIC "cellrtS1"
+struct scene_wire_header {
+    char magic[8];          /* SCENE_WIRE_MAGIC once everything after it is written */
+    int32_t status;         /* of the import */
+    char msg[sizeof(((struct err *)0)->msg)];
+    uint32_t have_camera;
+    uint32_t ntris, nmaterials, ntextures, nlights;
+    double importer_ms;
+    struct light lights[SCENE_MAX_LIGHTS];
+    float ambient[3], background[3];
+    struct camera camera;
+};
+
+/* Writes an import's outcome to fd (the header's magic last): status st
+ * with ce's message, or scene s. */
+bool scene_import_answer(int fd, enum err_status st, const struct err *ce,
+                         const struct scene *s, bool have_camera, double importer_ms);
+
+/* Rebuilds and finishes the scene an answer in map[0, size) holds, trusting
+ * none of it; ERR_INPUT for anything short, damaged or invalid. */
+enum err_status scene_import_receive(const char *path, const struct scene_params *params,
+                                     const unsigned char *map, size_t size, struct scene **out,
+                                     double *importer_ms, struct err *e);
 
 /* A regular, non-empty file whose header (OFF, PLY) is possible for its
  * size and complete (mesh_check.c); ERR_INPUT naming the problem otherwise. */

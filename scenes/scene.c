@@ -188,6 +188,48 @@ enum err_status scene_add_light(struct scene *s, const float pos[3], const float
 
 static int finite3(const float *p) { return isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]); }
 
+/* Finite and not negative, each of n values. */
+static int colour_ok(const float *c, int n)
+{
+    for (int k = 0; k < n; k++)
+        if (!(isfinite(c[k]) && c[k] >= 0.0f))
+            return 0;
+    return 1;
+}
+
+bool scene_camera_valid(const struct camera *c)
+{
+    if (!finite3(c->eye) || !finite3(c->target) || !finite3(c->up) ||
+        !(c->fov_y_deg > 0.0f && c->fov_y_deg < 180.0f))
+        return false;
+    vec3 d = v3_sub(v3_load(c->target), v3_load(c->eye)), up = v3_load(c->up);
+    float dl = v3_len(d), ul = v3_len(up);
+    return dl > 0.0f && ul > 0.0f && isfinite(dl) && isfinite(ul) &&
+           v3_len(v3_cross(d, up)) > 1e-6f * dl * ul;
+}
+
+/* Whether material m holds only numbers shading can use: finite, colours
+ * not negative, reflect and transmit in [0, 1], and a positive index of
+ * refraction where it refracts. */
+static int material_ok(const struct material *m)
+{
+    return colour_ok(m->ambient, 3) && colour_ok(m->diffuse, 3) && colour_ok(m->specular, 3) &&
+           colour_ok(&m->shininess, 1) && colour_ok(&m->reflect, 1) && m->reflect <= 1.0f &&
+           colour_ok(&m->transmit, 1) && m->transmit <= 1.0f && isfinite(m->ior) &&
+           (m->transmit == 0.0f || m->ior > 0.0f);
+}
+
+/* Whether texture t can be sampled: an image of at most SCENE_MAX_TEXELS,
+ * or a checker whose scale and colours are finite. */
+static int texture_ok(const struct texture *t)
+{
+    if (t->kind == TEXTURE_IMAGE)
+        return t->width && t->height && (uint64_t)t->width * t->height <= SCENE_MAX_TEXELS;
+    return t->kind == TEXTURE_CHECKER && isfinite(t->scale) &&
+           fabsf(t->scale) <= SCENE_MAX_CHECKER_SCALE && colour_ok(t->color_a, 3) &&
+           colour_ok(t->color_b, 3);
+}
+
 enum err_status scene_finalize(struct scene *s, struct err *e)
 {
     vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
@@ -229,10 +271,18 @@ enum err_status scene_finalize(struct scene *s, struct err *e)
         used[s->shading[i].material] = 1;
     for (uint32_t m = 0; m < s->nmaterials; m++) {
         const struct material *mt = &s->materials[m];
-        if (mt->texture >= (int32_t)s->ntextures) {
+        if (mt->texture >= (int32_t)s->ntextures || mt->texture < -1) {
             free(used);
             return err_set(e, ERR_INPUT, "scene '%s': material %u uses texture %d of %u",
                            s->name, m, mt->texture, s->ntextures);
+        }
+        if (!material_ok(mt)) {
+            free(used);
+            return err_set(e, ERR_INPUT,
+                           "scene '%s': material %u holds a number shading cannot use (NaN, "
+                           "infinite or negative, reflect or transmit outside 0..1, or a "
+                           "transparent one's index of refraction not positive)",
+                           s->name, m);
         }
         if (!used[m])
             continue;
@@ -251,6 +301,23 @@ enum err_status scene_finalize(struct scene *s, struct err *e)
         if (s->lights[l].casts_shadows)
             effects |= EFFECT_SHADOWS;
     }
+    for (uint32_t t = 0; t < s->ntextures; t++)
+        if (!texture_ok(&s->textures[t]))
+            return err_set(e, ERR_INPUT, "scene '%s': texture %u cannot be sampled (kind %u)",
+                           s->name, t, s->textures[t].kind);
+    if (!colour_ok(s->ambient, 3) || !colour_ok(s->background, 3))
+        return err_set(e, ERR_INPUT,
+                       "scene '%s': its ambient light or background is NaN, infinite or negative",
+                       s->name);
+    if (!scene_camera_valid(&s->camera))
+        return err_set(e, ERR_INPUT,
+                       "scene '%s': its camera is not finite or degenerate (eye (%g, %g, %g), "
+                       "target (%g, %g, %g), up (%g, %g, %g), field of view %g degrees)",
+                       s->name, (double)s->camera.eye[0], (double)s->camera.eye[1],
+                       (double)s->camera.eye[2], (double)s->camera.target[0],
+                       (double)s->camera.target[1], (double)s->camera.target[2],
+                       (double)s->camera.up[0], (double)s->camera.up[1],
+                       (double)s->camera.up[2], (double)s->camera.fov_y_deg);
     if (s->ntris == 0)
         lo = hi = v3(0, 0, 0);
     v3_store(s->bounds_lo, lo);

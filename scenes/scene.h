@@ -92,6 +92,9 @@ struct camera {
  * is measured by its header and refused above this before it is decoded. */
 #define SCENE_MAX_TEXELS ((uint64_t)1 << 26)
 
+/* Largest checker texture scale (squares per unit of uv). */
+#define SCENE_MAX_CHECKER_SCALE 1e6f
+
 /* How a mesh file is imported (scenes/import.c); zero fields mean the defaults. */
 struct scene_load_desc {
     double import_timeout_s;   /* the importer's time limit; 0: SCENE_IMPORT_TIMEOUT_S, plus
@@ -188,9 +191,14 @@ enum err_status scene_add_triangle(struct scene *s, const float v[3][3], const f
 enum err_status scene_add_light(struct scene *s, const float pos[3], const float color[3],
                                 int casts_shadows, struct err *e);
 
-/* Validates and seals the scene: every coordinate finite, every index valid;
- * computes bounds, geometric normals and effects. */
+/* Validates and seals the scene: every coordinate finite, every index valid,
+ * materials, textures, lights, ambient light, background and camera usable
+ * by shading; computes bounds, geometric normals and effects. */
 enum err_status scene_finalize(struct scene *s, struct err *e);
+
+/* Whether a camera can make rays: finite, its eye apart from its target,
+ * its up not along its view, a field of view in (0, 180) degrees. */
+bool scene_camera_valid(const struct camera *c);
 
 /* A camera looking at the scene's bounds from the front (the +z side looking
  * towards -z, y up: the OpenGL convention), for meshes that bring none. */

@@ -1,7 +1,7 @@
 /* Main-memory arrays (cell/host_alloc.h): aligned as asked and at least to
- * a line, whole lines and whole aligns long, zeroed to the end of the last
- * line when asked (a line load may read it), big ones on huge-page
- * boundaries and advised as huge pages. */
+ * a line, whole lines long, zeroed to the end of the last line when asked
+ * (a line load may read it), big ones on huge-page boundaries and advised
+ * as huge pages. */
 #include <criterion/criterion.h>
 #include <malloc.h>
 #include <stdint.h>
@@ -18,8 +18,7 @@ Test(host_alloc, aligned_whole_and_zeroed)
         for (size_t bytes = 0; bytes < 300; bytes += 37) {
             /* A line load of the array's last line must stay inside it:
              * whole 128-byte lines, whatever the alignment asked for. */
-            size_t whole = aligns[k] < 128 ? 128 : aligns[k];
-            whole = bytes ? (bytes + whole - 1) / whole * whole : whole;
+            size_t whole = bytes ? (bytes + 127) / 128 * 128 : 128;
             cr_assert_eq(host_alloc_size(bytes, aligns[k]), whole, "%zu bytes at %zu", bytes,
                          aligns[k]);
             /* Dirty a block first, so that heap reuse cannot hand back zeros by chance. */

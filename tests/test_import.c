@@ -7,11 +7,17 @@
  * importer or have it allocate for counts the file cannot hold. */
 #include <criterion/criterion.h>
 
+#include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
+#include "scenes/mesh_import.h"
 #include "scenes/scene.h"
 #include "tests/tmpdir.h"
 
@@ -99,7 +105,8 @@ Test(import, an_importer_abort_is_an_input_error, .timeout = 60)
  * post-processing step of Assimp read a wild address (tests/data/importer). */
 Test(import, an_importer_crash_is_an_input_error, .timeout = 60)
 {
-    const char *needles[] = {"the importer crashed", "(SIGBUS)", NULL};
+    /* Which signal depends on Assimp's build and allocator: SIGBUS here. */
+    const char *needles[] = {"the importer crashed", "(SIG", NULL};
     import_fails(IMPORTER_CASES "crash.ply", NULL, needles);
     box_still_loads();
 }
@@ -234,7 +241,13 @@ Test(import, ply_headers_that_cannot_be_right_are_refused_at_once, .timeout = 60
          "property float z\nend_header\n0 0 0\n",
          "need at least 600 bytes"},
         {"format.ply", "ply\nformat utf8 1.0\nend_header\n", "unknown format 'utf8'"},
-        {"notply.ply", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "does not start"},
+        /* Assimp reads "PLY" in any case, whatever follows on the line, and
+         * whatever the file's name: so does the check. */
+        {"upper.obj", "PLY extra words\nformat ascii 1.0\nelement vertex 9\n", "no end_header"},
+        /* An element without properties still takes a byte an item. */
+        {"empty.ply",
+         "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nend_header\n0123",
+         "only 4 bytes follow it"},
         {"count.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n",
          "element NAME COUNT"},
     };
@@ -268,4 +281,118 @@ Test(import, real_ply_files_pass_the_checks)
      * (Assimp cannot load it either: "Mesh contains no faces"). */
     const char *short_file[] = {"only 2171512 bytes follow it", NULL};
     import_fails(MODELS "PLY/pond.0.ply", NULL, short_file);
+}
+
+/* ---- what the child hands back ---- */
+
+/* An answer as the child writes it, for spider.obj (textured): its bytes
+ * (malloc'd) and size. */
+static unsigned char *spider_answer(size_t *size, uint32_t *ntris)
+{
+    const struct scene_load_desc here = {.in_process = true};
+    struct scene *s = NULL;
+    struct err e = {0};
+    cr_assert_eq(scene_load_mesh(MODELS "OBJ/spider.obj", NULL, &here, &s, &e), ERR_OK, "%s",
+                 e.msg);
+    cr_assert_gt(s->ntextures, 0);
+    *ntris = s->ntris;
+    int fd = memfd_create("answer", 0);
+    cr_assert_geq(fd, 0);
+    cr_assert(scene_import_answer(fd, ERR_OK, &e, s, true, 1.0));
+    scene_free(s);
+    struct stat st;
+    cr_assert_eq(fstat(fd, &st), 0);
+    *size = (size_t)st.st_size;
+    unsigned char *buf = malloc(*size);
+    cr_assert_eq(pread(fd, buf, *size, 0), (ssize_t)*size);
+    close(fd);
+    return buf;
+}
+
+/* receive() of buf[0, size) must refuse it with needle in the message. */
+static void refused(const unsigned char *buf, size_t size, const char *needle, const char *what)
+{
+    struct scene *s = (struct scene *)1;
+    struct err e = {0};
+    double ms = 0;
+    enum err_status st = scene_import_receive("m.obj", NULL, buf, size, &s, &ms, &e);
+    cr_assert_eq(st, ERR_INPUT, "%s: status %d (%s)", what, st, e.msg);
+    cr_assert_null(s, "%s: a scene came back", what);
+    cr_assert(strstr(e.msg, needle), "%s: expected '%s' in: %s", what, needle, e.msg);
+}
+
+/* The parent believes nothing of the child's answer: short, unfinished,
+ * damaged or invalid answers are refused, never read past or rendered. */
+Test(import, a_damaged_answer_from_the_child_is_refused)
+{
+    size_t size;
+    uint32_t ntris;
+    unsigned char *good = spider_answer(&size, &ntris);
+    unsigned char *buf = malloc(size);
+    struct scene_wire_header h;
+    memcpy(&h, good, sizeof h);
+    const size_t at_materials = sizeof h + (size_t)h.ntris * (sizeof(struct scene_tri) +
+                                                              sizeof(struct scene_shading));
+    const size_t at_textures = at_materials + (size_t)h.nmaterials * sizeof(struct material);
+
+    /* The intact answer is the scene. */
+    struct scene *s = NULL;
+    struct err e = {0};
+    double ms = 0;
+    cr_assert_eq(scene_import_receive("m.obj", NULL, good, size, &s, &ms, &e), ERR_OK, "%s",
+                 e.msg);
+    cr_assert_eq(s->ntris, ntris);
+    scene_free(s);
+
+    refused(good, sizeof h - 1, "without handing the scene back", "shorter than its header");
+    refused(good, size - 1, "damaged texture", "one byte short");
+    refused(good, sizeof h + 100, "damaged scene", "cut after the header");
+#define WITH(field, value, needle, what)                                                      \
+    do {                                                                                     \
+        struct scene_wire_header x = h;                                                      \
+        x.field = value;                                                                     \
+        memcpy(buf, good, size);                                                             \
+        memcpy(buf, &x, sizeof x);                                                           \
+        refused(buf, size, needle, what);                                                    \
+    } while (0)
+    WITH(magic[7], '0', "before it finished", "no magic: the child died writing");
+    WITH(ntris, UINT32_MAX, "damaged scene", "more triangles than bytes");
+    WITH(ntris, 0, "damaged scene", "no triangles");
+    WITH(nmaterials, 1u << 30, "damaged scene", "more materials than bytes");
+    WITH(nlights, 99, "damaged scene", "more lights than the scene holds");
+    WITH(camera.eye[1], NAN, "camera is not finite", "a NaN camera");
+    WITH(camera.fov_y_deg, 0.0f, "camera is not finite", "a field of view of 0");
+    WITH(ambient[0], INFINITY, "ambient light", "an infinite ambient light");
+#undef WITH
+    /* A material with a NaN index of refraction, and one that reflects 200 %. */
+    struct material m;
+    memcpy(&m, good + at_materials, sizeof m);
+    const float bad_ior = NAN, bad_reflect = 2.0f;
+    memcpy(buf, good, size);
+    memcpy(buf + at_materials + offsetof(struct material, ior), &bad_ior, sizeof bad_ior);
+    refused(buf, size, "material 0 holds a number", "a NaN index of refraction");
+    memcpy(buf, good, size);
+    memcpy(buf + at_materials + offsetof(struct material, reflect), &bad_reflect, sizeof(float));
+    refused(buf, size, "material 0 holds a number", "reflect 2");
+    /* A texture of another kind (mesh files bring images only) or too big. */
+    const uint32_t checker = TEXTURE_CHECKER, huge = 1u << 20;
+    memcpy(buf, good, size);
+    memcpy(buf + at_textures + offsetof(struct texture, kind), &checker, sizeof checker);
+    refused(buf, size, "damaged texture", "a checker texture");
+    memcpy(buf, good, size);
+    memcpy(buf + at_textures + offsetof(struct texture, width), &huge, sizeof huge);
+    refused(buf, size, "damaged texture", "a texture wider than its texels");
+    /* A failed import's message comes back bounded, even unterminated. */
+    struct scene_wire_header x = h;
+    x.status = ERR_INPUT;
+    memset(x.msg, 'x', sizeof x.msg);
+    memcpy(buf, &x, sizeof x);
+    struct err e2 = {0};
+    cr_assert_eq(scene_import_receive("m.obj", NULL, buf, size, &s, &ms, &e2), ERR_INPUT);
+    cr_assert_lt(strlen(e2.msg), sizeof e2.msg);
+    x.status = 12345; /* an unknown status is an input error */
+    memcpy(buf, &x, sizeof x);
+    cr_assert_eq(scene_import_receive("m.obj", NULL, buf, size, &s, &ms, &e2), ERR_INPUT);
+    free(buf);
+    free(good);
 }

@@ -627,7 +627,8 @@ static void png_chunk(unsigned char *buf, size_t *n, const char *type, const uns
     p[0] = (unsigned char)(len >> 24), p[1] = (unsigned char)(len >> 16);
     p[2] = (unsigned char)(len >> 8), p[3] = (unsigned char)len;
     memcpy(p + 4, type, 4);
-    memcpy(p + 8, data, len);
+    if (len)
+        memcpy(p + 8, data, len);
     uint32_t crc = crc32_of(p + 4, 4 + len);
     p[8 + len] = (unsigned char)(crc >> 24), p[9 + len] = (unsigned char)(crc >> 16);
     p[10 + len] = (unsigned char)(crc >> 8), p[11 + len] = (unsigned char)crc;

@@ -26,7 +26,8 @@ static long file_size(const char *path)
 
 /* results_open used to write "<file>.tmp<pid>" with fopen, which follows
  * a link planted under that predictable name: the link's target was
- * overwritten and then replaced. */
+ * overwritten and then replaced. (A regression test of that name; that no
+ * temporary is ever opened through a link is the next test's.) */
 Test(results, a_planted_link_is_never_written_through)
 {
     char dir[64], victim[128], planted[256], name[] = "out.json";
@@ -47,6 +48,50 @@ Test(results, a_planted_link_is_never_written_through)
     char out[128];
     tmpdir_path(out, sizeof out, dir, name);
     cr_assert_gt(file_size(out), 8);
+    tmpdir_remove(dir);
+}
+
+/* What every temporary is created by refuses a name in use: a planted link
+ * (whose target stays untouched) or an existing file. */
+Test(results, a_new_file_is_never_an_existing_file_or_a_link)
+{
+    char dir[64], victim[128], link[128], file[128];
+    tmpdir_make(dir, sizeof dir, "results");
+    tmpdir_path(victim, sizeof victim, dir, "victim");
+    tmpdir_path(link, sizeof link, dir, "link");
+    tmpdir_path(file, sizeof file, dir, "file");
+    FILE *f = fopen(victim, "wb");
+    cr_assert_not_null(f);
+    fputs("precious", f);
+    fclose(f);
+    cr_assert_eq(symlink(victim, link), 0);
+    cr_assert_eq(outpath_create_new(link), -1, "a planted link was opened");
+    cr_assert_eq(errno, EEXIST);
+    /* A dangling link too: O_CREAT would otherwise create its target. */
+    char dangling[128], target[128];
+    tmpdir_path(dangling, sizeof dangling, dir, "dangling");
+    tmpdir_path(target, sizeof target, dir, "made-through-the-link");
+    cr_assert_eq(symlink(target, dangling), 0);
+    cr_assert_eq(outpath_create_new(dangling), -1);
+    cr_assert_eq(access(target, F_OK), -1, "the link's target was created");
+    cr_assert_eq(outpath_create_new(victim), -1, "an existing file was opened");
+    cr_assert_eq(file_size(victim), 8);
+    int fd = outpath_create_new(file);
+    cr_assert_geq(fd, 0, "%s", strerror(errno));
+    close(fd);
+    /* A private folder for writers that reopen by name: made fresh, 0700. */
+    char tdir[256], tfile[512];
+    cr_assert(outpath_temp_folder(victim, tdir, sizeof tdir, tfile, sizeof tfile));
+    struct stat st;
+    cr_assert_eq(lstat(tdir, &st), 0);
+    cr_assert(S_ISDIR(st.st_mode) && (st.st_mode & 0777) == 0700, "mode %o", st.st_mode);
+    f = fopen(tfile, "wb");
+    cr_assert_not_null(f);
+    fputs("new content", f);
+    fclose(f);
+    cr_assert_eq(outpath_publish(tfile, tdir, victim), 0);
+    cr_assert_eq(file_size(victim), 11);
+    cr_assert_eq(access(tdir, F_OK), -1, "the private folder was left behind");
     tmpdir_remove(dir);
 }
 
@@ -106,10 +151,18 @@ Test(results, folder_names_never_reach_gnuplot, .timeout = 120)
         cr_assert_null(strstr(text, names[i]), "the script names the folder: %s", gp);
         cr_assert_null(strstr(text, dir), "the script names the folder: %s", gp);
     }
-    char injected[256];
-    snprintf(injected, sizeof injected, "INJECTED");
-    cr_assert_eq(access(injected, F_OK), -1, "gnuplot ran the folder name as code");
-    snprintf(injected, sizeof injected, "%s/INJECTED", dir);
-    cr_assert_eq(access(injected, F_OK), -1, "gnuplot ran the folder name as code");
+    /* gnuplot runs in the results folder, so that is where a command the
+     * name smuggled in would have made its file; or where rtbench ran, or
+     * beside the folder. */
+    char injected[512];
+    const char *places[] = {".", dir, NULL};
+    char inside[512];
+    snprintf(inside, sizeof inside, "%s/%s", dir, names[0]);
+    places[2] = inside;
+    for (int i = 0; i < 3; i++) {
+        snprintf(injected, sizeof injected, "%s/INJECTED", places[i]);
+        cr_assert_eq(access(injected, F_OK), -1, "gnuplot ran the folder name as code: %s",
+                     injected);
+    }
     tmpdir_remove(dir);
 }

@@ -180,7 +180,7 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
  * from host_alloc, so the line is inside the texture's block: the block is
  * at least a line long, and every tracer renders such a scene (under
  * `make asan` a read past the block fails the test) to the same image as
- * Embree's reference. */
+ * the first tracer's (the Embree references included). */
 Test(tracers, textures_smaller_than_a_line_are_read_inside_their_block, .timeout = 120)
 {
     struct err e = {0};

@@ -137,11 +137,16 @@ static vec3 texture_sample(const struct shade_ctx *ctx, int32_t index, float u, 
     memcpy(&t, mem_read(ctx, ctx->sc->textures + (uint64_t)index * sizeof t, sizeof t), sizeof t);
     if (t.kind == TEXTURE_CHECKER) {
         float s = floorf(u * t.scale) + floorf(v * t.scale);
-        return ((int64_t)s & 1) ? v3_load(t.color_b) : v3_load(t.color_a);
+        /* Beyond 1e18 (or NaN) the square's parity has no integer to come
+         * from; every float that large is even anyway. */
+        int odd = fabsf(s) < 1e18f && ((int64_t)s & 1);
+        return odd ? v3_load(t.color_b) : v3_load(t.color_a);
     }
-    /* v = 0 is the bottom row; texels are stored top row first. */
-    float fx = (u - floorf(u)) * (float)t.width - 0.5f;
-    float fy = (1.0f - (v - floorf(v))) * (float)t.height - 0.5f;
+    /* v = 0 is the bottom row; texels are stored top row first. A texture
+     * coordinate that is not finite samples the corner. */
+    float fu = isfinite(u) ? u - floorf(u) : 0.0f, fv = isfinite(v) ? v - floorf(v) : 0.0f;
+    float fx = fu * (float)t.width - 0.5f;
+    float fy = (1.0f - fv) * (float)t.height - 0.5f;
     float x0 = floorf(fx), y0 = floorf(fy);
     float ax = fx - x0, ay = fy - y0;
     int32_t ix = (int32_t)x0, iy = (int32_t)y0;

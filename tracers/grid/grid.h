@@ -112,7 +112,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
 
 /* The separating-axis test of a triangle against the box centre +- half
  * (Akenine-Möller 2001): true if they overlap. */
-int grid_tri_box_overlap(const float centre[3], const float half[3], const float tri[3][3]);
+int grid_tri_box_overlap(const float *centre, const float *half, const float (*tri)[3]);
 
 /* Writes triangle t of s into lane k of packet p (v0 and edges, or the
  * three vertices for the watertight test). */

@@ -54,7 +54,7 @@ static int refs_push(struct refs *v, uint32_t cell, uint32_t tri)
  * half size (Akenine-Möller, "Fast 3D triangle-box overlap testing", 2001):
  * the box's three face normals, the triangle's normal and the nine edge
  * cross products. */
-int grid_tri_box_overlap(const float centre_p[3], const float half_p[3], const float tv[3][3])
+int grid_tri_box_overlap(const float *centre_p, const float *half_p, const float (*tv)[3])
 {
     vec3 centre = v3_load(centre_p);
     vec3 v[3];

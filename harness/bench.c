@@ -161,7 +161,7 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddStringToObject(j, "scene", a.s.scene->name);
             cJSON_AddStringToObject(j, "tracer", a.name);
             cJSON_AddStringToObject(j, "vs", b.name);
-            run_embree_isa_json(j, &c->desc);
+            run_stamp_json(j, c);
             cJSON_AddNumberToObject(j, "width", o.width);
             cJSON_AddNumberToObject(j, "height", o.height);
             cJSON_AddNumberToObject(j, "depth", o.shade.max_depth);
@@ -184,7 +184,6 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddNumberToObject(j, "tti_ratio", ratio(tti_b, tti_a));
             cJSON_AddItemToObject(j, "tracer_detail", side_json(&a));
             cJSON_AddItemToObject(j, "vs_detail", side_json(&b));
-            cJSON_AddItemToObject(j, "provenance", run_provenance_json());
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {

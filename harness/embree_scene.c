@@ -36,6 +36,58 @@ bool embree_isa_known(const char *name)
     return false;
 }
 
+/* Rank of an instruction set in EMBREE_ISAS, -1 if unknown. */
+static int isa_rank(const char *name)
+{
+    for (size_t i = 0; i < sizeof isa_names / sizeof isa_names[0]; i++)
+        if (strcmp(name, isa_names[i]) == 0)
+            return (int)i;
+    return -1;
+}
+
+const char *embree_isa_chosen(const char *max_isa)
+{
+    /* What the CPU has, in Embree's terms (its AVX-512 path is SKX's). */
+    int cpu = 0;
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("sse4.2"))
+        cpu = 1;
+    if (__builtin_cpu_supports("avx"))
+        cpu = 2;
+    if (__builtin_cpu_supports("avx2"))
+        cpu = 3;
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512vl"))
+        cpu = 4;
+    int limit = max_isa ? isa_rank(max_isa) : 4;
+    int want = cpu < limit ? cpu : limit;
+    /* The device's native packet widths say which kernels it picked. */
+    char config[64];
+    snprintf(config, sizeof config, "threads=1%s%s", max_isa ? ",max_isa=" : "",
+             max_isa ? max_isa : "");
+    RTCDevice d = rtcNewDevice(config);
+    if (!d)
+        return "unknown";
+    const bool w16 = rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
+    const bool w8 = rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
+    rtcReleaseDevice(d);
+    if (want < 0)
+        want = 0;
+    /* 16 wide is AVX-512; 8 wide AVX or AVX2; 4 wide SSE. */
+    const bool agrees = w16 ? want == 4 : w8 ? want == 2 || want == 3 : want <= 1;
+    if (!agrees)
+        return w16 ? "avx512 (the device's widths; not what the CPU check gave)"
+               : w8 ? "avx or avx2 (the device's widths; not what the CPU check gave)"
+                    : "sse (the device's widths; not what the CPU check gave)";
+    return isa_names[want];
+}
+
+const char *embree_version(void)
+{
+    return RTC_VERSION_STRING;
+}
+
 void embree_scene_release(struct embree_scene *es)
 {
     if (es->scene)

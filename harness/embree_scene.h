@@ -37,6 +37,16 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
 /* True if name is one of EMBREE_ISAS. */
 bool embree_isa_known(const char *name);
 
+/* The instruction set Embree's kernels use on this CPU when held to
+ * max_isa (NULL: no limit), one of EMBREE_ISAS: the widest that the CPU
+ * has, Embree was built for and max_isa allows, as Embree picks it, checked
+ * against the native packet widths the device reports. "unknown" if no
+ * device can be made. */
+const char *embree_isa_chosen(const char *max_isa);
+
+/* Embree's version, "3.13.5". */
+const char *embree_version(void);
+
 void embree_scene_release(struct embree_scene *es);
 
 #endif

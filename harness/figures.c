@@ -217,7 +217,10 @@ cJSON *figures_json(const struct figures_ctx *f, const char *figure, const char 
     cJSON_AddNumberToObject(o, "repeats", f->repeats);
     cJSON_AddNumberToObject(o, "repeats_slow", f->repeats_slow);
     cJSON_AddNumberToObject(o, "modelled_spes", f->spes);
-    run_embree_isa_json(o, &f->cli->desc);
+    if (f->cli->desc.embree_max_isa)
+        cJSON_AddStringToObject(o, "embree_max_isa", f->cli->desc.embree_max_isa);
+    else
+        cJSON_AddNullToObject(o, "embree_max_isa");
     cJSON_AddStringToObject(o, "dma", spe_dma_mode_name(f->cli->render.spe.dma));
     cJSON_AddBoolToObject(o, "quick", f->quick);
     return j;

@@ -109,6 +109,8 @@ enum err_status results_json_write(const char *dir, const char *name, cJSON *j, 
     enum err_status st = results_open(&rf, dir, name, e);
     if (st != ERR_OK)
         return st;
+    if (!cJSON_GetObjectItem(j, "schema_version"))
+        cJSON_AddNumberToObject(j, "schema_version", RESULTS_SCHEMA_VERSION);
     if (!cJSON_GetObjectItem(j, "provenance"))
         cJSON_AddItemToObject(j, "provenance", run_provenance_json());
     run_print_json(j, rf.f);

@@ -10,6 +10,11 @@
 
 #include "cell/err.h"
 
+/* The layout of every result JSON, recorded in each as "schema_version":
+ * 2 added "options" (every option, defaults filled in), "embree_isa",
+ * "embree_version", raw samples and verdicts.json (docs/ARCHITECTURE.md). */
+#define RESULTS_SCHEMA_VERSION 2
+
 /* A file being written: data goes to tmp_path (a new file, see
  * outpath_temp) until results_close renames it. */
 struct results_file {

@@ -115,7 +115,7 @@ static enum err_status cmd_render(const struct cli *c, struct err *e)
             cJSON *j = run_render_json(&s, &c->render, &r);
             if (c->out)
                 cJSON_AddStringToObject(j, "out", c->out);
-            run_embree_isa_json(j, &c->desc);
+            run_stamp_json(j, c);
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {
@@ -147,7 +147,7 @@ static enum err_status cmd_table1(const struct cli *c, struct err *e)
         cJSON *j = table1_json(&r);
         if (!j)
             return err_set(e, ERR_NOMEM, "out of memory");
-        cJSON_AddItemToObject(j, "provenance", run_provenance_json());
+        run_stamp_json(j, c);
         run_print_json(j, stdout);
         cJSON_Delete(j);
     } else {

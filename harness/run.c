@@ -7,7 +7,9 @@
 
 #include "cell/clock.h"
 #include "cell/cost.h"
+#include "harness/embree_scene.h"
 #include "harness/img.h"
+#include "harness/options.h"
 #include "harness/provenance.h"
 #include "harness/registry.h"
 #include "harness/results.h"
@@ -141,15 +143,26 @@ cJSON *run_provenance_json(void)
     cJSON_AddStringToObject(j, "cpu", p.cpu);
     cJSON_AddNumberToObject(j, "cores", p.cores);
     cJSON_AddStringToObject(j, "date", p.date);
+    cJSON_AddStringToObject(j, "embree_version", embree_version());
     return j;
 }
 
-void run_embree_isa_json(cJSON *j, const struct tracer_desc *d)
+void run_stamp_json(cJSON *j, const struct cli *c)
 {
-    if (d->embree_max_isa)
-        cJSON_AddStringToObject(j, "embree_max_isa", d->embree_max_isa);
-    else
-        cJSON_AddNullToObject(j, "embree_max_isa");
+    if (!cJSON_GetObjectItem(j, "schema_version"))
+        cJSON_AddNumberToObject(j, "schema_version", RESULTS_SCHEMA_VERSION);
+    if (!cJSON_GetObjectItem(j, "options"))
+        cJSON_AddItemToObject(j, "options", options_json(c));
+    if (!cJSON_GetObjectItem(j, "embree_max_isa")) {
+        if (c->desc.embree_max_isa)
+            cJSON_AddStringToObject(j, "embree_max_isa", c->desc.embree_max_isa);
+        else
+            cJSON_AddNullToObject(j, "embree_max_isa");
+    }
+    if (!cJSON_GetObjectItem(j, "embree_isa"))
+        cJSON_AddStringToObject(j, "embree_isa", embree_isa_chosen(c->desc.embree_max_isa));
+    if (!cJSON_GetObjectItem(j, "provenance"))
+        cJSON_AddItemToObject(j, "provenance", run_provenance_json());
 }
 
 cJSON *run_import_json(const struct scene *s)

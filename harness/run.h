@@ -13,6 +13,7 @@
 #include "tracers/frame.h"
 #include "tracers/tracer.h"
 
+struct cli;
 struct scene;
 struct scene_load_desc;
 
@@ -73,9 +74,14 @@ cJSON *run_counters_json(const struct spe_counters *c, unsigned depth);
 /* The provenance of this binary and machine as JSON. */
 cJSON *run_provenance_json(void);
 
-/* Adds "embree_max_isa" to j: the instruction-set limit the run held the
- * Embree references to, or null for Embree's own choice. */
-void run_embree_isa_json(cJSON *j, const struct tracer_desc *d);
+/* Adds what made a result to j (each result JSON of render, verify, bench,
+ * tiles and figures): "schema_version" (RESULTS_SCHEMA_VERSION),
+ * "options" (every option that can change a number, defaults filled in:
+ * harness/options.h), "embree_max_isa" (the limit the run held the Embree
+ * references to, or null), "embree_isa" (the instruction set Embree then
+ * picks here) and "provenance" (commit, compiler, flags, CPU, Embree's
+ * version). Keys already in j stay. */
+void run_stamp_json(cJSON *j, const struct cli *c);
 
 /* Prints j to f (pretty) followed by a newline. */
 void run_print_json(cJSON *j, FILE *f);

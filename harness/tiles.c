@@ -329,7 +329,7 @@ enum err_status cmd_tiles(const struct cli *c, struct err *e)
     if (st == ERR_OK) {
         if (c->json) {
             cJSON *j = sweep_json(&f, sw, "tiles");
-            cJSON_AddItemToObject(j, "provenance", run_provenance_json());
+            run_stamp_json(j, c);
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {

@@ -258,7 +258,7 @@ enum err_status cmd_verify(const struct cli *c, struct err *e)
             cJSON_AddNumberToObject(j, "hit_mismatch", (double)rep.hit_mismatch);
             cJSON_AddNumberToObject(j, "prim_mismatch", (double)rep.prim_mismatch);
             cJSON_AddNumberToObject(j, "max_rel_dt", rep.max_rel_dt);
-            run_embree_isa_json(j, &c->desc);
+            run_stamp_json(j, c);
             cJSON *pd = cJSON_AddArrayToObject(j, "per_depth");
             for (unsigned d = 0; d <= depth; d++) {
                 cJSON *x = cJSON_CreateObject();
@@ -268,7 +268,6 @@ enum err_status cmd_verify(const struct cli *c, struct err *e)
             }
             if (rep.nworst)
                 cJSON_AddStringToObject(j, "worst_file", worst_path);
-            cJSON_AddItemToObject(j, "provenance", run_provenance_json());
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {

@@ -29,16 +29,6 @@
 #define ACC_ONE 65536.0f
 #define ACC_MAX 2147418112.0f /* 32767 in 16.16, leaves room to add */
 
-/* Default offsets: relative to |P| + extent (scaled), or world units (fixed). */
-#define OFFSET_SCALED_EPS 1e-5f
-#define OFFSET_FIXED_EPS 1e-4f
-
-/* Rays whose weight is below half an 8-bit step in every channel cannot
- * change a stored 8-bit pixel by themselves; not spawning them keeps layered
- * glass (the eye) from doubling its rays at every surface: 2.9x fewer rays on
- * eye at depth 9, no pixel changed by more than 1/512. */
-#define DEFAULT_MIN_WEIGHT (1.0f / 512.0f)
-
 /* Tile stores issue this many row DMAs before waiting (half the MFC queue). */
 #define STORE_BATCH 8u
 
@@ -162,8 +152,8 @@ static float offset_distance(const struct shade_ctx *ctx, vec3 p)
 {
     const struct shade_opts *o = ctx->opts;
     if (o->offset == OFFSET_FIXED)
-        return o->offset_eps > 0.0f ? o->offset_eps : OFFSET_FIXED_EPS;
-    float eps = o->offset_eps > 0.0f ? o->offset_eps : OFFSET_SCALED_EPS;
+        return o->offset_eps > 0.0f ? o->offset_eps : SHADE_OFFSET_FIXED_EPS;
+    float eps = o->offset_eps > 0.0f ? o->offset_eps : SHADE_OFFSET_SCALED_EPS;
     float mag = fmaxf(fabsf(p.x), fmaxf(fabsf(p.y), fabsf(p.z)));
     return eps * (mag + ctx->sc->extent);
 }
@@ -172,7 +162,7 @@ static int worth_spawning(const struct shade_ctx *ctx, vec3 w)
 {
     float m = v3_maxc(w), least = ctx->opts->min_weight;
     if (least == 0.0f)
-        least = DEFAULT_MIN_WEIGHT;
+        least = SHADE_DEFAULT_MIN_WEIGHT;
     return m > 0.0f && m >= least;
 }
 

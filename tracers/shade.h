@@ -88,6 +88,16 @@ struct pixel_acc {
 };
 
 /* How secondary rays leave a surface (the accuracy study compares them). */
+/* The defaults of struct shade_opts' zero fields: the offset epsilon of
+ * each method (relative to |P| + the scene's extent, or in world units),
+ * and the weight below which no ray is spawned. A ray weaker than half an
+ * 8-bit step in every channel cannot change a stored 8-bit pixel by
+ * itself; not spawning it keeps layered glass (the eye) from doubling its
+ * rays at every surface. */
+#define SHADE_OFFSET_SCALED_EPS 1e-5f
+#define SHADE_OFFSET_FIXED_EPS 1e-4f
+#define SHADE_DEFAULT_MIN_WEIGHT (1.0f / 512.0f)
+
 enum offset_method {
     OFFSET_SCALED = 0, /* eps * (|P|max + scene extent): follows float precision at P */
     OFFSET_FIXED = 1,  /* eps in world units */

@@ -266,10 +266,30 @@ enum err_status spe_run(const struct spe_desc *desc, spe_program program, void *
         w[i]->arg = arg;
     }
 
+    /* Worker i on the i-th CPU this process may use, if each gets one. */
+    cpu_set_t allowed;
+    int cpus[SPE_MAX_WORKERS];
+    unsigned ncpus = 0;
+    if (!d.no_pin && sched_getaffinity(0, sizeof allowed, &allowed) == 0)
+        for (int c = 0; c < CPU_SETSIZE && ncpus < SPE_MAX_WORKERS; c++)
+            if (CPU_ISSET(c, &allowed))
+                cpus[ncpus++] = c;
+    const bool pin = !d.no_pin && ncpus >= d.workers;
     unsigned started = 0;
     int rc = 0;
     for (; started < d.workers; started++) {
-        rc = pthread_create(&w[started]->thread, NULL, worker_main, w[started]);
+        pthread_attr_t attr;
+        pthread_attr_t *ap = NULL;
+        if (pin && pthread_attr_init(&attr) == 0) {
+            cpu_set_t one;
+            CPU_ZERO(&one);
+            CPU_SET(cpus[started], &one);
+            if (pthread_attr_setaffinity_np(&attr, sizeof one, &one) == 0)
+                ap = &attr;
+        }
+        rc = pthread_create(&w[started]->thread, ap, worker_main, w[started]);
+        if (ap)
+            pthread_attr_destroy(ap);
         if (rc != 0)
             break;
     }
@@ -280,7 +300,7 @@ enum err_status spe_run(const struct spe_desc *desc, spe_program program, void *
     if (started < d.workers)
         st = err_set(e, ERR_EXTERNAL, "could not start worker thread %u of %u: %s", started,
                      d.workers, strerror(rc));
-    struct spe_report rep = {.workers = d.workers};
+    struct spe_report rep = {.workers = d.workers, .pinned = pin};
     double t0 = 0, t1 = 0;
     for (unsigned i = 0; i < started; i++) {
         counters_add(&rep.sum, &w[i]->ctr);

@@ -38,6 +38,9 @@ struct spe_desc {
     uint32_t ls_size;  /* 0: LS_SIZE; a multiple of LS_LINE, at least LS_MIN_SIZE;
                           tests use less to force overflows */
     enum dma_mode dma; /* default DMA_PREFETCH */
+    bool no_pin;       /* false: worker i runs on the i-th CPU this process may use, when
+                          there are at least as many as workers (timings then repeat better;
+                          a run under taskset pins inside its CPUs) */
 };
 
 struct spe;
@@ -47,6 +50,7 @@ struct spe_report {
     unsigned workers;
     struct spe_counters sum;     /* summed over workers; ls_high_water is the maximum */
     double wall_ms;              /* from start of the first worker to end of the last */
+    bool pinned;                 /* each worker had a CPU of its own */
 };
 
 /* A worker program: runs on every worker with the same argument. */

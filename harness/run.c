@@ -192,6 +192,7 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
     cJSON_AddNumberToObject(j, "height", r->res.height);
     cJSON_AddNumberToObject(j, "depth", depth);
     cJSON_AddNumberToObject(j, "workers", r->workers);
+    cJSON_AddBoolToObject(j, "pinned", r->res.spe.pinned);
     char tile[32];
     struct render_opts o = *opts;
     frame_opts_defaults(&o);

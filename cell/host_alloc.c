@@ -4,10 +4,11 @@
  * is advised as transparent huge pages (madvise MADV_HUGEPAGE), which Embree
  * 3 does for its BVH blocks on Linux by default (after trying MAP_HUGETLB).
  * Where the array is a fresh mapping, the build's first touch of it then
- * takes one page fault per 2 MiB instead of one per 4 KiB: a fresh forest
- * hgrid build went from 391 to 233 ms. glibc serves big blocks from its
- * heap, already faulted in, once a big block has been freed (its mmap
- * threshold rises), so repeated builds in one process gain less. */
+ * takes one page fault per 2 MiB instead of one per 4 KiB, which made
+ * fresh builds much faster (results/notes/measurements.md). glibc serves
+ * big blocks from its heap, already faulted in, once a big block has been
+ * freed (its mmap threshold rises), so repeated builds in one process gain
+ * less. */
 #include "cell/host_alloc.h"
 
 #include <assert.h>

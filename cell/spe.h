@@ -1,4 +1,4 @@
-/* Workers ("SPEs") with private local stores (paper §1; the README's runtime overview).
+/* Workers ("SPEs") with private local stores (paper §1; docs/ARCHITECTURE.md).
  *
  * A worker is a thread with a 256 KiB, 128-byte aligned local store. Every
  * piece of its working data is allocated from that store by ls_alloc() under

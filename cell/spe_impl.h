@@ -3,8 +3,10 @@
  * see struct spe only as an opaque handle (cell/spe.h).
  *
  * Everything a worker touches lives here or in its local store, so workers
- * share nothing but main memory (STYLE.md "No mutable globals"). The record
- * is owned by one thread; only spe_run() reads it after the join. */
+ * share nothing but main memory: there are no mutable globals, the tile
+ * counter is the only memory workers write in common, and ThreadSanitizer
+ * runs (make tsan) mean something. The record is owned by one thread; only
+ * spe_run() reads it after the join. */
 #ifndef CELLRT_SPE_IMPL_H
 #define CELLRT_SPE_IMPL_H
 

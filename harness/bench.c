@@ -1,6 +1,6 @@
 /* rtbench bench: a tracer against an opponent (Embree single rays by
  * default, or Embree's 16-wide packets with --vs embree16) on the same work
- * in one run, as ratios of medians (docs/cli-contract.md).
+ * in one run, as ratios of medians (its JSON: docs/ARCHITECTURE.md).
  *
  *   build   both builds, repeated and interleaved;
  *   render  the same image, repeats interleaved A B / B A so drift and

@@ -1,5 +1,6 @@
 /* Where a result came from: commit, compiler, flags, CPU, time. Every file
- * written to results/ carries it (STYLE.md "Results say where they came from"). */
+ * written to results/ carries it, so a number can be traced back to the
+ * build and the machine that made it (docs/ARCHITECTURE.md, "Result JSON"). */
 #ifndef CELLRT_PROVENANCE_H
 #define CELLRT_PROVENANCE_H
 

@@ -1,11 +1,11 @@
 /* rtbench verify: every ray a tracer traces in a render, primary and
  * secondary, re-traced by Embree on the same origin, direction and range.
  *
- * A ray agrees (docs/cli-contract.md) when hit or miss matches
- * and either the primitive matches or both distances agree to 1e-4
- * relative (two triangles at one distance, as on a shared edge). Shadow
- * rays agree when both or neither are occluded. The worst disagreements are
- * written to a JSON file for debugging. */
+ * A ray agrees (docs/ARCHITECTURE.md, "Agreement with Embree") when hit or
+ * miss matches and either the primitive matches or both distances agree to
+ * 1e-4 relative (two triangles at one distance, as on a shared edge).
+ * Shadow rays agree when both or neither are occluded. The worst
+ * disagreements are written to a JSON file for debugging. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -29,14 +29,10 @@
  * with its own ior. Every closed transparent body therefore keeps one
  * internally reflected ray alive per level down to the depth limit, and
  * every pair of transparent surfaces facing each other is a cavity that
- * multiplies rays. Measured at depth 9 with the Embree reference (earlier
- * versions, a closer view without lids): with the aqueous humour and the
- * vitreous as separate bodies behind 0.04 mm air gaps, 23 rays per pixel,
- * 38 % of them at depth 9; with the aqueous as a body sharing the cornea's
- * back, 16; as built here, where the aqueous humour is the space between
- * cornea and lens and the vitreous shares the lens's back and ends at the
- * opaque retina, 7 (and 5.4 in the final view at 1280x1024, where the
- * eyelids and skin take a good part of the image).
+ * multiplies rays. So the aqueous humour is the space between cornea and
+ * lens, not a body of its own, and the vitreous shares the lens's back and
+ * ends at the opaque retina: that cuts the rays per pixel at depth 9 to
+ * about a third (results/notes/measurements.md).
  *
  * Around the eye: eyelids held open as for surgery (a skin patch with an
  * almond-shaped opening that hugs the eyeball) with lashes. The triangle

@@ -107,9 +107,9 @@ struct scene_load_desc {
 };
 
 /* Default time limit of a mesh import, in seconds, and what each MB of the
- * file adds to it: Assimp took 9 s for a 30 MB OBJ of a million triangles
- * here, so an honest import of a big file stays well inside the limit and a
- * small file that hangs is stopped after half a minute. */
+ * file adds to it: an honest import of a big file stays well inside the
+ * limit (results/notes/measurements.md) and a small file that hangs is
+ * stopped after half a minute. */
 #define SCENE_IMPORT_TIMEOUT_S 30.0
 #define SCENE_IMPORT_TIMEOUT_S_PER_MB 1.0
 

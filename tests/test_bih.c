@@ -19,7 +19,7 @@
 #include "tracers/bih_packet/bih.h"
 #include "tracers/frame.h"
 
-/* Distances agree to this relative difference (docs/cli-contract.md, rtbench verify). */
+/* Distances agree to this relative difference (docs/ARCHITECTURE.md, rtbench verify). */
 #define REL_T 1e-4f
 
 /* --- helpers ---------------------------------------------------------------- */

@@ -22,7 +22,7 @@
 #include "tests/tmpdir.h"
 
 #define MODELS "/usr/share/assimp/models/"
-/* Files that make Assimp 5.2 crash, found by make fuzz (see its README). */
+/* Files that make Assimp 5.2 crash, found by make fuzz (tests/data/importer/README.md). */
 #define IMPORTER_CASES "tests/data/importer/"
 
 static double seconds_since(const struct timespec *t0)

@@ -636,8 +636,8 @@ static void png_chunk(unsigned char *buf, size_t *n, const char *type, const uns
 }
 
 /* A PNG whose header says 16384 x 16384 (1 GB of RGBA8) is refused from
- * its header: it used to be decoded first (1.97 GB and 5.5 s for a 783 KB
- * file) and only then found too large. The file here is 70 bytes. */
+ * its header, before anything is decoded (decoding it first cost gigabytes
+ * and seconds: results/notes/measurements.md). The file here is 70 bytes. */
 Test(mesh, textures_too_large_are_refused_from_their_header, .init = cr_redirect_stderr)
 {
     char dir[64], path[128];

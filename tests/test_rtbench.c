@@ -1,7 +1,7 @@
 /* The rtbench command line, run as a user runs it: bad input gives a
- * message naming the problem and exit status 2; render --json prints the
- * contract's keys (docs/cli-contract.md). make test sets
- * RTBENCH to the binary's path. */
+ * message naming the problem and exit status 2 (docs/cli-contract.md);
+ * render --json prints the keys of its JSON object (docs/ARCHITECTURE.md).
+ * make test sets RTBENCH to the binary's path. */
 #include <criterion/criterion.h>
 #include <cjson/cJSON.h>
 #include <math.h>

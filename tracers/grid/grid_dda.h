@@ -463,8 +463,9 @@ dda_start_next(struct dda *const *d, const float *limit, const bool *test_curren
  * that the caller can issue each walk's load while the others go on. Each
  * step of a walk is one long dependency chain (the SPU hid its latency by
  * instruction scheduling, §3.3); on an out-of-order CPU the other walk's
- * chain fills the gaps. A walk that ends is replaced by the next at once;
- * finishing its partner alone first measured the same on spherebox. */
+ * chain fills the gaps. A walk that ends is replaced by the next at once
+ * (finishing its partner alone first was no faster:
+ * results/notes/measurements.md). */
 static inline __attribute__((always_inline)) void
 dda_walk_all(struct dda *const *d, const float *limit, const bool *test_current, unsigned n,
              const struct dda_grid *g, const uint8_t *bits, uint64_t *steps,

@@ -23,6 +23,7 @@ static enum err_status build_tracer(struct run_setup *out, const char *tracer_na
     out->ops = registry_find(tracer_name);
     if (!out->ops)
         return err_set(e, ERR_USAGE, "unknown tracer '%s'", tracer_name);
+    memset(&out->build, 0, sizeof out->build);
     enum err_status st = out->ops->build(out->scene, desc, &out->tracer, &out->build, e);
     if (st != ERR_OK)
         err_prefix(e, "building %s over '%s': ", tracer_name, out->scene->name);
@@ -165,6 +166,31 @@ void run_stamp_json(cJSON *j, const struct cli *c)
         cJSON_AddItemToObject(j, "provenance", run_provenance_json());
 }
 
+cJSON *run_build_phases_json(const struct build_stats *b)
+{
+    cJSON *a = cJSON_CreateArray();
+    for (unsigned i = 0; i < b->nphases; i++) {
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddStringToObject(o, "phase", b->phases[i].name);
+        cJSON_AddNumberToObject(o, "ms", b->phases[i].ms);
+        cJSON_AddItemToArray(a, o);
+    }
+    return a;
+}
+
+void run_build_phases_text(const struct build_stats *b, char *out, size_t size)
+{
+    size_t n = 0;
+    out[0] = '\0';
+    for (unsigned i = 0; i < b->nphases && n < size; i++) {
+        int k = snprintf(out + n, size - n, "%s%s %.0f ms", i ? ", " : "", b->phases[i].name,
+                         b->phases[i].ms);
+        if (k < 0)
+            break;
+        n += (size_t)k;
+    }
+}
+
 cJSON *run_import_json(const struct scene *s)
 {
     const struct scene_import *im = &s->import;
@@ -231,6 +257,7 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
                        s->ops->on_runtime ? (double)c->ls_high_water : -1.0);
     cJSON_AddNumberToObject(j, "build_bytes", (double)s->build.bytes);
     cJSON_AddStringToObject(j, "build_detail", s->build.detail);
+    cJSON_AddItemToObject(j, "build_phases", run_build_phases_json(&s->build));
     cJSON_AddStringToObject(j, "dma", spe_dma_mode_name(o.spe.dma));
     cJSON_AddItemToObject(j, "counters", run_counters_json(c, depth));
     cJSON_AddItemToObject(j, "provenance", run_provenance_json());

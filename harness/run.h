@@ -64,7 +64,7 @@ enum err_status run_write_image(const struct run_render *r, const char *path, st
  * built-in scene. */
 cJSON *run_import_json(const struct scene *s);
 
-/* The render as the contract's JSON object (docs/cli-contract.md). */
+/* The render as its JSON object (docs/ARCHITECTURE.md, "Result JSON"). */
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r);
 
@@ -74,13 +74,18 @@ cJSON *run_counters_json(const struct spe_counters *c, unsigned depth);
 /* The provenance of this binary and machine as JSON. */
 cJSON *run_provenance_json(void);
 
+/* A build's phases as JSON ([{phase, ms}, ...]) and as one line of text
+ * ("grid: insert triangles ... 812 ms, ..."; cut to size). */
+cJSON *run_build_phases_json(const struct build_stats *b);
+void run_build_phases_text(const struct build_stats *b, char *out, size_t size);
+
 /* Adds what made a result to j (each result JSON of render, verify, bench,
- * tiles and figures): "schema_version" (RESULTS_SCHEMA_VERSION),
+ * tiles, table1 and figures): "schema_version" (RESULTS_SCHEMA_VERSION),
  * "options" (every option that can change a number, defaults filled in:
  * harness/options.h), "embree_max_isa" (the limit the run held the Embree
  * references to, or null), "embree_isa" (the instruction set Embree then
  * picks here) and "provenance" (commit, compiler, flags, CPU, Embree's
- * version). Keys already in j stay. */
+ * version). Keys already in j stay. docs/ARCHITECTURE.md, "Result JSON". */
 void run_stamp_json(cJSON *j, const struct cli *c);
 
 /* Prints j to f (pretty) followed by a newline. */

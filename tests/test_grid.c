@@ -12,7 +12,7 @@
  *      stops in exactly the occupied cells the ray crosses.
  *   2. nearest hits: rays traced by the grid tracer through frame_trace
  *      (JOB_TRACE) against a double-precision loop over all triangles and
- *      against Embree, with the agreement rule of docs/cli-contract.md (verify_classify). The
+ *      against Embree, with the agreement rule of docs/ARCHITECTURE.md (verify_classify). The
  *      loop knows when float rounding could decide a ray (a hit within a few
  *      ulp of an edge or of tmin/tmax, a nearer hit that is only possible)
  *      and leaves such rays out; everything else must agree exactly.
@@ -831,7 +831,7 @@ static struct grid_params grid_planes(const struct scene *s, const struct tracer
 {
     struct grid g;
     struct err e = {0};
-    cr_assert_eq(grid_build(s, desc, &g, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(grid_build(s, desc, &g, NULL, &e), ERR_OK, "%s", e.msg);
     struct grid_params p = g.p;
     grid_free(&g);
     return p;

@@ -14,7 +14,7 @@
  *      top grid's lists.
  *   3. Nearest hits through frame_trace (JOB_TRACE) against a
  *      double-precision loop over all triangles and against Embree with
- *      the agreement rule of docs/cli-contract.md (verify_classify): random rays, rays from
+ *      the agreement rule of docs/ARCHITECTURE.md (verify_classify): random rays, rays from
  *      inside dense cells (secondary-ray-like), rays through top-cell edges
  *      and corners and along top-cell walls with signed zeros, shadow rays,
  *      a candidate in a later sub-cell behind a big triangle, a top cell whose
@@ -218,7 +218,7 @@ static struct hgrid build_hgrid(const struct scene *s, const struct tracer_desc 
 {
     struct hgrid h;
     struct err e = {0};
-    cr_assert_eq(hgrid_build(s, desc, &h, &e), ERR_OK, "hgrid_build: %s", e.msg);
+    cr_assert_eq(hgrid_build(s, desc, &h, NULL, &e), ERR_OK, "hgrid_build: %s", e.msg);
     return h;
 }
 
@@ -437,7 +437,7 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
     struct hgrid h = build_hgrid(s, desc);
     struct grid g;
     struct err e = {0};
-    cr_assert_eq(grid_build(s, desc, &g, &e), ERR_OK, "grid_build: %s", e.msg);
+    cr_assert_eq(grid_build(s, desc, &g, NULL, &e), ERR_OK, "grid_build: %s", e.msg);
     const struct grid_params *p = &h.top.p;
     int fail = 0;
 #define BFAIL(...)                                                                         \

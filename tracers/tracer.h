@@ -53,11 +53,32 @@ struct tracer_desc {
 };
 
 /* What a build cost. */
+/* A named step of a build and its time: what the report names when a
+ * build claim does not hold. */
+#define BUILD_MAX_PHASES 8
+struct build_phase {
+    const char *name; /* a string literal, e.g. "insert triangles into cells" */
+    double ms;
+};
+
 struct build_stats {
     double build_ms;
     uint64_t bytes;   /* acceleration structure in main memory, scene excluded */
     char detail[256]; /* e.g. "grid 94x60x88, 2.7 refs/triangle" */
+    unsigned nphases;
+    struct build_phase phases[BUILD_MAX_PHASES]; /* in build order; they add up to about
+                                                    build_ms */
 };
+
+/* Ends phase `name` of a build at now_ms; *since_ms is when it began and
+ * becomes now_ms. A NULL s (a caller that wants no phases) is ignored. */
+static inline void build_phase_end(struct build_stats *s, const char *name, double *since_ms,
+                                   double now_ms)
+{
+    if (s && s->nphases < BUILD_MAX_PHASES)
+        s->phases[s->nphases++] = (struct build_phase){name, now_ms - *since_ms};
+    *since_ms = now_ms;
+}
 
 struct tracer_ops {
     const char *name;    /* "grid", "hgrid", "bih", "embree" */

@@ -420,6 +420,8 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
         p->pad = 0.0f;
         bounds_add(&all, p);
     }
+    double phase_t0 = t0;
+    build_phase_end(stats, "bih: triangle boxes", &phase_t0, clock_now_ms());
     struct box root;
     for (unsigned a = 0; a < 3; a++) {
         root.lo[a] = n ? lane(all.olo, a) : 0.0f;
@@ -433,6 +435,7 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
         make_leaf(&b, 0, 0, 0, 0, false);
     else
         subdivide(&b, 0, 0, n, root, root, all, 0, false);
+    build_phase_end(stats, "bih: subdivide by box centres", &phase_t0, clock_now_ms());
     enum err_status st = ERR_OK;
     if (b.failed)
         st = err_set(e, ERR_LIMIT,
@@ -448,6 +451,8 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
         bih_destroy(t);
         return st;
     }
+    build_phase_end(stats, "bih: lay out and pack nodes and triangles", &phase_t0,
+                    clock_now_ms());
     t->leaf_size = b.leaf_size;
     t->leaves = b.leaves;
     t->empty_leaves = b.empty_leaves;

@@ -31,7 +31,8 @@ static enum err_status build(const struct scene *s, const struct tracer_desc *de
     t->desc = *desc;
     t->hier = hier;
     double t0 = clock_now_ms();
-    enum err_status st = hier ? hgrid_build(s, desc, &t->h, e) : grid_build(s, desc, &t->h.top, e);
+    enum err_status st = hier ? hgrid_build(s, desc, &t->h, stats, e)
+                              : grid_build(s, desc, &t->h.top, stats, e);
     stats->build_ms = clock_now_ms() - t0;
     if (st != ERR_OK) {
         free(t);

@@ -25,6 +25,7 @@
 
 #include "cell/ea.h"
 #include "cell/err.h"
+#include "tracers/tracer.h"
 
 struct scene;
 struct tracer_desc;
@@ -34,8 +35,8 @@ struct build_stats;
 #define GRID_DEFAULT_MAX_CELLS 800000u  /* paper §3.8: the bit array's local-store limit */
 #define GRID_MAX_RES 2048               /* cells per axis */
 #define GRID_CELL_PAD 1e-3f             /* cells are padded by this fraction in insertion */
-/* Empty-block skipping tests blocks of GRID_BLOCK^3 cells (8^3 measured a
- * little faster than 4^3 on spherebox and forest). */
+/* Empty-block skipping tests blocks of GRID_BLOCK^3 cells (8^3 was a little
+ * faster than 4^3: results/notes/measurements.md). */
 #define GRID_BLOCK_SHIFT 3
 #define GRID_BLOCK (1 << GRID_BLOCK_SHIFT)
 
@@ -106,9 +107,10 @@ struct grid {
     uint32_t max_tris;              /* most triangles in one cell */
 };
 
-/* Builds a grid over s (host side, "PPU"). */
+/* Builds a grid over s (host side, "PPU"); records its phases in stats
+ * (may be NULL). */
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
-                           struct err *e);
+                           struct build_stats *stats, struct err *e);
 
 /* The separating-axis test of a triangle against the box centre +- half
  * (Akenine-Möller 2001): true if they overlap. */

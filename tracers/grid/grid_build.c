@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cell/clock.h"
 #include "scenes/scene.h"
 #include "scenes/vec3.h"
 #include "tracers/grid/grid.h"
@@ -284,9 +285,10 @@ static enum err_status grid_box(const struct scene *s, struct grid_params *p, st
 }
 
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
-                           struct err *e)
+                           struct build_stats *stats, struct err *e)
 {
     memset(g, 0, sizeof *g);
+    double phase_t0 = clock_now_ms();
     float lambda = desc->grid_lambda > 0 ? desc->grid_lambda : GRID_DEFAULT_LAMBDA;
     uint32_t max_cells = desc->grid_max_cells ? desc->grid_max_cells : GRID_DEFAULT_MAX_CELLS;
     bool watertight = desc->watertight;
@@ -315,6 +317,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     g->p.bits_bytes = ((ncells + 7) / 8 + 15) & ~15u;
     g->p.watertight = watertight;
 
+    build_phase_end(stats, "grid: scene box and resolution", &phase_t0, clock_now_ms());
     /* Every (cell, triangle) pair whose boxes overlap and whose plane crosses the cell. */
     struct refs refs = {0};
     vec3 cs = v3_load(g->p.cell_size);
@@ -358,6 +361,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
                 }
     }
 
+    build_phase_end(stats, "grid: insert triangles into the cells they overlap", &phase_t0,
+                    clock_now_ms());
     /* Counting sort by cell keeps each cell's triangles in index order. */
     uint32_t *count = calloc(ncells + 1, sizeof *count);
     /* Whole 128-byte lines: the line load of the last cells reads the full line. */
@@ -417,10 +422,13 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
         }
         next += np;
     }
+    build_phase_end(stats, "grid: count and lay out cells", &phase_t0, clock_now_ms());
     for (size_t i = 0; i < refs.n; i++) {
         uint32_t lane = fill[refs.r[i].cell]++;
         grid_pack(&g->packets[lane / 4], (int)(lane % 4), s, refs.r[i].tri, watertight);
     }
+    build_phase_end(stats, "grid: pack triangles into 4-wide packets", &phase_t0,
+                    clock_now_ms());
     for (uint32_t c = 0; c < ncells; c++) {
         if (!count[c])
             continue;
@@ -440,6 +448,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     free(count);
     free(fill);
     free(refs.r);
+    build_phase_end(stats, "grid: cell boxes", &phase_t0, clock_now_ms());
     g->p.cells = ea_from_ptr(g->cells);
     g->p.bits = ea_from_ptr(g->bits);
     g->p.bbits = ea_from_ptr(g->bbits);

@@ -46,13 +46,9 @@ struct tracer_desc;
 #define HGRID_SUB 8                    /* sub-cells per axis */
 #define HGRID_SUBCELLS 512             /* HGRID_SUB^3 */
 #define HGRID_RANK_BLOCK 512           /* top cells per rank-table entry */
-/* Triangles above which a cell holds a sub-grid. Measured (bench, 2 workers,
- * depth 9, ratio to Embree): forest renders equally fast from 24 to 128
- * (0.34-0.36; 0.29-0.31 at 4-16, 0.32 at 256) while the build halves from
- * 24 to 96; on eye 96 beats 24 (render 0.61-0.63 against 0.57-0.59, build
- * 40 against 235 ms). spherebox has no cell above 96 (max 66). With cell
- * boxes (grid.h) forest at 640x512 rendered alike at 48, 96 and 192
- * (0.35-0.40 in two rounds), so the default stayed. */
+/* Triangles above which a cell holds a sub-grid. 96 renders forest as fast
+ * as lower thresholds and eye faster, and builds much faster than 24
+ * (results/notes/measurements.md). */
 #define HGRID_DEFAULT_THRESHOLD 96
 
 /* A non-empty top cell: what its one line load brings (128 bytes). */
@@ -88,9 +84,10 @@ struct hgrid {
     uint32_t nonempty;
 };
 
-/* Builds the hierarchy over s (host side). */
+/* Builds the hierarchy over s (host side); records its phases in stats
+ * (may be NULL). */
 enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *desc,
-                            struct hgrid *h, struct err *e);
+                            struct hgrid *h, struct build_stats *stats, struct err *e);
 
 /* Bytes of main memory the hierarchy occupies (what the workers read). */
 uint64_t hgrid_bytes(const struct hgrid *h);

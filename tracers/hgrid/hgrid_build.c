@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "scenes/scene.h"
+#include "cell/clock.h"
 #include "cell/host_alloc.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
@@ -161,12 +162,13 @@ static void plain_record(struct hgrid_record *rec, const struct grid_cell *gc)
 }
 
 enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *desc,
-                            struct hgrid *h, struct err *e)
+                            struct hgrid *h, struct build_stats *stats, struct err *e)
 {
     memset(h, 0, sizeof *h);
-    enum err_status st = grid_build(s, desc, &h->top, e);
+    enum err_status st = grid_build(s, desc, &h->top, stats, e);
     if (st != ERR_OK)
         return st;
+    double phase_t0 = clock_now_ms();
     struct grid *g = &h->top;
     uint32_t threshold = desc->hgrid_threshold ? desc->hgrid_threshold : HGRID_DEFAULT_THRESHOLD;
     uint32_t ncells = g->p.ncells, nblocks = (ncells + HGRID_RANK_BLOCK - 1) / HGRID_RANK_BLOCK;
@@ -223,6 +225,7 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         h->nsubcells = b.ncells;
         h->nsubpackets = b.npackets;
     }
+    build_phase_end(stats, "hgrid: sub-grids of the dense cells", &phase_t0, clock_now_ms());
     free(b.cells);
     free(b.packets);
     free(b.sub_of);

@@ -41,10 +41,11 @@ static void worker_program(struct spe *spe, void *arg)
         return;
     }
     struct tile t;
+    /* A tile's counts start before the fetch-and-add that hands it out:
+     * the tile counter is part of what a tile costs (what makes small tiles
+     * slow in Fig. 3). */
+    struct spe_counters before = *spe_counters(spe);
     while (!spe_failed(spe) && sched_next(spe, &job->sched, &t)) {
-        struct spe_counters before;
-        if (job->tile_ctr)
-            before = *spe_counters(spe);
         if (job->kind == JOB_RENDER)
             ops->render_tile(w, &t);
         else
@@ -52,6 +53,7 @@ static void worker_program(struct spe *spe, void *arg)
         spe_counters(spe)->tiles++;
         if (job->tile_ctr)
             counters_sub(&job->tile_ctr[t.index], spe_counters(spe), &before);
+        before = *spe_counters(spe);
     }
     ops->worker_end(w);
 }

@@ -29,8 +29,6 @@
 #define ACC_ONE 65536.0f
 #define ACC_MAX 2147418112.0f /* 32767 in 16.16, leaves room to add */
 
-/* Tile stores issue this many row DMAs before waiting (half the MFC queue). */
-#define STORE_BATCH 8u
 
 void shade_scene_init(struct shade_scene *sc, const struct scene *s, uint32_t width,
                       uint32_t height, const struct shade_opts *opts)
@@ -359,7 +357,7 @@ void shade_tile_store(const struct shade_ctx *ctx, const struct tile *t, struct 
         for (uint32_t done = 0; done < bytes; done += DMA_MAX_SIZE) {
             uint32_t chunk = bytes - done < DMA_MAX_SIZE ? bytes - done : DMA_MAX_SIZE;
             dma_put(ctx->spe, src + done, dst + done, chunk, SHADE_DMA_TAG);
-            if (++in_flight == STORE_BATCH) {
+            if (++in_flight == SHADE_STORE_BATCH) {
                 dma_wait(ctx->spe, 1u << SHADE_DMA_TAG);
                 in_flight = 0;
             }

@@ -87,7 +87,6 @@ struct pixel_acc {
     int32_t pad;
 };
 
-/* How secondary rays leave a surface (the accuracy study compares them). */
 /* The defaults of struct shade_opts' zero fields: the offset epsilon of
  * each method (relative to |P| + the scene's extent, or in world units),
  * and the weight below which no ray is spawned. A ray weaker than half an
@@ -98,6 +97,10 @@ struct pixel_acc {
 #define SHADE_OFFSET_FIXED_EPS 1e-4f
 #define SHADE_DEFAULT_MIN_WEIGHT (1.0f / 512.0f)
 
+/* Tile stores issue this many row DMAs before waiting (half the MFC queue). */
+#define SHADE_STORE_BATCH 8u
+
+/* How secondary rays leave a surface (the accuracy study compares them). */
 enum offset_method {
     OFFSET_SCALED = 0, /* eps * (|P|max + scene extent): follows float precision at P */
     OFFSET_FIXED = 1,  /* eps in world units */

@@ -41,6 +41,7 @@ struct cli {
     const char *worst;        /* --worst: where verify writes its worst rays */
     unsigned repeats;         /* --repeats (bench, figures) */
     unsigned warmup;          /* --warmup */
+    unsigned max_rounds;      /* --max-rounds (figures) */
     bool json;                /* --json */
     bool quick;               /* --quick */
     bool help;                /* --help */

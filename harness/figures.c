@@ -23,27 +23,19 @@
 #include "cell/spe.h"
 #include "harness/cli.h"
 #include "harness/commands.h"
+#include "harness/judge.h"
+#include "harness/options.h"
+#include "harness/paired.h"
 #include "harness/provenance.h"
 #include "harness/results.h"
 #include "harness/run.h"
 #include "scenes/scene.h"
 
-/* Fig. 5 counts rays up to depth 8, as the paper's Fig. 5 shows 0..8. */
-#define FIG5_DEPTH 8
-
-/* Default repeats: a full run, and --quick (the whole set in minutes). */
-#define FULL_REPEATS 5
-#define FULL_REPEATS_SLOW 3
-#define QUICK_REPEATS 3
 #define QUICK_W 320
 #define QUICK_H 256
 
 /* Progress lines at most this often (milliseconds). */
 #define PROGRESS_EVERY_MS 2000.0
-
-/* The coherence claim of Fig. 5: eye's secondary rays keep this many times
- * spherebox's share of active BIH packet lanes. */
-#define FIG5_COHERENCE_MARGIN 1.10
 
 const char *const figures_scenes[FIGURES_NSCENES] = {"spherebox", "eye", "forest"};
 const char *const figures_tracers[FIGURES_NTRACERS] = {"grid", "hgrid", "bih", "embree",
@@ -119,23 +111,6 @@ void figures_text_free(struct figures_text *t)
 
 double figures_ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
-double figures_noise(const struct stats *s)
-{
-    return figures_ratio(0.5 * (s->q3 - s->q1), s->median);
-}
-
-bool figures_at_least(double value, double threshold, double noise, bool *noisy)
-{
-    if (fabs(value - threshold) < noise)
-        *noisy = true;
-    return value >= threshold;
-}
-
-enum report_verdict figures_unless_noisy(enum report_verdict v, bool noisy)
-{
-    return noisy ? REPORT_NOISE : v;
-}
-
 void figures_panel(struct figures_text *gp, unsigned rows, unsigned cols, unsigned k,
                    double top, double bottom)
 {
@@ -193,6 +168,19 @@ const char *figures_colour(const char *tracer)
     return "#000000";
 }
 
+const char *figures_scene_colour(const char *scene)
+{
+    static const struct {
+        const char *name, *colour;
+    } colours[] = {
+        {"spherebox", "#d62728"}, {"eye", "#17becf"}, {"forest", "#8c564b"},
+    };
+    for (size_t i = 0; i < sizeof colours / sizeof colours[0]; i++)
+        if (strcmp(colours[i].name, scene) == 0)
+            return colours[i].colour;
+    return "#000000";
+}
+
 struct render_opts figures_opts(const struct figures_ctx *f, unsigned depth)
 {
     struct render_opts o = {0};
@@ -200,8 +188,23 @@ struct render_opts figures_opts(const struct figures_ctx *f, unsigned depth)
     o.height = f->height;
     o.spe.workers = f->workers;
     o.spe.dma = f->cli->render.spe.dma;
+    o.spe.no_pin = f->cli->render.spe.no_pin;
     o.shade.max_depth = depth;
     return o;
+}
+
+/* The options of the figures' renders: the run's size and workers, not
+ * the command line's render defaults; depths are the rows' (or the
+ * figure's "depth"), and a row that flips a switch says so. */
+static cJSON *figure_options(const struct figures_ctx *f)
+{
+    struct render_opts r = figures_opts(f, 0);
+    r.tile_w = f->cli->render.tile_w;
+    r.tile_h = f->cli->render.tile_h;
+    r.shade = f->cli->render.shade;
+    cJSON *options = options_json_for(f->cli, &f->cli->desc, &r);
+    cJSON_ReplaceItemInObject(options, "depth", cJSON_CreateNull());
+    return options;
 }
 
 cJSON *figures_json(const struct figures_ctx *f, const char *figure, const char *what)
@@ -209,21 +212,43 @@ cJSON *figures_json(const struct figures_ctx *f, const char *figure, const char 
     cJSON *j = cJSON_CreateObject();
     cJSON_AddStringToObject(j, "figure", figure);
     cJSON_AddStringToObject(j, "what", what);
-    cJSON *o = cJSON_AddObjectToObject(j, "options");
+    cJSON *o = cJSON_AddObjectToObject(j, "run");
     cJSON_AddNumberToObject(o, "width", f->width);
     cJSON_AddNumberToObject(o, "height", f->height);
     cJSON_AddNumberToObject(o, "workers", f->workers);
     cJSON_AddNumberToObject(o, "warmup", f->warmup);
-    cJSON_AddNumberToObject(o, "repeats", f->repeats);
-    cJSON_AddNumberToObject(o, "repeats_slow", f->repeats_slow);
+    cJSON_AddNumberToObject(o, "rounds", f->rounds);
+    cJSON_AddNumberToObject(o, "max_rounds", f->max_rounds);
+    cJSON_AddNumberToObject(o, "interval_level", PAIRED_LEVEL);
     cJSON_AddNumberToObject(o, "modelled_spes", f->spes);
-    if (f->cli->desc.embree_max_isa)
-        cJSON_AddStringToObject(o, "embree_max_isa", f->cli->desc.embree_max_isa);
-    else
-        cJSON_AddNullToObject(o, "embree_max_isa");
-    cJSON_AddStringToObject(o, "dma", spe_dma_mode_name(f->cli->render.spe.dma));
     cJSON_AddBoolToObject(o, "quick", f->quick);
+    cJSON_AddStringToObject(o, "governor", f->governor);
+    cJSON_AddStringToObject(o, "loadavg_start", f->loadavg_start);
+    cJSON_AddItemToObject(j, "options", figure_options(f));
+    run_stamp_json(j, f->cli);
     return j;
+}
+
+enum err_status figures_emit(const struct figures_ctx *f, const char *stem,
+                             const struct table *t, cJSON *head, struct err *e)
+{
+    cJSON *options = figure_options(f);
+    enum err_status st = table_write(f->dir, stem, t, head, options, e);
+    cJSON_Delete(options);
+    return st;
+}
+
+/* The first line of a small file ("" if it cannot be read). */
+static void read_line(const char *path, char *out, size_t size)
+{
+    out[0] = '\0';
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return;
+    if (!fgets(out, (int)size, fp))
+        out[0] = '\0';
+    out[strcspn(out, "\n")] = '\0';
+    fclose(fp);
 }
 
 static void read_loadavg(char *out, size_t size)
@@ -245,11 +270,12 @@ void figures_run_line(const struct figures_ctx *f, const char *extra, char *out,
     char load[64];
     read_loadavg(load, sizeof load);
     snprintf(out, size,
-             "Made %s by commit %s on %s (%u cores, load average %s when done): %ux%u pixels, "
-             "%u workers, DMA %s, warm-up %u, %u repeats (%u for the slow sweeps), "
-             "medians%s%s%s.",
-             p.date, p.commit, p.cpu, p.cores, load, f->width, f->height, f->workers,
-             spe_dma_mode_name(f->cli->render.spe.dma), f->warmup, f->repeats, f->repeats_slow,
+             "Made %s by commit %s on %s (%u cores, governor %s, load average %s when done): "
+             "%ux%u pixels, %u workers, DMA %s, warm-up %u, %u to %u paired rounds, medians "
+             "with %.0f %% intervals%s%s%s.",
+             p.date, p.commit, p.cpu, p.cores, *f->governor ? f->governor : "not shown", load,
+             f->width, f->height, f->workers, spe_dma_mode_name(f->cli->render.spe.dma),
+             f->warmup, f->rounds, f->max_rounds, 100 * PAIRED_LEVEL,
              f->quick ? "; --quick" : "", extra && *extra ? "; " : "", extra ? extra : "");
 }
 
@@ -319,8 +345,9 @@ void figures_step(struct figures_ctx *f, const char *what)
 
 void figures_point_free(struct figures_point *p)
 {
-    free(p->ms);
-    p->ms = NULL;
+    samples_free(&p->ms);
+    samples_free(&p->util);
+    samples_free(&p->load);
     img_free(&p->image);
 }
 
@@ -334,258 +361,308 @@ static double cpu_ms(void)
            (double)(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
+/* CPU time every process has used, in milliseconds (from /proc/stat's
+ * first line: all but idle and iowait); -1 if it cannot be read. */
+static double machine_busy_ms(void)
+{
+    FILE *fp = fopen("/proc/stat", "r");
+    if (!fp)
+        return -1.0;
+    unsigned long long v[10] = {0};
+    int got = fscanf(fp, "cpu %llu %llu %llu %llu %llu %llu %llu %llu", &v[0], &v[1], &v[2],
+                     &v[3], &v[4], &v[5], &v[6], &v[7]);
+    fclose(fp);
+    if (got < 5)
+        return -1.0;
+    unsigned long long busy = v[0] + v[1] + v[2] + v[5] + v[6] + v[7];
+    long hz = sysconf(_SC_CLK_TCK);
+    return hz > 0 ? (double)busy * 1e3 / (double)hz : -1.0;
+}
+
+/* Runs point p once (a render, or a fresh build); timed runs add a round
+ * to its samples. */
 static enum err_status time_one(struct figures_ctx *f, struct figures_point *p, bool timed,
-                                double *util, struct err *e)
+                                struct err *e)
 {
     struct run_render r;
-    double c0 = cpu_ms(), w0 = run_now_ms();
-    enum err_status st = run_render(p->setup, &p->opts, f->spes, &r, e);
-    double c1 = cpu_ms(), w1 = run_now_ms();
+    struct run_setup fresh;
+    memset(&r, 0, sizeof r);
+    memset(&fresh, 0, sizeof fresh);
+    double b0 = machine_busy_ms(), c0 = cpu_ms(), w0 = run_now_ms();
+    enum err_status st = p->build_tracer
+                             ? run_setup_same_scene(p->setup, p->build_tracer, p->build_desc,
+                                                    &fresh, e)
+                             : run_render(p->setup, &p->opts, f->spes, &r, e);
+    double c1 = cpu_ms(), w1 = run_now_ms(), b1 = machine_busy_ms();
     if (st == ERR_OK && timed) {
-        util[p->n] = figures_ratio(c1 - c0, w1 - w0);
-        if (p->n == 0) {
-            p->ctr = r.res.spe.sum;
-            p->modelled_cell_ms = r.modelled_cell_ms;
-            p->ntiles = r.res.ntiles;
-            if (p->keep_image)
-                st = figures_image_of(&r, &p->image, e);
+        if (p->ms.n == 0) {
+            if (p->build_tracer) {
+                p->build = fresh.build;
+            } else {
+                p->ctr = r.res.spe.sum;
+                p->modelled_cell_ms = r.modelled_cell_ms;
+                p->ntiles = r.res.ntiles;
+                if (p->keep_image)
+                    st = figures_image_of(&r, &p->image, e);
+            }
         }
-        p->ms[p->n++] = r.render_ms;
+        /* Other processes' CPU: the machine's, this process's taken out
+         * (/proc/stat counts in ticks: a short run reads as noise). */
+        double other = b0 >= 0 && b1 >= 0 ? ((b1 - b0) - (c1 - c0)) / (w1 - w0) : 0.0;
+        double ms = p->build_tracer ? fresh.build.build_ms : r.render_ms;
+        if (!samples_add(&p->ms, ms) || !samples_add(&p->util, figures_ratio(c1 - c0, w1 - w0)) ||
+            !samples_add(&p->load, other > 0 ? other : 0.0))
+            st = err_set(e, ERR_NOMEM, "out of memory");
     }
-    run_render_free(&r);
+    if (p->build_tracer)
+        run_teardown(&fresh);
+    else
+        run_render_free(&r);
     if (st != ERR_OK)
         err_prefix(e, "%s: ", p->label);
     return st;
 }
 
-enum err_status figures_time(struct figures_ctx *f, struct figures_point *p, unsigned np,
-                             unsigned repeats, struct err *e)
+/* Summaries of every point from its samples. */
+static void summarise(struct figures_point *p, unsigned np)
 {
     for (unsigned i = 0; i < np; i++) {
-        p[i].ms = calloc(repeats ? repeats : 1, sizeof *p[i].ms);
-        p[i].n = 0;
-        p[i].modelled_cell_ms = -1.0;
-        memset(&p[i].image, 0, sizeof p[i].image);
-        if (!p[i].ms)
-            return err_set(e, ERR_NOMEM, "out of memory");
+        p[i].render = stats_of(p[i].ms.v, p[i].ms.n);
+        p[i].cpu_util = stats_of(p[i].util.v, p[i].util.n).median;
     }
+}
+
+enum err_status figures_time_more(struct figures_ctx *f, struct figures_point *p, unsigned np,
+                                  uint64_t mask, unsigned rounds, struct err *e)
+{
     char what[160];
-    double *util = calloc((size_t)np * (repeats ? repeats : 1), sizeof *util);
-    enum err_status st = util ? ERR_OK : err_set(e, ERR_NOMEM, "out of memory");
-    for (unsigned w = 0; st == ERR_OK && w < f->warmup; w++)
-        for (unsigned i = 0; st == ERR_OK && i < np; i++) {
-            st = time_one(f, &p[i], false, NULL, e);
-            snprintf(what, sizeof what, "%s (warm-up)", p[i].label);
+    enum err_status st = ERR_OK;
+    for (unsigned r = 0; st == ERR_OK && r < rounds; r++) {
+        /* A B C, then C B A: the round's parity follows the points' own
+         * count of rounds, so added rounds keep the order balanced. */
+        unsigned first = np, n = 0;
+        for (unsigned i = 0; i < np && i < 64; i++)
+            if (mask >> i & 1) {
+                n++;
+                if (first == np)
+                    first = i;
+            }
+        if (!n)
+            break;
+        const unsigned round = p[first].ms.n;
+        for (unsigned k = 0; st == ERR_OK && k < np && k < 64; k++) {
+            unsigned i = round % 2 ? np - 1 - k : k;
+            if (!(mask >> i & 1))
+                continue;
+            st = time_one(f, &p[i], true, e);
+            snprintf(what, sizeof what, "%s (round %u)", p[i].label, p[i].ms.n);
             figures_step(f, what);
         }
-    for (unsigned r = 0; st == ERR_OK && r < repeats; r++)
-        for (unsigned k = 0; st == ERR_OK && k < np; k++) {
-            unsigned i = r % 2 ? np - 1 - k : k; /* A B C, then C B A */
-            st = time_one(f, &p[i], true, util + (size_t)i * repeats, e);
-            snprintf(what, sizeof what, "%s (round %u/%u)", p[i].label, r + 1, repeats);
-            figures_step(f, what);
-        }
-    for (unsigned i = 0; st == ERR_OK && i < np; i++) {
-        p[i].render = stats_of(p[i].ms, p[i].n);
-        p[i].cpu_util = stats_of(util + (size_t)i * repeats, p[i].n).median;
     }
-    free(util);
+    summarise(p, np);
     return st;
 }
 
-enum err_status figures_time_builds(struct figures_ctx *f, const struct run_setup *base,
-                                    const char *const *tracers, const struct tracer_desc *descs,
-                                    unsigned n, unsigned repeats, double *ms, struct err *e)
+unsigned figures_time_steps(const struct figures_ctx *f, unsigned np)
 {
-    enum err_status st = ERR_OK;
+    return np * (f->warmup + f->rounds);
+}
+
+enum err_status figures_time(struct figures_ctx *f, struct figures_point *p, unsigned np,
+                             struct err *e)
+{
+    for (unsigned i = 0; i < np; i++) {
+        memset(&p[i].ms, 0, sizeof p[i].ms);
+        memset(&p[i].util, 0, sizeof p[i].util);
+        memset(&p[i].load, 0, sizeof p[i].load);
+        memset(&p[i].build, 0, sizeof p[i].build);
+        p[i].modelled_cell_ms = -1.0;
+        memset(&p[i].image, 0, sizeof p[i].image);
+    }
     char what[160];
-    for (unsigned r = 0; st == ERR_OK && r < repeats; r++)
-        for (unsigned k = 0; st == ERR_OK && k < n; k++) {
-            unsigned t = r % 2 ? n - 1 - k : k;
-            struct run_setup x;
-            st = run_setup_same_scene(base, tracers[t], &descs[t], &x, e);
-            if (st == ERR_OK)
-                ms[t * repeats + r] = x.build.build_ms;
-            run_teardown(&x);
-            snprintf(what, sizeof what, "build %s over %.60s (%u/%u)", tracers[t],
-                     base->scene->name, r + 1, repeats);
+    enum err_status st = ERR_OK;
+    for (unsigned w = 0; st == ERR_OK && w < f->warmup; w++)
+        for (unsigned i = 0; st == ERR_OK && i < np; i++) {
+            st = time_one(f, &p[i], false, e);
+            snprintf(what, sizeof what, "%s (warm-up)", p[i].label);
             figures_step(f, what);
         }
+    for (unsigned r = 0; st == ERR_OK && r < f->rounds; r++)
+        for (unsigned k = 0; st == ERR_OK && k < np; k++) {
+            unsigned i = r % 2 ? np - 1 - k : k; /* A B C, then C B A */
+            st = time_one(f, &p[i], true, e);
+            snprintf(what, sizeof what, "%s (round %u/%u)", p[i].label, r + 1, f->rounds);
+            figures_step(f, what);
+        }
+    summarise(p, np);
+    return st;
+}
+
+enum err_status figures_decide(struct figures_ctx *f, struct figures_point *p, unsigned np,
+                               figures_judge_fn judge, void *arg, struct report_claim *c,
+                               unsigned *n, struct err *e)
+{
+    enum err_status st = ERR_OK;
+    for (;;) {
+        *n = judge(arg, c);
+        uint64_t need = 0;
+        for (unsigned k = 0; k < *n; k++)
+            if (c[k].undecided)
+                need |= c[k].points;
+        /* Every claim that shares a point with one that gets rounds gets
+         * them too, and so on: the points a claim reads then always have
+         * the same rounds, and round i of each was measured in the same
+         * round of the figure, which is what pairing by index assumes. */
+        for (uint64_t before = 0; before != need;) {
+            before = need;
+            for (unsigned k = 0; k < *n; k++)
+                if (c[k].points & need)
+                    need |= c[k].points;
+        }
+        for (unsigned i = 0; i < np && i < 64; i++)
+            if (p[i].ms.n + 2 > f->max_rounds)
+                need &= ~((uint64_t)1 << i);
+        if (!need || st != ERR_OK)
+            break;
+        unsigned added = 0;
+        for (unsigned i = 0; i < np && i < 64; i++)
+            added += (unsigned)(need >> i & 1);
+        f->prog.total += 2 * added;
+        st = figures_time_more(f, p, np, need, 2, e);
+    }
+    /* Under load: most of a claim's rounds saw other processes on a core. */
+    for (unsigned k = 0; k < *n; k++) {
+        unsigned loaded = 0, rounds = 0;
+        for (unsigned i = 0; i < np && i < 64; i++)
+            if (c[k].points >> i & 1)
+                for (unsigned r = 0; r < p[i].load.n; r++) {
+                    rounds++;
+                    loaded += p[i].load.v[r] >= FIGURES_LOAD_CORES;
+                }
+        c[k].under_load = rounds && 2 * loaded > rounds;
+    }
     return st;
 }
 
 /* ---- Fig. 5 ----------------------------------------------------------- */
 
-/* Pooled share of active lanes over depths 1..d (secondary rays), or -1. */
-static double secondary_lanes(const struct spe_counters *c, unsigned d)
-{
-    uint64_t a = 0, t = 0;
-    for (unsigned k = 1; k <= d; k++) {
-        a += c->lanes_active_per_depth[k];
-        t += c->lanes_total_per_depth[k];
-    }
-    return t ? (double)a / (double)t : -1.0;
-}
+/* Fig. 5's rows: one a depth, the three scenes side by side. */
+struct fig5_line {
+    unsigned depth;
+    uint64_t rays[FIGURES_NSCENES];
+    double share[FIGURES_NSCENES]; /* of the scene's rays */
+    double lanes[FIGURES_NSCENES]; /* active share of BIH packet lanes; NaN if none */
+};
 
-/* Fig. 5: the share of rays per recursion depth for the three scenes, and
- * (beyond the paper, for its coherence claim) the share of active lanes of
- * the BIH tracer's 16-ray packets per depth. */
-enum err_status figures_fig5(struct figures_ctx *f, struct err *e)
+#define FIG5_COLS(what, kind, field)                                                         \
+    TABLE_COL("spherebox_" what, kind, struct fig5_line, field[0]),                          \
+    TABLE_COL("eye_" what, kind, struct fig5_line, field[1]),                                \
+    TABLE_COL("forest_" what, kind, struct fig5_line, field[2])
+static const struct col fig5_cols[] = {
+    TABLE_COL("depth", COL_UNSIGNED, struct fig5_line, depth),
+    FIG5_COLS("rays", COL_UINT, rays),
+    FIG5_COLS("share", COL_NUM, share),
+    FIG5_COLS("bih_lanes", COL_NUM, lanes),
+};
+
+/* Rays per depth (Embree's) and BIH packet lanes per depth of one scene. */
+static enum err_status fig5_measure(struct figures_ctx *f, const char *scene,
+                                    struct fig5_scene *out, struct err *e)
 {
-    uint64_t rays[FIGURES_NSCENES][FIG5_DEPTH + 1];
-    uint64_t total[FIGURES_NSCENES];
-    struct spe_counters lanes[FIGURES_NSCENES];
-    cJSON *j = figures_json(f, "fig5",
-                            "share of rays per recursion depth (Embree reference), and the "
-                            "share of active lanes of BIH 4x4 packets per depth");
-    cJSON_AddNumberToObject(j, "width", f->width);
-    cJSON_AddNumberToObject(j, "height", f->height);
-    cJSON_AddNumberToObject(j, "depth", FIG5_DEPTH);
-    cJSON *scenes = cJSON_AddObjectToObject(j, "scenes");
-    figures_begin(f, 2 * FIGURES_NSCENES);
-    enum err_status st = ERR_OK;
-    for (size_t i = 0; st == ERR_OK && i < FIGURES_NSCENES; i++) {
-        struct run_setup s, b;
-        st = run_setup(figures_scenes[i], NULL, "embree", &f->cli->desc, &s, e);
-        if (st != ERR_OK)
-            break;
-        struct render_opts o = figures_opts(f, FIG5_DEPTH);
-        struct run_render r;
-        st = run_render(&s, &o, f->spes, &r, e);
-        figures_step(f, figures_scenes[i]);
-        cJSON *sj = cJSON_AddObjectToObject(scenes, figures_scenes[i]);
-        if (st == ERR_OK) {
-            total[i] = 0;
-            cJSON *a = cJSON_AddArrayToObject(sj, "rays_per_depth");
-            for (unsigned d = 0; d <= FIG5_DEPTH; d++) {
-                rays[i][d] = r.res.spe.sum.rays_per_depth[d];
-                total[i] += rays[i][d];
-                cJSON_AddItemToArray(a, cJSON_CreateNumber((double)rays[i][d]));
-            }
-            cJSON_AddNumberToObject(sj, "rays", (double)total[i]);
-        }
-        run_render_free(&r);
-        if (st == ERR_OK)
-            st = run_setup_same_scene(&s, "bih", &f->cli->desc, &b, e);
-        if (st == ERR_OK) {
-            st = run_render(&b, &o, f->spes, &r, e);
-            figures_step(f, "bih lanes");
-            if (st == ERR_OK) {
-                lanes[i] = r.res.spe.sum;
-                cJSON *a = cJSON_AddArrayToObject(sj, "bih_lane_utilisation_per_depth");
-                for (unsigned d = 0; d <= FIG5_DEPTH; d++)
-                    cJSON_AddItemToArray(
-                        a, lanes[i].lanes_total_per_depth[d]
-                               ? cJSON_CreateNumber((double)lanes[i].lanes_active_per_depth[d] /
-                                                    (double)lanes[i].lanes_total_per_depth[d])
-                               : cJSON_CreateNull());
-                cJSON_AddNumberToObject(sj, "bih_secondary_lane_utilisation",
-                                        secondary_lanes(&lanes[i], FIG5_DEPTH));
-            }
-            run_render_free(&r);
-            run_teardown(&b);
-        }
-        run_teardown(&s);
-    }
-    struct results_file csv;
-    if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "fig5_rays_per_depth.csv",
-                              "depth,spherebox_rays,eye_rays,forest_rays,spherebox_share,"
-                              "eye_share,forest_share,spherebox_bih_lanes,eye_bih_lanes,"
-                              "forest_bih_lanes",
-                              e);
-    if (st == ERR_OK) {
-        for (unsigned d = 0; d <= FIG5_DEPTH; d++) {
-            fprintf(csv.f, "%u", d);
-            for (size_t i = 0; i < FIGURES_NSCENES; i++)
-                fprintf(csv.f, ",%llu", (unsigned long long)rays[i][d]);
-            for (size_t i = 0; i < FIGURES_NSCENES; i++)
-                fprintf(csv.f, ",%.6f", figures_ratio((double)rays[i][d], (double)total[i]));
-            for (size_t i = 0; i < FIGURES_NSCENES; i++) {
-                uint64_t t = lanes[i].lanes_total_per_depth[d];
-                if (t)
-                    fprintf(csv.f, ",%.6f",
-                            (double)lanes[i].lanes_active_per_depth[d] / (double)t);
-                else
-                    fprintf(csv.f, ",");
-            }
-            fprintf(csv.f, "\n");
-        }
-        st = results_close(&csv, e);
-    }
-    if (st == ERR_OK)
-        st = results_json_write(f->dir, "fig5_rays_per_depth.json", j, e);
-    if (st == ERR_OK)
-        st = results_plot(
-            f->dir, "fig5_rays_per_depth", "fig5_rays_per_depth.csv",
-            FIGURES_GP_CSV
-            "set multiplot layout 1,2 title 'Fig. 5: rays per recursion depth (depth limit 8)'\n"
-            "set title 'share of all rays traced'\n"
-            "set xlabel 'recursion depth (0 = primary rays)'\n"
-            "set ylabel 'share of all rays (%)'\n"
-            "set style data histogram\nset style histogram clustered gap 1\n"
-            "set style fill solid 0.85 border -1\nset boxwidth 0.9\n"
-            "set key top right\nset grid ytics\nset yrange [0:100]\n"
-            "plot datafile using ($5*100):xtic(1) title 'spherebox' lc rgb '#1f77b4', "
-            "'' using ($6*100) title 'eye' lc rgb '#2ca02c', "
-            "'' using ($7*100) title 'forest (FairyForest analogue)' lc rgb '#d62728'\n"
-            "set title 'coherence: active lanes of BIH (4x4 packets)'\n"
-            "set style data linespoints\nset ylabel 'active lanes per packet (%)'\n"
-            "set xrange [-0.3:8.3]\nset xtics 1\n"
-            "plot datafile using 1:($8*100) title 'spherebox' lw 2 pt 7 lc rgb '#1f77b4', "
-            "'' using 1:($9*100) title 'eye' lw 2 pt 5 lc rgb '#2ca02c', "
-            "'' using 1:($10*100) title 'forest' lw 2 pt 9 lc rgb '#d62728'\n"
-            "unset multiplot\n",
-            e);
-    cJSON_Delete(j);
+    struct run_setup s, b;
+    memset(&b, 0, sizeof b);
+    *out = (struct fig5_scene){.scene = scene};
+    struct render_opts o = figures_opts(f, FIG5_DEPTH);
+    struct run_render r;
+    enum err_status st = run_setup(scene, NULL, "embree", &f->cli->desc, &s, e);
     if (st != ERR_OK)
         return st;
+    st = run_render(&s, &o, f->spes, &r, e);
+    figures_step(f, scene);
+    for (unsigned d = 0; st == ERR_OK && d <= FIG5_DEPTH; d++)
+        out->rays[d] = r.res.spe.sum.rays_per_depth[d];
+    run_render_free(&r);
+    if (st == ERR_OK)
+        st = run_setup_same_scene(&s, "bih", &f->cli->desc, &b, e);
+    if (st == ERR_OK) {
+        st = run_render(&b, &o, f->spes, &r, e);
+        figures_step(f, "bih lanes");
+        for (unsigned d = 0; st == ERR_OK && d <= FIG5_DEPTH; d++) {
+            out->lanes_active[d] = r.res.spe.sum.lanes_active_per_depth[d];
+            out->lanes_total[d] = r.res.spe.sum.lanes_total_per_depth[d];
+        }
+        run_render_free(&r);
+    }
+    run_teardown(&b);
+    run_teardown(&s);
+    return st;
+}
 
-    /* The report: the paper's three characterisations, each a rule. */
-    struct report_claim c[4];
-    memset(c, 0, sizeof c);
-    double primary_forest = figures_ratio((double)rays[2][0], (double)total[2]);
-    double sec_eye = 1.0 - figures_ratio((double)rays[1][0], (double)total[1]);
-    double sec_sb = 1.0 - figures_ratio((double)rays[0][0], (double)total[0]);
-    double lane_sb = secondary_lanes(&lanes[0], FIG5_DEPTH);
-    double lane_eye = secondary_lanes(&lanes[1], FIG5_DEPTH);
-    snprintf(c[0].claim, sizeof c[0].claim, "FairyForest: nearly all rays are primary");
-    snprintf(c[0].rule, sizeof c[0].rule,
-             "holds if >= 90 %% of forest's rays are primary; partly if >= 75 %%");
-    snprintf(c[0].measured, sizeof c[0].measured, "forest: %.1f %% primary",
-             100 * primary_forest);
-    c[0].verdict = primary_forest >= 0.90 ? REPORT_HOLDS
-                   : primary_forest >= 0.75 ? REPORT_PARTLY : REPORT_NOT;
-    snprintf(c[1].claim, sizeof c[1].claim, "eye: many secondary rays");
-    snprintf(c[1].rule, sizeof c[1].rule,
-             "holds if >= 30 %% of eye's rays are secondary; partly if >= 15 %%");
-    snprintf(c[1].measured, sizeof c[1].measured, "eye: %.1f %% secondary", 100 * sec_eye);
-    c[1].verdict = sec_eye >= 0.30 ? REPORT_HOLDS : sec_eye >= 0.15 ? REPORT_PARTLY : REPORT_NOT;
-    snprintf(c[2].claim, sizeof c[2].claim, "spherebox: many secondary rays");
-    snprintf(c[2].rule, sizeof c[2].rule,
-             "holds if >= 30 %% of spherebox's rays are secondary; partly if >= 15 %%");
-    snprintf(c[2].measured, sizeof c[2].measured, "spherebox: %.1f %% secondary",
-             100 * sec_sb);
-    c[2].verdict = sec_sb >= 0.30 ? REPORT_HOLDS : sec_sb >= 0.15 ? REPORT_PARTLY : REPORT_NOT;
-    snprintf(c[3].claim, sizeof c[3].claim,
-             "eye's secondary rays are bundled (coherent), spherebox's widely spread");
-    snprintf(c[3].rule, sizeof c[3].rule,
-             "holds if BIH packets of secondary rays keep >= %.2fx as many active lanes in "
-             "eye as in spherebox; partly if more at all",
-             FIG5_COHERENCE_MARGIN);
-    snprintf(c[3].measured, sizeof c[3].measured,
-             "active lanes, depth >= 1: eye %.1f %%, spherebox %.1f %%", 100 * lane_eye,
-             100 * lane_sb);
-    c[3].verdict = lane_eye < 0 || lane_sb <= 0 ? REPORT_UNMEASURED
-                   : lane_eye >= FIG5_COHERENCE_MARGIN * lane_sb ? REPORT_HOLDS
-                   : lane_eye > lane_sb ? REPORT_PARTLY : REPORT_NOT;
+static void fig5_lines(const struct fig5_scene s[FIGURES_NSCENES],
+                       struct fig5_line l[FIG5_DEPTH + 1])
+{
+    for (unsigned d = 0; d <= FIG5_DEPTH; d++) {
+        l[d].depth = d;
+        for (unsigned i = 0; i < FIGURES_NSCENES; i++) {
+            uint64_t total = 0;
+            for (unsigned k = 0; k <= FIG5_DEPTH; k++)
+                total += s[i].rays[k];
+            l[d].rays[i] = s[i].rays[d];
+            l[d].share[i] = figures_ratio((double)s[i].rays[d], (double)total);
+            l[d].lanes[i] = s[i].lanes_total[d] ? (double)s[i].lanes_active[d] /
+                                                      (double)s[i].lanes_total[d]
+                                                : (double)NAN;
+        }
+    }
+}
 
-    char run_line[512];
-    figures_run_line(f, "rays counted by the Embree reference, lanes by the BIH tracer, depth "
-                        "limit 8", run_line, sizeof run_line);
+static enum err_status fig5_plot(const struct figures_ctx *f, struct err *e)
+{
+    struct figures_text gp = {0};
+    figures_cat(&gp, FIGURES_GP_CSV
+                "set multiplot layout 1,2 title 'Fig. 5: rays per recursion depth (depth limit "
+                "%u)'\nset title 'share of all rays traced'\n"
+                "set xlabel 'recursion depth (0 = primary rays)'\n"
+                "set ylabel 'share of all rays (%%)'\n"
+                "set style data histogram\nset style histogram clustered gap 1\n"
+                "set style fill solid 0.85 border -1\nset boxwidth 0.9\n"
+                "set key top right\nset grid ytics\nset yrange [0:100]\nplot ",
+                FIG5_DEPTH);
+    for (unsigned i = 0; i < FIGURES_NSCENES; i++)
+        figures_cat(&gp, "%sdatafile using (100*column('%s_share'))%s title '%s' lc rgb '%s'",
+                    i ? ", " : "", figures_scenes[i], i ? "" : ":xtic(1)", figures_scenes[i],
+                    figures_scene_colour(figures_scenes[i]));
+    figures_cat(&gp, "\nset title 'coherence: active lanes of BIH (4x4 packets)'\n"
+                     "set style data linespoints\nset ylabel 'active lanes per packet (%%)'\n"
+                     "set xrange [-0.3:%u.3]\nset xtics 1\nplot ",
+                FIG5_DEPTH);
+    for (unsigned i = 0; i < FIGURES_NSCENES; i++)
+        figures_cat(&gp,
+                    "%sdatafile using 'depth':(100*column('%s_bih_lanes')) title '%s' lw 2 "
+                    "pt %u lc rgb '%s'",
+                    i ? ", " : "", figures_scenes[i], figures_scenes[i], 5 + 2 * i,
+                    figures_scene_colour(figures_scenes[i]));
+    figures_cat(&gp, "\nunset multiplot\n");
+    enum err_status st = gp.failed ? err_set(e, ERR_NOMEM, "out of memory")
+                                   : results_plot(f->dir, "fig5_rays_per_depth",
+                                                  "fig5_rays_per_depth.csv", figures_str(&gp), e);
+    figures_text_free(&gp);
+    return st;
+}
+
+static enum err_status fig5_report(const struct figures_ctx *f,
+                                   const struct fig5_line l[FIG5_DEPTH + 1],
+                                   const struct report_claim *c, unsigned n, struct err *e)
+{
+    char run_line[768], extra[128];
+    snprintf(extra, sizeof extra,
+             "rays counted by the Embree reference, lanes by the BIH tracer, depth limit %u",
+             FIG5_DEPTH);
+    figures_run_line(f, extra, run_line, sizeof run_line);
     struct report_section s;
-    st = report_begin(&s, f->dir, "fig5", "Fig. 5: share of rays per recursion depth", run_line,
-                      e);
+    enum err_status st = report_begin(&s, f->dir, "fig5", "Fig. 5: share of rays per recursion "
+                                                          "depth",
+                                      run_line, e);
     if (st != ERR_OK)
         return st;
     report_quote(&s, "§4.1",
@@ -599,27 +676,55 @@ enum err_status figures_fig5(struct figures_ctx *f, struct err *e)
     for (unsigned d = 0; d <= FIG5_DEPTH; d++) {
         fprintf(s.f, "| %u", d);
         for (size_t i = 0; i < FIGURES_NSCENES; i++)
-            fprintf(s.f, " | %.2f %%", 100 * figures_ratio((double)rays[i][d], (double)total[i]));
-        for (size_t i = 0; i < FIGURES_NSCENES; i++) {
-            uint64_t t = lanes[i].lanes_total_per_depth[d];
-            if (t)
-                fprintf(s.f, " | %.1f %%",
-                        100.0 * (double)lanes[i].lanes_active_per_depth[d] / (double)t);
+            fprintf(s.f, " | %.2f %%", 100 * l[d].share[i]);
+        for (size_t i = 0; i < FIGURES_NSCENES; i++)
+            if (isfinite(l[d].lanes[i]))
+                fprintf(s.f, " | %.1f %%", 100 * l[d].lanes[i]);
             else
                 fprintf(s.f, " | -");
-        }
         fprintf(s.f, " |\n");
     }
-    fprintf(s.f, "| all rays | %llu | %llu | %llu | | | |\n\n", (unsigned long long)total[0],
-            (unsigned long long)total[1], (unsigned long long)total[2]);
-    report_claims(&s, c, 4,
+    fputs("\n", s.f);
+    report_claims(&s, c, n,
                   "The shares are properties of the procedural scenes, which were built to "
                   "keep the character of the paper's; the BIH lane share measures how well "
-                  "16-ray packets stay together, i.e. ray coherence.");
+                  "16-ray packets stay together, i.e. ray coherence. Counts repeat exactly, so "
+                  "these claims need no rounds.");
     static const char *const files[] = {"fig5_rays_per_depth.csv", "fig5_rays_per_depth.json",
-                                        "fig5_rays_per_depth.png", "fig5_rays_per_depth.svg"};
-    report_files(&s, files, 4);
+                                        "fig5_rays_per_depth.png", "fig5_rays_per_depth.svg",
+                                        "fig5_rays_per_depth.gp"};
+    report_files(&s, files, 5);
     return report_end(&s, e);
+}
+
+/* Fig. 5: the share of rays per recursion depth for the three scenes, and
+ * (beyond the paper, for its coherence claim) the share of active lanes of
+ * the BIH tracer's 16-ray packets per depth. */
+enum err_status figures_fig5(struct figures_ctx *f, struct err *e)
+{
+    struct fig5_scene sc[FIGURES_NSCENES];
+    struct fig5_line l[FIG5_DEPTH + 1];
+    figures_begin(f, 2 * FIGURES_NSCENES);
+    enum err_status st = ERR_OK;
+    for (unsigned i = 0; st == ERR_OK && i < FIGURES_NSCENES; i++)
+        st = fig5_measure(f, figures_scenes[i], &sc[i], e);
+    if (st != ERR_OK)
+        return st;
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned n = judge_fig5(sc, c);
+    fig5_lines(sc, l);
+    struct table t = {fig5_cols, sizeof fig5_cols / sizeof fig5_cols[0], l, sizeof *l,
+                      FIG5_DEPTH + 1};
+    cJSON *j = figures_json(f, "fig5",
+                            "share of rays per recursion depth (Embree reference), and the "
+                            "share of active lanes of BIH 4x4 packets per depth");
+    cJSON_AddNumberToObject(j, "depth", FIG5_DEPTH);
+    st = figures_emit(f, "fig5_rays_per_depth", &t, j, e);
+    if (st == ERR_OK)
+        st = fig5_plot(f, e);
+    if (st == ERR_OK)
+        st = fig5_report(f, l, c, n, e);
+    return st;
 }
 
 /* ---- the command ------------------------------------------------------ */
@@ -652,14 +757,20 @@ void figures_ctx_init(struct figures_ctx *f, const struct cli *c)
     f->workers = c->render.spe.workers ? c->render.spe.workers : f->cores;
     f->spes = c->spes ? c->spes : 6;
     f->warmup = c->warmup;
-    f->repeats = c->repeats ? c->repeats : (c->quick ? QUICK_REPEATS : FULL_REPEATS);
-    f->repeats_slow = c->repeats ? c->repeats : (c->quick ? QUICK_REPEATS : FULL_REPEATS_SLOW);
+    f->rounds = c->repeats ? c->repeats : PAIRED_MIN_ROUNDS;
+    f->max_rounds = c->max_rounds ? c->max_rounds
+                    : c->quick    ? FIGURES_MAX_ROUNDS_QUICK
+                                  : FIGURES_MAX_ROUNDS;
+    if (f->max_rounds < f->rounds)
+        f->max_rounds = f->rounds;
+    read_line("/sys/devices/system/cpu/cpu0/cpufreq/scaling_governor", f->governor,
+              sizeof f->governor);
+    read_loadavg(f->loadavg_start, sizeof f->loadavg_start);
     f->prog.t0_ms = run_now_ms();
 }
 
 /* The head of REPORT.md: where and how the numbers were made. */
-static void report_header(const struct figures_ctx *f, const char *loadavg, double total_s,
-                          struct figures_text *t)
+static void report_header(const struct figures_ctx *f, double total_s, struct figures_text *t)
 {
     struct provenance p;
     provenance_get(&p);
@@ -682,11 +793,15 @@ static void report_header(const struct figures_ctx *f, const char *loadavg, doub
                 f->width, f->height);
     figures_cat(t, "| workers | %u (Fig. 2 sweeps 1..%u) |\n", f->workers, f->cores);
     figures_cat(t,
-                "| timing | warm-up %u, %u repeats (%u for Fig. 8 and accuracy), medians with "
-                "min-max; points compared in one figure are measured in one run, "
-                "interleaved |\n",
-                f->warmup, f->repeats, f->repeats_slow);
-    figures_cat(t, "| load average at start | %s |\n", loadavg);
+                "| timing | warm-up %u, then %u paired rounds a point, up to %u while a claim "
+                "reading it is undecided; points compared in one figure are measured in the "
+                "same rounds, in alternating order |\n",
+                f->warmup, f->rounds, f->max_rounds);
+    figures_cat(t, "| workers pinned | %s |\n",
+                f->cli->render.spe.no_pin ? "no" : "one CPU each where each gets its own");
+    figures_cat(t, "| CPU frequency governor | %s |\n",
+                *f->governor ? f->governor : "not shown by this system");
+    figures_cat(t, "| load average at start | %s |\n", f->loadavg_start);
     figures_cat(t, "| this run | %s, %.0f s |\n\n", f->quick ? "--quick" : "full", total_s);
     figures_cat(t,
                 "**Which numbers are modelled.** Every number labelled *modelled* (columns "
@@ -701,27 +816,34 @@ static void report_header(const struct figures_ctx *f, const char *loadavg, doub
     figures_cat(t,
                 "**How verdicts are decided.** Each claim has a rule with explicit thresholds "
                 "(printed beside it): *holds*, *holds partly* or *does not hold on this CPU*. "
-                "A claim on measured times is *inconclusive (within noise)* when the number "
-                "its rule decides on lies within the measured noise of the threshold (half the "
-                "interquartile range of each point it reads, relative to its median, added "
-                "over the points), and "
-                "*not measured* when this run could not measure it (e.g. Fig. 2 when other "
-                "processes held the cores). A section holds when all its decided claims hold, "
-                "does not hold when none holds even partly, and holds partly otherwise.\n\n");
+                "A claim on measured times reads one number per round (the ratio of two "
+                "configurations measured back to back in that round, for example) and decides "
+                "on the %.0f %% interval of their median (order statistics: no model of the "
+                "noise, nothing random). A test holds when the interval lies on its holding "
+                "side of the threshold and fails when it lies on the other; when it straddles "
+                "the threshold, rounds are added to the points the claim reads, two at a time, "
+                "up to %u; a claim still undecided then is *inconclusive*. A claim is *not "
+                "measured* when this run could not measure it (e.g. Fig. 2 when other "
+                "processes held the cores), and says *under load* when other processes used "
+                "%.2f cores or more during most of its rounds. Where a claim does not hold, "
+                "the counters or build phases that explain it are named beside it. A section "
+                "holds when all its decided claims hold, does not hold when none holds even "
+                "partly, and holds partly otherwise. Every claim is also in `verdicts.json`, "
+                "as data.\n\n",
+                100 * PAIRED_LEVEL, f->max_rounds, FIGURES_LOAD_CORES);
     figures_cat(t,
                 "Each section says which run made it (sections can be regenerated alone with "
                 "`rtbench figures --only NAME`).\n");
 }
 
 
-static enum err_status assemble(const struct figures_ctx *f, const char *loadavg,
-                                struct err *e)
+static enum err_status assemble(const struct figures_ctx *f, struct err *e)
 {
     struct report_entry entries[NFIGURES];
     for (size_t i = 0; i < NFIGURES; i++)
         entries[i] = (struct report_entry){figures[i].name, figures[i].title};
     struct figures_text h = {0};
-    report_header(f, loadavg, (run_now_ms() - f->prog.t0_ms) / 1e3, &h);
+    report_header(f, (run_now_ms() - f->prog.t0_ms) / 1e3, &h);
     enum err_status st = h.failed ? err_set(e, ERR_NOMEM, "out of memory for the report")
                                   : report_assemble(f->dir, figures_str(&h), entries,
                                                     (unsigned)NFIGURES, e);
@@ -754,8 +876,6 @@ enum err_status cmd_figures(const struct cli *c, struct err *e)
     }
     struct figures_ctx f;
     figures_ctx_init(&f, c);
-    char loadavg[64];
-    read_loadavg(loadavg, sizeof loadavg);
     /* The estimates are for the default sizes; other sizes scale them. */
     double pixels = (double)f.width * f.height;
     double size_scale = pixels / (c->quick ? (double)QUICK_W * QUICK_H
@@ -769,8 +889,9 @@ enum err_status cmd_figures(const struct cli *c, struct err *e)
     }
     char left[32];
     print_minutes(left, sizeof left, rest);
-    fprintf(stderr, "figures: %ux%u, %u workers, %u repeats, into %s/ (expected ~%s)\n",
-            f.width, f.height, f.workers, f.repeats, f.dir, left);
+    fprintf(stderr,
+            "figures: %ux%u, %u workers, %u to %u rounds a point, into %s/ (expected ~%s)\n",
+            f.width, f.height, f.workers, f.rounds, f.max_rounds, f.dir, left);
     enum err_status st = results_mkdir(f.dir, e);
     unsigned ran = 0;
     for (size_t i = 0; st == ERR_OK && i < NFIGURES; i++) {
@@ -789,7 +910,7 @@ enum err_status cmd_figures(const struct cli *c, struct err *e)
             done_est += est[i];
             done_s += s;
             ran++;
-            st = assemble(&f, loadavg, e);
+            st = assemble(&f, e);
         } else {
             err_prefix(e, "%s: ", figures[i].name);
         }

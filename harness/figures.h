@@ -1,22 +1,23 @@
 /* What the figures of rtbench figures share (harness/figures*.c,
- * harness/tiles.c): the run's settings, timed points with warm-up,
- * interleaved repeats and medians, progress lines with the time left, the
- * paper's series names, and a text buffer for gnuplot scripts.
+ * harness/tiles.c): the run's settings, timed points with warm-up and
+ * interleaved rounds, adaptive rounds until claims decide, the emission of
+ * a figure's rows, progress lines with the time left, the paper's series
+ * names and colours, and a text buffer for gnuplot scripts.
  *
- * Timing rules: every timed point has warm-up runs
- * and repeats, and is reported as a median with its spread; the points of
- * one figure that are compared with each other are measured in one call of
- * figures_time(), which runs them in rounds, each round in the order
- * A B C ... and the next C B A ..., so drift of the machine falls on all of
- * them alike and ratios can be taken per round.
+ * Every figure is measure -> rows -> emit -> judge -> report: it measures
+ * its points (figures_time), reads them into a plain table of rows, lets
+ * its judge (harness/judge.h, pure functions) turn the rows into claims,
+ * adds rounds to the points of undecided claims (figures_decide), writes
+ * the rows once through their column schema (figures_emit: CSV and JSON
+ * from the same table), plots them and reports rows and claims.
  *
- * Noise rule of every verdict on measured times: a claim is inconclusive
- * when the number its rule decides on lies within the measured noise of the
- * rule's threshold, the noise being half the interquartile range of each
- * point it reads, relative to its median, added over the points (for a
- * ratio of two points: the sum of their two noises; figures_noise,
- * figures_at_least).
- * Modelled numbers are exact counts turned into cycles: no noise. */
+ * Timing rules: the points of one figure that are compared with each other
+ * are measured in the same rounds, each round in the order A B C ... and
+ * the next C B A ..., so drift of the machine falls on all of them alike
+ * and a claim reads one ratio per round (harness/paired.h). Every point
+ * starts with ctx->rounds rounds; an undecided claim's points get two more
+ * at a time up to ctx->max_rounds. Modelled numbers are exact counts turned
+ * into cycles: no rounds, no interval. */
 #ifndef CELLRT_FIGURES_H
 #define CELLRT_FIGURES_H
 
@@ -29,6 +30,7 @@
 #include "harness/report.h"
 #include "harness/run.h"
 #include "harness/stats.h"
+#include "harness/table.h"
 #include "tracers/frame.h"
 
 struct cli;
@@ -62,55 +64,94 @@ struct figures_ctx {
     unsigned cores;         /* online cores of this machine */
     unsigned spes;          /* SPEs of the modelled Cell */
     unsigned warmup;        /* untimed renders before the timed ones */
-    unsigned repeats;       /* timed repeats of a point */
-    unsigned repeats_slow;  /* timed repeats of the slow sweeps (Fig. 8, accuracy) */
+    unsigned rounds;        /* timed rounds every point starts with */
+    unsigned max_rounds;    /* most rounds a point gets while a claim reading it is undecided */
     bool quick;
+    char governor[32];      /* the CPU frequency governor ("" where Linux shows none) */
+    char loadavg_start[64]; /* the load average when the run began */
     struct figures_progress prog;
 };
 
-/* A render to time: a built tracer under render options. */
+/* A render to time (a built tracer under render options), or, with
+ * build_tracer set, a fresh build of that tracer over setup's scene. */
 struct figures_point {
     const char *label;             /* for progress lines, e.g. "grid depth 3" */
     const struct run_setup *setup;
     struct render_opts opts;
     bool keep_image;               /* keep the first timed render's image */
+    const char *build_tracer;      /* time builds of this tracer instead of renders */
+    const struct tracer_desc *build_desc;
     /* filled by figures_time */
-    double *ms;                    /* render ms of each round (n of them) */
-    unsigned n;
+    struct samples ms;             /* render (or build) ms, one a round */
+    struct samples util;           /* process CPU time / wall time of each round's render:
+                                      about the workers' count when each got a core */
+    struct samples load;           /* CPU other processes used during each round's render, in
+                                      cores (from /proc/stat, this process's own taken out) */
     struct stats render;           /* of ms */
     struct spe_counters ctr;       /* of the first timed render (counts repeat exactly) */
+    struct build_stats build;      /* of the first timed build */
     double modelled_cell_ms;       /* MODELLED on ctx->spes SPEs; < 0 for host tracers */
     uint32_t ntiles;
     struct img image;              /* RGB in [0, 1], if keep_image */
-    double cpu_util;               /* median of process CPU time / wall time over the timed
-                                      renders: about the workers' count when each got a core */
+    double cpu_util;               /* median of util */
 };
 
+/* Other processes' CPU, in cores, at or above which a round counts as
+ * measured under load. */
+#define FIGURES_LOAD_CORES 0.25
+
+/* Default budgets of rounds for an undecided claim's points. */
+#define FIGURES_MAX_ROUNDS 14
+#define FIGURES_MAX_ROUNDS_QUICK 8
+
 /* Fills in the run's settings from the command line (defaults: 1280x1024,
- * or 320x256 with --quick; the machine's cores; 5 repeats and 3 for the slow
- * sweeps, 3 with --quick). */
+ * or 320x256 with --quick; the machine's cores; PAIRED_MIN_ROUNDS rounds to
+ * start, up to FIGURES_MAX_ROUNDS, or FIGURES_MAX_ROUNDS_QUICK with --quick). */
 void figures_ctx_init(struct figures_ctx *f, const struct cli *c);
 
-/* A figure's JSON object with the run's settings (the caller adds its data). */
+/* A figure's JSON object with the run's settings, options and provenance
+ * (the caller adds its data; figures_emit adds its rows). */
 cJSON *figures_json(const struct figures_ctx *f, const char *figure, const char *what);
+
+/* Writes the figure's rows to DIR/STEM.csv and DIR/STEM.json (head from
+ * figures_json, taken over) through their one column schema. */
+enum err_status figures_emit(const struct figures_ctx *f, const char *stem,
+                             const struct table *t, cJSON *head, struct err *e);
 
 /* The options of a figure render: the run's size and workers, at depth. */
 struct render_opts figures_opts(const struct figures_ctx *f, unsigned depth);
 
-/* Times np points: warm-up renders of each, then `repeats` interleaved
- * rounds (see the top of this file). Counts each render as one step of the
- * figure's progress. */
+/* Times np points: warm-up runs of each, then ctx->rounds interleaved
+ * rounds (see the top of this file). Counts each run as one step of the
+ * figure's progress (figures_time_steps of them). */
 enum err_status figures_time(struct figures_ctx *f, struct figures_point *p, unsigned np,
-                             unsigned repeats, struct err *e);
+                             struct err *e);
+
+/* The progress steps figures_time takes for np points. */
+unsigned figures_time_steps(const struct figures_ctx *f, unsigned np);
+
+/* Adds `rounds` interleaved rounds of the points whose bit is set in mask
+ * (points 0..63 of p). */
+enum err_status figures_time_more(struct figures_ctx *f, struct figures_point *p, unsigned np,
+                                  uint64_t mask, unsigned rounds, struct err *e);
+
+/* A figure's judge as figures_decide calls it: fills c with the claims
+ * read from the figure's points as they are now (arg is the figure's
+ * state) and returns their number. */
+typedef unsigned (*figures_judge_fn)(void *arg, struct report_claim *c);
+
+/* Decides the figure's claims: judges them, then adds two rounds (one
+ * each way) of the points of every undecided claim, and judges again,
+ * until no claim is undecided or every point it reads has ctx->max_rounds
+ * rounds. Marks each claim measured under load where other processes used
+ * FIGURES_LOAD_CORES or more in most of its rounds. Returns the claims in
+ * c (room for JUDGE_MAX_CLAIMS), *n of them. */
+enum err_status figures_decide(struct figures_ctx *f, struct figures_point *p, unsigned np,
+                               figures_judge_fn judge, void *arg, struct report_claim *c,
+                               unsigned *n, struct err *e);
 
 /* Frees what figures_time allocated in p. */
 void figures_point_free(struct figures_point *p);
-
-/* Times `repeats` fresh builds of each of n tracers over the scene of base,
- * interleaved; ms[t * repeats + r]. Each build is one progress step. */
-enum err_status figures_time_builds(struct figures_ctx *f, const struct run_setup *base,
-                                    const char *const *tracers, const struct tracer_desc *descs,
-                                    unsigned n, unsigned repeats, double *ms, struct err *e);
 
 /* The frame of a render as an RGB image clamped to [0, 1] (what a PNG shows). */
 enum err_status figures_image_of(const struct run_render *r, struct img *out, struct err *e);
@@ -127,6 +168,11 @@ const char *figures_label(const char *tracer);
 
 /* The colour of a tracer in every plot (gnuplot rgb string). */
 const char *figures_colour(const char *tracer);
+
+/* The colour of a scene where a plot tells scenes apart (Fig. 5): none is
+ * a tracer's colour, so green never means BIH in one plot and eye in
+ * another. */
+const char *figures_scene_colour(const char *scene);
 
 /* The line saying how a figure was made (size, workers, repeats, commit). */
 void figures_run_line(const struct figures_ctx *f, const char *extra, char *out, unsigned size);
@@ -165,16 +211,6 @@ void figures_panel(struct figures_text *gp, unsigned rows, unsigned cols, unsign
  * key serve every panel. It must be the multiplot's last plot. */
 void figures_key_strip(struct figures_text *gp, double h, const char *const *titles,
                        const char *const *styles, unsigned n);
-
-/* The noise of a timed point: half its interquartile range over its median. */
-double figures_noise(const struct stats *s);
-
-/* A rule's test value >= threshold; sets *noisy (never clears it) when the
- * value lies within noise of the threshold, so the test could go either way. */
-bool figures_at_least(double value, double threshold, double noise, bool *noisy);
-
-/* v, or REPORT_NOISE if noisy. */
-enum report_verdict figures_unless_noisy(enum report_verdict v, bool noisy);
 
 /* r = a / b, or 0 when b is not positive. */
 double figures_ratio(double a, double b);

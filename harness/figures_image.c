@@ -1,9 +1,14 @@
 /* The image figures of rtbench figures: reference images of every scene by
  * every tracer with their differences to Embree's, Fig. 7 (spherebox at
- * depths 0, 1, 2 and 9) and the accuracy-versus-time study (image error
+ * depths 0, 1, 2, 3 and 9) and the accuracy-versus-time study (image error
  * against a depth-16 all-rays reference, and render time, over depth and
- * over the intersection and offset methods). Errors are OpenImageIO's
- * compare over RGB clamped to [0, 1], the range a PNG shows. */
+ * over the intersection and offset methods).
+ *
+ * Each is measure -> rows -> emit -> judge -> report (figures.h): the rows
+ * hold the judge's struct (harness/judge.h) beside what only the files and
+ * the report show, one column schema writes them to CSV and JSON, and the
+ * verdicts are harness/judge.c's. Errors are OpenImageIO's compare over RGB
+ * clamped to [0, 1], the range a PNG shows. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,17 +17,26 @@
 #include "harness/cli.h"
 #include "harness/figures.h"
 #include "harness/img.h"
+#include "harness/judge.h"
+#include "harness/paired.h"
 #include "harness/results.h"
-#include "scenes/scene.h"
+#include "harness/table.h"
 
 #define IMAGES_DEPTH 9
 /* Difference images are |a - b| times this gain, so one 8-bit step shows. */
 #define DIFF_GAIN 16.0
 /* A pixel differs visibly when a channel is off by more than one 8-bit step. */
 #define VISIBLE (1.0 / 255.0)
-/* PSNR is capped here in CSV and plots (identical images are infinite), and
- * tables show the cap as ">= 100". */
+/* PSNR is capped here in rows, files and plots (identical images are
+ * infinite), and tables show the cap as ">= 100". */
 #define PSNR_CAP 100.0
+/* Images kept in results/ other than the Embree references and the
+ * difference images are stored at most this wide (halved as often as
+ * needed, averaged), so a full run's results stay a few megabytes; every
+ * metric is computed on the full-size render. Difference images stay full
+ * size: shrinking averages a single differing pixel away, and mostly black
+ * they take 8 to 20 kB each at 1280x1024. */
+#define STORED_MAX_WIDTH 320u
 
 #define FIG7_SCENE "spherebox"
 #define FIG7_TRACER "grid"
@@ -30,6 +44,9 @@
 #define ACC_REF_DEPTH 16
 #define ACC_DEPTHS 10 /* 0 .. 9 */
 #define ACC_NVARIANTS (ACC_DEPTHS + 3)
+#define ACC_NROWS (FIGURES_NSCENES * ACC_NVARIANTS)
+
+#define NCOLS(a) ((unsigned)(sizeof(a) / sizeof((a)[0])))
 
 static enum err_status nomem(struct err *e) { return err_set(e, ERR_NOMEM, "out of memory"); }
 
@@ -50,6 +67,16 @@ static double share_over(const struct img_diff *d)
     return figures_ratio((double)d->pixels_over, (double)d->pixels);
 }
 
+/* The verdict of the first claim whose statement contains what (not
+ * measured if none does): the why-texts follow the verdicts by what the
+ * claims say, not by their place in the judge's list. */
+static enum report_verdict verdict_of(const struct report_claim *c, unsigned n, const char *what)
+{
+    for (unsigned i = 0; i < n; i++)
+        if (strstr(c[i].claim, what))
+            return c[i].verdict;
+    return REPORT_UNMEASURED;
+}
 
 /* Renders s once (untimed) into an RGB image. */
 static enum err_status render_image(const struct figures_ctx *f, const struct run_setup *s,
@@ -69,27 +96,27 @@ static enum err_status render_image(const struct figures_ctx *f, const struct ru
     return st;
 }
 
-/* Images kept in results/ other than the Embree references are stored at
- * most this wide (halved as often as needed), so a full run's results stay
- * a few megabytes; every metric is computed on the full-size render. */
-#define STORED_MAX_WIDTH 320u
+/* ---- stored images ----------------------------------------------------- */
 
-/* Writes im to dir/name; full: at its size (the reference images), else
- * halved until at most STORED_MAX_WIDTH wide. */
+/* Writes im to dir/name; full: at its size, else halved until at most
+ * STORED_MAX_WIDTH wide (averaged: a picture). The size written goes to
+ * *w x *h. */
 static enum err_status write_img(const char *dir, const char *name, const struct img *im,
-                                 bool full, struct err *e)
+                                 bool full, uint64_t *w, uint64_t *h, struct err *e)
 {
     char path[1400];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    uint32_t w = im->width, h = im->height;
-    while (!full && w > STORED_MAX_WIDTH && h > 1) {
-        w /= 2;
-        h /= 2;
+    uint32_t sw = im->width, sh = im->height;
+    while (!full && sw > STORED_MAX_WIDTH && sh > 1) {
+        sw /= 2;
+        sh /= 2;
     }
-    if (w == im->width)
+    *w = sw;
+    *h = sh;
+    if (sw == im->width)
         return img_write(path, im->pixels, im->width, im->height, im->channels, e);
     struct img small;
-    enum err_status st = img_resize(im, w, h, &small, e);
+    enum err_status st = img_resize(im, sw, sh, &small, e);
     if (st == ERR_OK)
         st = img_write(path, small.pixels, small.width, small.height, small.channels, e);
     img_free(&small);
@@ -98,322 +125,498 @@ static enum err_status write_img(const char *dir, const char *name, const struct
 
 /* ---- reference images -------------------------------------------------- */
 
-struct image_cmp {
-    struct img_diff d;
-    uint64_t rays;
+/* One tracer's image of one scene against Embree's: the judge's row and
+ * what the CSV adds (the files it names and their real sizes). */
+struct image_entry {
+    struct images_row cmp;
+    const char *label, *image, *reference, *difference; /* paths relative to the results */
+    uint64_t width, height, depth;                        /* of the render compared */
+    uint64_t pixels_over;
+    uint64_t image_w, image_h, reference_w, reference_h, diff_w, diff_h; /* as stored */
+    char image_buf[96], reference_buf[96], diff_buf[96];
 };
+
+#define NIMAGES (FIGURES_NSCENES * (FIGURES_NTRACERS - 1))
+
+#define IE(name, kind, field) TABLE_COL(name, kind, struct image_entry, field)
+static const struct col images_cols[] = {
+    IE("scene", COL_TEXT, cmp.scene),
+    IE("tracer", COL_TEXT, cmp.tracer),
+    IE("label", COL_TEXT, label),
+    IE("width", COL_UINT, width),
+    IE("height", COL_UINT, height),
+    IE("depth", COL_UINT, depth),
+    IE("rays", COL_UINT, cmp.rays),
+    IE("rays_embree", COL_UINT, cmp.rays_embree),
+    IE("rmse", COL_NUM, cmp.rmse),
+    IE("psnr_db", COL_NUM, cmp.psnr),
+    IE("max_error", COL_NUM, cmp.max_error),
+    IE("pixels_over_1_255", COL_UINT, pixels_over),
+    IE("share_over_1_255", COL_NUM, cmp.share_over),
+    IE("image", COL_TEXT, image),
+    IE("image_width", COL_UINT, image_w),
+    IE("image_height", COL_UINT, image_h),
+    IE("reference_image", COL_TEXT, reference),
+    IE("reference_width", COL_UINT, reference_w),
+    IE("reference_height", COL_UINT, reference_h),
+    IE("difference_image", COL_TEXT, difference),
+    IE("difference_width", COL_UINT, diff_w),
+    IE("difference_height", COL_UINT, diff_h),
+};
+#undef IE
+
+/* The entry's names and what it shares with its scene's reference. */
+static void image_entry_init(struct image_entry *x, const struct figures_ctx *f, unsigned s,
+                             const char *tracer, uint64_t ref_rays, uint64_t ref_w,
+                             uint64_t ref_h)
+{
+    memset(x, 0, sizeof *x);
+    const char *scene = figures_scenes[s];
+    x->cmp.scene = scene;
+    x->cmp.tracer = tracer;
+    x->cmp.rays_embree = ref_rays;
+    x->label = figures_label(tracer);
+    x->width = f->width;
+    x->height = f->height;
+    x->depth = IMAGES_DEPTH;
+    x->reference_w = ref_w;
+    x->reference_h = ref_h;
+    snprintf(x->image_buf, sizeof x->image_buf, "images/%s_%s.png", scene, tracer);
+    snprintf(x->reference_buf, sizeof x->reference_buf, "images/%s_embree.png", scene);
+    snprintf(x->diff_buf, sizeof x->diff_buf, "images/%s_%s_diff_x%.0f.png", scene, tracer,
+             DIFF_GAIN);
+    x->image = x->image_buf;
+    x->reference = x->reference_buf;
+    x->difference = x->diff_buf;
+}
+
+/* Renders x's tracer over ref's scene, stores its image and its difference
+ * to ref_img, and fills x's comparison. */
+static enum err_status images_tracer(struct figures_ctx *f, const struct run_setup *ref,
+                                     const struct img *ref_img, const struct render_opts *o,
+                                     struct image_entry *x, struct err *e)
+{
+    struct run_setup t;
+    struct img im = {0}, diff = {0};
+    struct img_diff d = {0};
+    enum err_status st = run_setup_same_scene(ref, x->cmp.tracer, &f->cli->desc, &t, e);
+    if (st == ERR_OK)
+        st = render_image(f, &t, o, &im, &x->cmp.rays, NULL, e);
+    run_teardown(&t);
+    figures_step(f, x->cmp.tracer);
+    if (st == ERR_OK)
+        st = write_img(f->dir, x->image, &im, false, &x->image_w, &x->image_h, e);
+    if (st == ERR_OK)
+        st = img_compare(&im, ref_img, VISIBLE, &d, e);
+    if (st == ERR_OK)
+        st = img_difference(&im, ref_img, (float)DIFF_GAIN, &diff, e);
+    if (st == ERR_OK)
+        st = write_img(f->dir, x->difference, &diff, true, &x->diff_w, &x->diff_h, e);
+    x->cmp.rmse = d.rmse;
+    x->cmp.psnr = psnr_capped(d.psnr);
+    x->cmp.max_error = d.max_error;
+    x->cmp.share_over = share_over(&d);
+    x->pixels_over = d.pixels_over;
+    img_free(&im);
+    img_free(&diff);
+    return st;
+}
+
+/* Scene s by Embree (the reference, stored full size) and by every other
+ * tracer against it: fills the scene's FIGURES_NTRACERS - 1 entries. */
+static enum err_status images_scene(struct figures_ctx *f, unsigned s, struct image_entry *out,
+                                    struct err *e)
+{
+    struct run_setup ref;
+    struct img ref_img = {0};
+    uint64_t ref_rays = 0, ref_w = 0, ref_h = 0;
+    struct render_opts o = figures_opts(f, IMAGES_DEPTH);
+    enum err_status st = run_setup(figures_scenes[s], NULL, "embree", &f->cli->desc, &ref, e);
+    if (st == ERR_OK)
+        st = render_image(f, &ref, &o, &ref_img, &ref_rays, NULL, e);
+    figures_step(f, "embree");
+    char name[128];
+    snprintf(name, sizeof name, "images/%s_embree.png", figures_scenes[s]);
+    if (st == ERR_OK)
+        st = write_img(f->dir, name, &ref_img, true, &ref_w, &ref_h, e);
+    unsigned k = 0;
+    for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
+        if (strcmp(figures_tracers[t], "embree") == 0)
+            continue;
+        image_entry_init(&out[k], f, s, figures_tracers[t], ref_rays, ref_w, ref_h);
+        st = images_tracer(f, &ref, &ref_img, &o, &out[k++], e);
+    }
+    img_free(&ref_img);
+    run_teardown(&ref);
+    return st;
+}
+
+static enum err_status images_emit(const struct figures_ctx *f, const struct image_entry *rows,
+                                   unsigned n, struct err *e)
+{
+    const struct table t = {images_cols, NCOLS(images_cols), rows, sizeof *rows, n};
+    cJSON *head = figures_json(f, "images", "every scene by every tracer at depth 9, compared "
+                                            "with Embree's image (RGB clamped to [0, 1])");
+    if (!head)
+        return nomem(e);
+    cJSON_AddNumberToObject(head, "depth", IMAGES_DEPTH);
+    cJSON_AddNumberToObject(head, "difference_gain", DIFF_GAIN);
+    cJSON_AddStringToObject(head, "difference_size", "full size, as rendered");
+    cJSON_AddNumberToObject(head, "psnr_cap_db", PSNR_CAP);
+    cJSON_AddNumberToObject(head, "visible_threshold", VISIBLE);
+    return figures_emit(f, "images_compare", &t, head, e);
+}
+
+static const struct image_entry *image_find(const struct image_entry *rows, unsigned n,
+                                            const char *scene, const char *tracer)
+{
+    for (unsigned i = 0; i < n; i++)
+        if (strcmp(rows[i].cmp.scene, scene) == 0 && strcmp(rows[i].cmp.tracer, tracer) == 0)
+            return &rows[i];
+    return NULL;
+}
+
+/* Every scene by every tracer, each with its difference image below it;
+ * each image links to its file, as the table shows them smaller. */
+static void images_gallery(struct report_section *r, const struct image_entry *rows, unsigned n)
+{
+    fprintf(r->f, "| scene |");
+    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+        fprintf(r->f, " %s |", figures_label(figures_tracers[t]));
+    fprintf(r->f, "\n|---|---|---|---|---|---|\n");
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
+        const char *scene = figures_scenes[s];
+        fprintf(r->f, "| %s |", scene);
+        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+            fprintf(r->f, " <a href=\"images/%s_%s.png\"><img src=\"images/%s_%s.png\" "
+                          "width=\"170\"></a> |",
+                    scene, figures_tracers[t], scene, figures_tracers[t]);
+        fprintf(r->f, "\n| difference x%.0f |", DIFF_GAIN);
+        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
+            const struct image_entry *x = image_find(rows, n, scene, figures_tracers[t]);
+            if (x)
+                fprintf(r->f, " <a href=\"%s\"><img src=\"%s\" width=\"170\"></a> |",
+                        x->difference, x->difference);
+            else
+                fprintf(r->f, " (reference) |");
+        }
+        fprintf(r->f, "\n");
+    }
+    fputs("\n", r->f);
+}
+
+static void images_table(struct report_section *r, const struct image_entry *rows, unsigned n)
+{
+    fprintf(r->f, "| scene | tracer | RMSE | PSNR dB | max error | pixels off by > 1/255 | rays "
+                  "(Embree) | difference image |\n|---|---|---|---|---|---|---|---|\n");
+    for (unsigned i = 0; i < n; i++) {
+        const struct image_entry *x = &rows[i];
+        char pb[16];
+        fprintf(r->f, "| %s | %s | %.5f | %s | %.3f | %.3f %% (%llu) | %llu (%llu) | "
+                      "[%ux%u](%s) |\n",
+                x->cmp.scene, x->label, x->cmp.rmse, psnr_text(x->cmp.psnr, pb, sizeof pb),
+                x->cmp.max_error, 100 * x->cmp.share_over, (unsigned long long)x->pixels_over,
+                (unsigned long long)x->cmp.rays, (unsigned long long)x->cmp.rays_embree,
+                (unsigned)x->diff_w, (unsigned)x->diff_h, x->difference);
+    }
+    fputs("\n", r->f);
+}
+
+/* Why, from the verdict and the worst image. */
+static void images_why(const struct image_entry *rows, unsigned n, const struct report_claim *c,
+                       unsigned nc, struct figures_text *why)
+{
+    const struct image_entry *worst = NULL;
+    for (unsigned i = 0; i < n; i++)
+        if (!worst || rows[i].cmp.psnr < worst->cmp.psnr)
+            worst = &rows[i];
+    if (!worst)
+        return;
+    enum report_verdict v = verdict_of(c, nc, "same images");
+    char pb[16];
+    if (v == REPORT_HOLDS)
+        figures_cat(why, "Shading is shared, so the images agree; the few pixels that differ "
+                         "(worst: %s by the %s, %s dB) ",
+                    worst->cmp.scene, worst->label, psnr_text(worst->cmp.psnr, pb, sizeof pb));
+    else
+        figures_cat(why, "The worst image is %s by the %s: %s dB, %.3f %% of pixels off by "
+                         "more than 1/255 (see %s). These pixels ",
+                    worst->cmp.scene, worst->label, psnr_text(worst->cmp.psnr, pb, sizeof pb),
+                    100 * worst->cmp.share_over, worst->difference);
+    figures_cat(why, "come from rays that hit a different triangle at a shared edge or graze a "
+                     "surface, and from the secondary rays those spawn; the difference images "
+                     "show where.");
+}
+
+static enum err_status images_report(struct figures_ctx *f, const struct image_entry *rows,
+                                     unsigned n, const struct report_claim *c, unsigned nc,
+                                     struct err *e)
+{
+    char run_line[640], extra[64];
+    snprintf(extra, sizeof extra, "depth %u, single renders", IMAGES_DEPTH);
+    figures_run_line(f, extra, run_line, sizeof run_line);
+    struct report_section r;
+    enum err_status st = report_begin(&r, f->dir, "images",
+                                      "Reference images of every scene by every tracer",
+                                      run_line, e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§4, Fig. 4 and 7",
+                 "Different scenes ray traced with a 1280*1024 pixel resolution.");
+    fprintf(r.f, "Shading is one module shared by every tracer, so images should differ only "
+                 "where the tracers' intersections differ. Each tracer's image is compared "
+                 "with Embree's (single rays) over RGB clamped to [0, 1], at full size. "
+                 "Difference images show |tracer - Embree| x %.0f (one 8-bit step becomes 16 "
+                 "steps) and are stored at full size, %ux%u (not shrunk, so no differing pixel "
+                 "is averaged away); the tracers' images are stored at most %u pixels wide. "
+                 "The thumbnails below are scaled down by the browser: open one to see single "
+                 "pixels.\n\n",
+            DIFF_GAIN, f->width, f->height, STORED_MAX_WIDTH);
+    images_gallery(&r, rows, n);
+    images_table(&r, rows, n);
+    struct figures_text why = {0};
+    images_why(rows, n, c, nc, &why);
+    if (why.failed) {
+        report_abandon(&r);
+        figures_text_free(&why);
+        return nomem(e);
+    }
+    report_claims(&r, c, nc, figures_str(&why));
+    figures_text_free(&why);
+    static const char *const files[] = {"images_compare.csv", "images_compare.json", "images/"};
+    report_files(&r, files, NCOLS(files));
+    return report_end(&r, e);
+}
 
 enum err_status figures_images(struct figures_ctx *f, struct err *e)
 {
     char dir[1100];
     snprintf(dir, sizeof dir, "%s/images", f->dir);
     enum err_status st = results_mkdir(dir, e);
-    struct image_cmp cmp[FIGURES_NSCENES][FIGURES_NTRACERS];
-    memset(cmp, 0, sizeof cmp);
+    struct image_entry rows[NIMAGES];
     figures_begin(f, FIGURES_NSCENES * FIGURES_NTRACERS);
-    /* Embree (index 3) is the reference every other image is held against. */
-    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
-        struct run_setup ref;
-        struct img ref_img = {0};
-        st = run_setup(figures_scenes[s], NULL, "embree", &f->cli->desc, &ref, e);
-        struct render_opts o = figures_opts(f, IMAGES_DEPTH);
-        if (st == ERR_OK)
-            st = render_image(f, &ref, &o, &ref_img, &cmp[s][3].rays, NULL, e);
-        figures_step(f, "embree");
-        char name[256];
-        snprintf(name, sizeof name, "%s_embree.png", figures_scenes[s]);
-        if (st == ERR_OK)
-            st = write_img(dir, name, &ref_img, true, e);
-        for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
-            if (t == 3)
-                continue;
-            struct run_setup x;
-            struct img im = {0}, diff = {0};
-            st = run_setup_same_scene(&ref, figures_tracers[t], &f->cli->desc, &x, e);
-            if (st == ERR_OK)
-                st = render_image(f, &x, &o, &im, &cmp[s][t].rays, NULL, e);
-            figures_step(f, figures_tracers[t]);
-            snprintf(name, sizeof name, "%s_%s.png", figures_scenes[s], figures_tracers[t]);
-            if (st == ERR_OK)
-                st = write_img(dir, name, &im, false, e);
-            if (st == ERR_OK)
-                st = img_compare(&im, &ref_img, VISIBLE, &cmp[s][t].d, e);
-            if (st == ERR_OK)
-                st = img_difference(&im, &ref_img, (float)DIFF_GAIN, &diff, e);
-            snprintf(name, sizeof name, "%s_%s_diff_x%.0f.png", figures_scenes[s],
-                     figures_tracers[t], DIFF_GAIN);
-            if (st == ERR_OK)
-                st = write_img(dir, name, &diff, false, e);
-            img_free(&im);
-            img_free(&diff);
-            run_teardown(&x);
-        }
-        img_free(&ref_img);
-        run_teardown(&ref);
-    }
-    struct results_file csv;
-    if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "images_compare.csv",
-                              "scene,tracer,label,width,height,depth,rays,rays_embree,rmse,"
-                              "psnr_db,max_error,pixels_over_1_255,share_over_1_255,image,"
-                              "difference_image",
-                              e);
-    cJSON *j = figures_json(f, "images", "every scene by every tracer at depth 9, compared "
-                                         "with Embree's image (RGB clamped to [0, 1])");
-    cJSON_AddNumberToObject(j, "depth", IMAGES_DEPTH);
-    cJSON_AddNumberToObject(j, "difference_gain", DIFF_GAIN);
-    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
     for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++)
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-            if (t == 3)
-                continue;
-            const struct image_cmp *c = &cmp[s][t];
-            fprintf(csv.f,
-                    "%s,%s,%s,%u,%u,%u,%llu,%llu,%.6g,%.3f,%.6g,%llu,%.6f,images/%s_%s.png,"
-                    "images/%s_%s_diff_x%.0f.png\n",
-                    figures_scenes[s], figures_tracers[t], figures_label(figures_tracers[t]),
-                    f->width, f->height, IMAGES_DEPTH, (unsigned long long)c->rays,
-                    (unsigned long long)cmp[s][3].rays, c->d.rmse, psnr_capped(c->d.psnr),
-                    c->d.max_error, (unsigned long long)c->d.pixels_over, share_over(&c->d),
-                    figures_scenes[s], figures_tracers[t], figures_scenes[s],
-                    figures_tracers[t], DIFF_GAIN);
-            cJSON *o = cJSON_CreateObject();
-            cJSON_AddStringToObject(o, "scene", figures_scenes[s]);
-            cJSON_AddStringToObject(o, "tracer", figures_tracers[t]);
-            cJSON_AddNumberToObject(o, "rays", (double)c->rays);
-            cJSON_AddNumberToObject(o, "rays_embree", (double)cmp[s][3].rays);
-            cJSON_AddNumberToObject(o, "rmse", c->d.rmse);
-            cJSON_AddNumberToObject(o, "psnr_db", psnr_capped(c->d.psnr));
-            cJSON_AddNumberToObject(o, "max_error", c->d.max_error);
-            cJSON_AddNumberToObject(o, "pixels_over_1_255", (double)c->d.pixels_over);
-            cJSON_AddItemToArray(rows, o);
-        }
+        st = images_scene(f, s, &rows[s * (FIGURES_NTRACERS - 1)], e);
     if (st == ERR_OK)
-        st = results_close(&csv, e);
-    if (st == ERR_OK)
-        st = results_json_write(f->dir, "images_compare.json", j, e);
-    cJSON_Delete(j);
-    struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640], extra[64];
-        snprintf(extra, sizeof extra, "depth %u, single renders", IMAGES_DEPTH);
-        figures_run_line(f, extra, run_line, sizeof run_line);
-        st = report_begin(&r, f->dir, "images", "Reference images of every scene by every tracer",
-                          run_line, e);
-    }
-    if (st == ERR_OK) {
-        report_quote(&r, "§4, Fig. 4 and 7",
-                     "Different scenes ray traced with a 1280*1024 pixel resolution.");
-        fprintf(r.f, "Shading is one module shared by every tracer, so images should differ "
-                     "only where the tracers' intersections differ. Each tracer's image is "
-                     "compared with Embree's (single rays) over RGB clamped to [0, 1]; "
-                     "difference images show |tracer - Embree| x %.0f (one 8-bit step becomes "
-                     "16 steps).\n\n",
-                DIFF_GAIN);
-        fprintf(r.f, "| scene |");
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-            fprintf(r.f, " %s |", figures_label(figures_tracers[t]));
-        fprintf(r.f, "\n|---|---|---|---|---|---|\n");
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
-            fprintf(r.f, "| %s |", figures_scenes[s]);
-            for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-                fprintf(r.f, " <img src=\"images/%s_%s.png\" width=\"170\"> |",
-                        figures_scenes[s], figures_tracers[t]);
-            fprintf(r.f, "\n| difference x%.0f |", DIFF_GAIN);
-            for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-                if (t == 3)
-                    fprintf(r.f, " (reference) |");
-                else
-                    fprintf(r.f, " <img src=\"images/%s_%s_diff_x%.0f.png\" width=\"170\"> |",
-                            figures_scenes[s], figures_tracers[t], DIFF_GAIN);
-            fprintf(r.f, "\n");
-        }
-        fprintf(r.f, "\n| scene | tracer | RMSE | PSNR dB | max error | pixels off by > 1/255 "
-                     "| rays (Embree) |\n|---|---|---|---|---|---|---|\n");
-        double worst_psnr = PSNR_CAP, worst_share = 0;
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++)
-            for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-                if (t == 3)
-                    continue;
-                const struct image_cmp *c = &cmp[s][t];
-                worst_psnr = fmin(worst_psnr, psnr_capped(c->d.psnr));
-                worst_share = fmax(worst_share, share_over(&c->d));
-                char pb[16];
-                fprintf(r.f, "| %s | %s | %.5f | %s | %.3f | %.3f %% | %llu (%llu) |\n",
-                        figures_scenes[s], figures_label(figures_tracers[t]), c->d.rmse,
-                        psnr_text(c->d.psnr, pb, sizeof pb), c->d.max_error,
-                        100 * share_over(&c->d),
-                        (unsigned long long)c->rays, (unsigned long long)cmp[s][3].rays);
-            }
-        fputs("\n", r.f);
-        struct report_claim c;
-        report_claim_set(&c,
-              worst_psnr >= 40 && worst_share <= 0.01 ? REPORT_HOLDS
-              : worst_psnr >= 30 ? REPORT_PARTLY : REPORT_NOT,
-              "every tracer renders the same images (shared shading; only intersections "
-              "differ)",
-              "holds if every image is >= 40 dB PSNR from Embree's with <= 1 % of pixels off "
-              "by more than 1/255; partly if all >= 30 dB",
-              "worst PSNR %.1f dB, worst share of visibly different pixels %.3f %%", worst_psnr,
-              100 * worst_share);
-        report_claims(&r, &c, 1,
-                      "Remaining differences come from rays that hit a different triangle at a "
-                      "shared edge or graze a surface, and from the secondary rays those "
-                      "spawn; the difference images show where.");
-        static const char *const files[] = {"images_compare.csv", "images_compare.json",
-                                            "images/"};
-        report_files(&r, files, 3);
-        st = report_end(&r, e);
-    }
-    return st;
+        st = images_emit(f, rows, NIMAGES, e);
+    if (st != ERR_OK)
+        return st;
+    struct images_row judged[NIMAGES];
+    for (unsigned i = 0; i < NIMAGES; i++)
+        judged[i] = rows[i].cmp;
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = judge_images(judged, NIMAGES, c);
+    return images_report(f, rows, NIMAGES, c, nc, e);
 }
 
 /* ---- Fig. 7 ------------------------------------------------------------ */
 
+/* 3: the paper's "from 3 to 9"; the last is the reference of the others. */
+static const unsigned fig7_depths[] = {0, 1, 2, 3, 9};
+#define FIG7_ND NCOLS(fig7_depths)
+
+/* One depth of Fig. 7: the judge's row and what the CSV adds. */
+struct fig7_entry {
+    struct fig7_row r;
+    uint64_t depth, pixels_over, image_w, image_h;
+    const char *image;
+    char image_buf[64];
+};
+
+#define FE(name, kind, field) TABLE_COL(name, kind, struct fig7_entry, field)
+static const struct col fig7_cols[] = {
+    FE("depth", COL_UINT, depth),
+    FE("image", COL_TEXT, image),
+    FE("image_width", COL_UINT, image_w),
+    FE("image_height", COL_UINT, image_h),
+    FE("rays", COL_UINT, r.rays),
+    FE("rmse_vs_depth9", COL_NUM, r.rmse),
+    FE("psnr_vs_depth9_db", COL_NUM, r.psnr),
+    FE("max_error", COL_NUM, r.max_error),
+    FE("pixels_over_1_255", COL_UINT, pixels_over),
+    FE("share_over_1_255", COL_NUM, r.share_over),
+};
+#undef FE
+
+/* Renders every depth, stores its image and compares it with the last. */
+static enum err_status fig7_measure(struct figures_ctx *f, struct fig7_entry *rows,
+                                    struct err *e)
+{
+    struct img im[FIG7_ND];
+    memset(im, 0, sizeof im);
+    struct run_setup s;
+    enum err_status st = run_setup(FIG7_SCENE, NULL, FIG7_TRACER, &f->cli->desc, &s, e);
+    for (unsigned i = 0; st == ERR_OK && i < FIG7_ND; i++) {
+        struct fig7_entry *x = &rows[i];
+        memset(x, 0, sizeof *x);
+        x->depth = x->r.depth = fig7_depths[i];
+        snprintf(x->image_buf, sizeof x->image_buf, "images/fig7_spherebox_depth%u.png",
+                 fig7_depths[i]);
+        x->image = x->image_buf;
+        struct render_opts o = figures_opts(f, fig7_depths[i]);
+        st = render_image(f, &s, &o, &im[i], &x->r.rays, NULL, e);
+        if (st == ERR_OK)
+            st = write_img(f->dir, x->image, &im[i], false, &x->image_w, &x->image_h, e);
+        figures_step(f, x->image);
+    }
+    for (unsigned i = 0; st == ERR_OK && i < FIG7_ND; i++) {
+        struct img_diff d;
+        st = img_compare(&im[i], &im[FIG7_ND - 1], VISIBLE, &d, e);
+        rows[i].r.rmse = d.rmse;
+        rows[i].r.psnr = psnr_capped(d.psnr);
+        rows[i].r.max_error = d.max_error;
+        rows[i].pixels_over = d.pixels_over;
+        rows[i].r.share_over = share_over(&d);
+    }
+    run_teardown(&s); /* safe after a failed run_setup: it leaves s zeroed */
+    for (unsigned i = 0; i < FIG7_ND; i++)
+        img_free(&im[i]);
+    return st;
+}
+
+static enum err_status fig7_emit(const struct figures_ctx *f, const struct fig7_entry *rows,
+                                 struct err *e)
+{
+    const struct table t = {fig7_cols, NCOLS(fig7_cols), rows, sizeof *rows, FIG7_ND};
+    cJSON *head = figures_json(f, "fig7", "spherebox by the uniform grid at depths 0, 1, 2, 3, "
+                                          "9, each compared with the depth-9 image");
+    if (!head)
+        return nomem(e);
+    cJSON_AddStringToObject(head, "scene", FIG7_SCENE);
+    cJSON_AddStringToObject(head, "tracer", FIG7_TRACER);
+    cJSON_AddNumberToObject(head, "psnr_cap_db", PSNR_CAP);
+    return figures_emit(f, "fig7_spherebox_depths", &t, head, e);
+}
+
+/* A 2x2 montage of depths 0, 1, 2 and 9, each panel titled. */
+static enum err_status fig7_plot(const struct figures_ctx *f, const struct fig7_entry *rows,
+                                 struct err *e)
+{
+    static const unsigned shown[4] = {0, 1, 2, FIG7_ND - 1};
+    struct figures_text gp = {0};
+    figures_cat(&gp, "set termoption noenhanced\n"
+                     "set multiplot title 'Fig. 7: spherebox (Uniform Grid), %ux%u, at "
+                     "recursion depth 0 (ray casting), 1, 2 and 9' font ',12'\n"
+                     "unset key\nunset tics\nunset border\nset size ratio -1\n"
+                     "set lmargin 1\nset rmargin 1\nset tmargin 2\nset bmargin 1\n",
+                f->width, f->height);
+    for (unsigned k = 0; k < 4; k++) {
+        const struct fig7_entry *x = &rows[shown[k]];
+        char psnr[48], pb[16];
+        if (shown[k] == FIG7_ND - 1)
+            snprintf(psnr, sizeof psnr, "the reference");
+        else
+            snprintf(psnr, sizeof psnr, "%s dB vs depth 9", psnr_text(x->r.psnr, pb, sizeof pb));
+        figures_panel(&gp, 2, 2, k, 0.06, 0.0);
+        figures_cat(&gp, "set title 'depth %u%s: %llu rays, %s'\n", x->r.depth,
+                    x->r.depth == 0 ? " (ray casting)" : "", (unsigned long long)x->r.rays,
+                    psnr);
+        figures_cat(&gp, "plot '%s' binary filetype=png with rgbimage\n", x->image);
+    }
+    figures_cat(&gp, "unset multiplot\n");
+    enum err_status st = gp.failed ? nomem(e)
+                                   : results_plot(f->dir, "fig7_spherebox_depths",
+                                                  "fig7_spherebox_depths.csv", figures_str(&gp),
+                                                  e);
+    figures_text_free(&gp);
+    return st;
+}
+
+static const struct fig7_entry *fig7_find(const struct fig7_entry *rows, unsigned depth)
+{
+    for (unsigned i = 0; i < FIG7_ND; i++)
+        if (rows[i].r.depth == depth)
+            return &rows[i];
+    return NULL;
+}
+
+/* Why, from the verdicts and the rays each level adds. */
+static void fig7_why(const struct fig7_entry *rows, const struct report_claim *c, unsigned nc,
+                     char *out, size_t size)
+{
+    const struct fig7_entry *d2 = fig7_find(rows, 2), *d3 = fig7_find(rows, 3),
+                            *d9 = fig7_find(rows, 9);
+    if (!d2 || !d3 || !d9) {
+        snprintf(out, size, "Not every depth was rendered.");
+        return;
+    }
+    double more3 = 100 * (figures_ratio((double)d3->r.rays, (double)d2->r.rays) - 1);
+    double more9 = 100 * (figures_ratio((double)d9->r.rays, (double)d3->r.rays) - 1);
+    bool hold = verdict_of(c, nc, "3 to 9") == REPORT_HOLDS &&
+                verdict_of(c, nc, "2 and 9") == REPORT_HOLDS;
+    if (hold)
+        snprintf(out, size,
+                 "Depth 3 adds %.1f %% rays over depth 2 and depth 9 another %.1f %% over depth "
+                 "3: most mirror paths end on a wall or fall below the 1/512 weight cut-off "
+                 "within a few bounces, so the deeper levels barely change a pixel.",
+                 more3, more9);
+    else
+        snprintf(out, size,
+                 "Depth 3 adds %.1f %% rays over depth 2 and depth 9 another %.1f %% over depth "
+                 "3, yet they change %.2f %% (depth 2) and %.2f %% (depth 3) of the pixels by "
+                 "more than 1/255: the rays past those depths are few but carry enough weight "
+                 "where the spheres reflect each other.",
+                 more3, more9, 100 * d2->r.share_over, 100 * d3->r.share_over);
+}
+
+static enum err_status fig7_report(struct figures_ctx *f, const struct fig7_entry *rows,
+                                   const struct report_claim *c, unsigned nc, struct err *e)
+{
+    char run_line[640];
+    figures_run_line(f, "scene spherebox, Uniform Grid, single renders", run_line,
+                     sizeof run_line);
+    struct report_section r;
+    enum err_status st = report_begin(&r, f->dir, "fig7",
+                                      "Fig. 7: spherebox at recursion depth 0, 1, 2 and 9",
+                                      run_line, e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§4.3, Fig. 7",
+                 "The differences of the recursion depths from 3 to 9 are only hardly "
+                 "noticeable. [...] The difference in the images of depths 2 and 9 is very "
+                 "small, only a small fraction of rays is active in the third and following "
+                 "recursions");
+    report_image(&r, "fig7_spherebox_depths.png", "Fig. 7");
+    fprintf(r.f, "| depth | rays | RMSE vs depth 9 | PSNR vs depth 9 | max error | pixels off "
+                 "by > 1/255 |\n|---|---|---|---|---|---|\n");
+    for (unsigned i = 0; i < FIG7_ND; i++) {
+        char pb[16];
+        fprintf(r.f, "| %u | %llu | %.5f | %s dB | %.3f | %.2f %% |\n", rows[i].r.depth,
+                (unsigned long long)rows[i].r.rays, rows[i].r.rmse,
+                psnr_text(rows[i].r.psnr, pb, sizeof pb), rows[i].r.max_error,
+                100 * rows[i].r.share_over);
+    }
+    fputs("\n", r.f);
+    char why[600];
+    fig7_why(rows, c, nc, why, sizeof why);
+    report_claims(&r, c, nc, why);
+    static const char *const files[] = {"fig7_spherebox_depths.csv", "fig7_spherebox_depths.json",
+                                        "fig7_spherebox_depths.png", "fig7_spherebox_depths.svg"};
+    report_files(&r, files, NCOLS(files));
+    return report_end(&r, e);
+}
+
 enum err_status figures_fig7(struct figures_ctx *f, struct err *e)
 {
-    static const unsigned depths[] = {0, 1, 2, 3, 9}; /* 3: the paper's "from 3 to 9" */
-    enum { ND = sizeof depths / sizeof depths[0] };
     char dir[1100];
     snprintf(dir, sizeof dir, "%s/images", f->dir);
     enum err_status st = results_mkdir(dir, e);
-    struct img im[ND];
-    struct img_diff d[ND];
-    uint64_t rays[ND];
-    memset(im, 0, sizeof im);
-    memset(d, 0, sizeof d);
-    struct run_setup s;
+    struct fig7_entry rows[FIG7_ND];
+    figures_begin(f, FIG7_ND);
     if (st == ERR_OK)
-        st = run_setup(FIG7_SCENE, NULL, FIG7_TRACER, &f->cli->desc, &s, e);
-    else
-        memset(&s, 0, sizeof s);
-    figures_begin(f, ND);
-    for (unsigned i = 0; st == ERR_OK && i < ND; i++) {
-        struct render_opts o = figures_opts(f, depths[i]);
-        st = render_image(f, &s, &o, &im[i], &rays[i], NULL, e);
-        char name[128];
-        snprintf(name, sizeof name, "fig7_spherebox_depth%u.png", depths[i]);
-        if (st == ERR_OK)
-            st = write_img(dir, name, &im[i], false, e);
-        figures_step(f, name);
-    }
-    for (unsigned i = 0; st == ERR_OK && i < ND; i++)
-        st = img_compare(&im[i], &im[ND - 1], VISIBLE, &d[i], e);
-    run_teardown(&s);
-    for (unsigned i = 0; i < ND; i++)
-        img_free(&im[i]);
-    struct results_file csv;
+        st = fig7_measure(f, rows, e);
     if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "fig7_spherebox_depths.csv",
-                              "depth,image,rays,rmse_vs_depth9,psnr_vs_depth9_db,max_error,"
-                              "pixels_over_1_255,share_over_1_255",
-                              e);
-    cJSON *j = figures_json(f, "fig7", "spherebox by the uniform grid at depths 0, 1, 2, 3, 9, "
-                                       "each compared with the depth-9 image");
-    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
-    for (unsigned i = 0; st == ERR_OK && i < ND; i++) {
-        fprintf(csv.f, "%u,images/fig7_spherebox_depth%u.png,%llu,%.6g,%.3f,%.6g,%llu,%.6f\n",
-                depths[i], depths[i], (unsigned long long)rays[i], d[i].rmse,
-                psnr_capped(d[i].psnr), d[i].max_error, (unsigned long long)d[i].pixels_over,
-                share_over(&d[i]));
-        cJSON *o = cJSON_CreateObject();
-        cJSON_AddNumberToObject(o, "depth", depths[i]);
-        cJSON_AddNumberToObject(o, "rays", (double)rays[i]);
-        cJSON_AddNumberToObject(o, "rmse_vs_depth9", d[i].rmse);
-        cJSON_AddNumberToObject(o, "psnr_vs_depth9_db", psnr_capped(d[i].psnr));
-        cJSON_AddNumberToObject(o, "share_over_1_255", share_over(&d[i]));
-        cJSON_AddItemToArray(rows, o);
-    }
+        st = fig7_emit(f, rows, e);
     if (st == ERR_OK)
-        st = results_close(&csv, e);
-    if (st == ERR_OK)
-        st = results_json_write(f->dir, "fig7_spherebox_depths.json", j, e);
-    cJSON_Delete(j);
-    if (st == ERR_OK) {
-        /* A 2x2 montage of depths 0, 1, 2 and 9, each panel titled. */
-        static const unsigned shown[4] = {0, 1, 2, 4};
-        struct figures_text gp = {0};
-        figures_cat(&gp, "set termoption noenhanced\n"
-                         "set multiplot title 'Fig. 7: spherebox (Uniform Grid), "
-                         "%ux%u, at recursion depth 0 (ray casting), 1, 2 and 9' font ',12'\n"
-                         "unset key\nunset tics\nunset border\nset size ratio -1\n"
-                         "set lmargin 1\nset rmargin 1\nset tmargin 2\nset bmargin 1\n",
-                    f->width, f->height);
-        for (unsigned k = 0; k < 4; k++) {
-            unsigned i = shown[k];
-            char psnr[48];
-            if (i == ND - 1)
-                snprintf(psnr, sizeof psnr, "the reference");
-            else {
-                char pb[16];
-                snprintf(psnr, sizeof psnr, "%s dB vs depth 9",
-                         psnr_text(d[i].psnr, pb, sizeof pb));
-            }
-            figures_panel(&gp, 2, 2, k, 0.06, 0.0);
-            figures_cat(&gp, "set title 'depth %u%s: %llu rays, %s'\n", depths[i],
-                        depths[i] == 0 ? " (ray casting)" : "", (unsigned long long)rays[i],
-                        psnr);
-            figures_cat(&gp, "plot 'images/fig7_spherebox_depth%u.png' binary filetype=png "
-                             "with rgbimage\n",
-                        depths[i]);
-        }
-        figures_cat(&gp, "unset multiplot\n");
-        st = gp.failed ? nomem(e)
-                       : results_plot(f->dir, "fig7_spherebox_depths",
-                                      "fig7_spherebox_depths.csv", figures_str(&gp), e);
-        figures_text_free(&gp);
-    }
-    struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640];
-        figures_run_line(f, "scene spherebox, Uniform Grid, single renders", run_line,
-                         sizeof run_line);
-        st = report_begin(&r, f->dir, "fig7",
-                          "Fig. 7: spherebox at recursion depth 0, 1, 2 and 9", run_line, e);
-    }
-    if (st == ERR_OK) {
-        report_quote(&r, "§4.3, Fig. 7",
-                     "The differences of the recursion depths from 3 to 9 are only hardly "
-                     "noticeable. [...] The difference in the images of depths 2 and 9 is very "
-                     "small, only a small fraction of rays is active in the third and following "
-                     "recursions");
-        report_image(&r, "fig7_spherebox_depths.png", "Fig. 7");
-        fprintf(r.f, "| depth | rays | RMSE vs depth 9 | PSNR vs depth 9 | pixels off by > "
-                     "1/255 |\n|---|---|---|---|---|\n");
-        char pb[16];
-        for (unsigned i = 0; i < ND; i++)
-            fprintf(r.f, "| %u | %llu | %.5f | %s dB | %.2f %% |\n", depths[i],
-                    (unsigned long long)rays[i], d[i].rmse,
-                    psnr_text(d[i].psnr, pb, sizeof pb),
-                    100 * share_over(&d[i]));
-        fputs("\n", r.f);
-        double p3 = psnr_capped(d[3].psnr), p2 = psnr_capped(d[2].psnr);
-        struct report_claim c[2];
-        report_claim_set(&c[0], p3 >= 40 ? REPORT_HOLDS : p3 >= 30 ? REPORT_PARTLY : REPORT_NOT,
-              "depths 3 to 9 differ hardly noticeably",
-              "PSNR of depth 3 against depth 9: holds if >= 40 dB (visually lossless), partly "
-              "if >= 30 dB",
-              "%.1f dB, %.2f %% of pixels off by > 1/255", p3, 100 * share_over(&d[3]));
-        report_claim_set(&c[1], p2 >= 30 ? REPORT_HOLDS : p2 >= 25 ? REPORT_PARTLY : REPORT_NOT,
-              "the difference of depths 2 and 9 is very small",
-              "PSNR of depth 2 against depth 9: holds if >= 30 dB, partly if >= 25 dB",
-              "%.1f dB, %.2f %% of pixels off by > 1/255", p2, 100 * share_over(&d[2]));
-        char why[400];
-        snprintf(why, sizeof why,
-                 "Depth 3 adds %.1f %% rays over depth 2 and depth 9 another %.1f %% over "
-                 "depth 3; most mirror paths end on a wall or fall below the 1/512 weight "
-                 "cut-off within a few bounces.",
-                 100 * (figures_ratio((double)rays[3], (double)rays[2]) - 1),
-                 100 * (figures_ratio((double)rays[4], (double)rays[3]) - 1));
-        report_claims(&r, c, 2, why);
-        static const char *const files[] = {"fig7_spherebox_depths.csv",
-                                            "fig7_spherebox_depths.json",
-                                            "fig7_spherebox_depths.png",
-                                            "fig7_spherebox_depths.svg"};
-        report_files(&r, files, 4);
-        st = report_end(&r, e);
-    }
-    return st;
+        st = fig7_plot(f, rows, e);
+    if (st != ERR_OK)
+        return st;
+    struct fig7_row judged[FIG7_ND];
+    for (unsigned i = 0; i < FIG7_ND; i++)
+        judged[i] = rows[i].r;
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = judge_fig7(judged, FIG7_ND, c);
+    return fig7_report(f, rows, c, nc, e);
 }
 
 /* ---- accuracy versus time ---------------------------------------------- */
@@ -422,16 +625,11 @@ enum err_status figures_fig7(struct figures_ctx *f, struct err *e)
  * one change each. */
 enum { V_FIXED = ACC_DEPTHS, V_ALLRAYS, V_WATERTIGHT };
 
-struct acc_row {
-    struct stats render;
-    uint64_t rays;
-    struct img_diff d;
-};
-
+/* The judge's names (judge.h struct accuracy_row). */
 static const char *variant_name(unsigned v)
 {
-    return v < ACC_DEPTHS ? "default" : v == V_FIXED ? "offset_fixed"
-                                      : v == V_ALLRAYS ? "all_rays" : "watertight";
+    return v < ACC_DEPTHS ? "depth" : v == V_FIXED ? "fixed offset"
+                                  : v == V_ALLRAYS ? "every ray" : "watertight";
 }
 
 static const char *variant_text(unsigned v)
@@ -442,270 +640,542 @@ static const char *variant_text(unsigned v)
                             : "watertight triangle test instead of Moller-Trumbore";
 }
 
-enum err_status figures_accuracy(struct figures_ctx *f, struct err *e)
+static unsigned variant_depth(unsigned v) { return v < ACC_DEPTHS ? v : ACC_DEPTHS - 1; }
+
+/* The variant a row's step is measured from: the depth below, or for a
+ * method the defaults at depth 9; -1 for depth 0. */
+static int variant_base(unsigned v)
 {
-    struct acc_row(*res)[ACC_NVARIANTS] = calloc(FIGURES_NSCENES, sizeof *res);
-    if (!res)
-        return nomem(e);
-    uint64_t ref_rays[FIGURES_NSCENES] = {0};
-    double ref_ms[FIGURES_NSCENES] = {0};
-    figures_begin(f, FIGURES_NSCENES * (1 + ACC_NVARIANTS * (f->warmup + f->repeats_slow)));
+    return v == 0 ? -1 : v < ACC_DEPTHS ? (int)v - 1 : ACC_DEPTHS - 1;
+}
+
+/* One render of the accuracy study: the judge's row and what the CSV adds. */
+struct acc_entry {
+    struct accuracy_row r;          /* r.ms: the point's samples (the point owns them) */
+    const char *what, *base;        /* base: what the step columns compare with ("" if none) */
+    uint64_t scene_index, depth;
+    double rmse, max_error, share_over;
+    double psnr_gain_db;            /* over base (NaN if none) */
+    struct samples time_vs_depth9;  /* ms / the defaults' ms at depth 9, a round each (owned) */
+    struct samples time_vs_base;    /* ms / base's ms, a round each (owned) */
+};
+
+#define AE(name, kind, field) TABLE_COL(name, kind, struct acc_entry, field)
+static const struct col acc_cols[] = {
+    AE("scene", COL_TEXT, r.scene),
+    AE("scene_index", COL_UINT, scene_index),
+    AE("variant", COL_TEXT, r.variant),
+    AE("what", COL_TEXT, what),
+    AE("depth", COL_UINT, depth),
+    AE("render_ms", COL_SAMPLES, r.ms),
+    AE("time_vs_depth9", COL_SAMPLES, time_vs_depth9),
+    AE("base", COL_TEXT, base),
+    AE("time_vs_base", COL_SAMPLES, time_vs_base),
+    AE("psnr_gain_db", COL_NUM, psnr_gain_db),
+    AE("rays", COL_UINT, r.rays),
+    AE("rmse", COL_NUM, rmse),
+    AE("psnr_db", COL_NUM, r.psnr),
+    AE("max_error", COL_NUM, max_error),
+    AE("share_over_1_255", COL_NUM, share_over),
+};
+#undef AE
+
+/* What a scene's points render with: kept until the claims are decided,
+ * since rounds added then render again. */
+struct acc_scene {
+    struct run_setup ref, grid, watertight; /* grid and watertight over ref's scene */
+    struct tracer_desc watertight_desc;
+    uint64_t ref_rays;
+    double ref_ms;
+};
+
+struct acc_state {
+    struct figures_point pts[ACC_NROWS]; /* scene-major, variants in order */
+    char labels[ACC_NROWS][80];
+    struct acc_entry rows[ACC_NROWS];
+    struct accuracy_row judged[ACC_NROWS];
+    struct acc_scene scenes[FIGURES_NSCENES];
+};
+
+static void acc_teardown(struct acc_scene *s)
+{
+    run_teardown(&s->watertight);
+    run_teardown(&s->grid);
+    run_teardown(&s->ref);
+}
+
+static void acc_free(struct acc_state *a)
+{
+    for (unsigned i = 0; i < ACC_NROWS; i++) {
+        figures_point_free(&a->pts[i]);
+        samples_free(&a->rows[i].time_vs_depth9);
+        samples_free(&a->rows[i].time_vs_base);
+    }
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++)
+        acc_teardown(&a->scenes[s]);
+    free(a);
+}
+
+/* The points of scene s: every variant of the grid, keeping its image. */
+static void acc_points(const struct figures_ctx *f, struct acc_state *a, unsigned s)
+{
+    for (unsigned v = 0; v < ACC_NVARIANTS; v++) {
+        unsigned i = s * ACC_NVARIANTS + v;
+        struct figures_point *p = &a->pts[i];
+        p->opts = figures_opts(f, variant_depth(v));
+        p->setup = v == V_WATERTIGHT ? &a->scenes[s].watertight : &a->scenes[s].grid;
+        p->keep_image = true;
+        if (v == V_FIXED)
+            p->opts.shade.offset = OFFSET_FIXED;
+        if (v == V_ALLRAYS)
+            p->opts.shade.min_weight = -1.0f;
+        const bool method = v >= ACC_DEPTHS;
+        snprintf(a->labels[i], sizeof a->labels[i], "%s depth %u%s%s", figures_scenes[s],
+                 variant_depth(v), method ? ", " : "", method ? variant_name(v) : "");
+        p->label = a->labels[i];
+    }
+}
+
+/* Compares each of scene s's images with the reference, then frees the
+ * image (only the errors are kept). */
+static enum err_status acc_compare(struct acc_state *a, unsigned s, const struct img *ref,
+                                   struct err *e)
+{
     enum err_status st = ERR_OK;
-    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
-        struct run_setup ref, grid, wt;
-        memset(&grid, 0, sizeof grid);
-        memset(&wt, 0, sizeof wt);
-        struct img ref_img = {0};
-        st = run_setup(figures_scenes[s], NULL, "embree", &f->cli->desc, &ref, e);
-        struct render_opts ro = figures_opts(f, ACC_REF_DEPTH);
-        ro.shade.min_weight = -1.0f; /* every ray */
-        if (st == ERR_OK)
-            st = render_image(f, &ref, &ro, &ref_img, &ref_rays[s], &ref_ms[s], e);
-        figures_step(f, "reference (Embree, depth 16, every ray)");
-        struct tracer_desc wd = f->cli->desc;
-        wd.watertight = true;
-        if (st == ERR_OK)
-            st = run_setup_same_scene(&ref, "grid", &f->cli->desc, &grid, e);
-        if (st == ERR_OK)
-            st = run_setup_same_scene(&ref, "grid", &wd, &wt, e);
-        struct figures_point pts[ACC_NVARIANTS];
-        char labels[ACC_NVARIANTS][80];
-        memset(pts, 0, sizeof pts);
-        for (unsigned v = 0; v < ACC_NVARIANTS; v++) {
-            pts[v].opts = figures_opts(f, v < ACC_DEPTHS ? v : ACC_DEPTHS - 1);
-            pts[v].setup = v == V_WATERTIGHT ? &wt : &grid;
-            pts[v].keep_image = true;
-            if (v == V_FIXED)
-                pts[v].opts.shade.offset = OFFSET_FIXED;
-            if (v == V_ALLRAYS)
-                pts[v].opts.shade.min_weight = -1.0f;
-            snprintf(labels[v], sizeof labels[v], "%s depth %u %s", figures_scenes[s],
-                     pts[v].opts.shade.max_depth, variant_name(v));
-            pts[v].label = labels[v];
-        }
-        if (st == ERR_OK)
-            st = figures_time(f, pts, ACC_NVARIANTS, f->repeats_slow, e);
-        for (unsigned v = 0; st == ERR_OK && v < ACC_NVARIANTS; v++) {
-            res[s][v].render = pts[v].render;
-            res[s][v].rays = pts[v].ctr.rays;
-            st = img_compare(&pts[v].image, &ref_img, VISIBLE, &res[s][v].d, e);
-        }
-        for (unsigned v = 0; v < ACC_NVARIANTS; v++)
-            figures_point_free(&pts[v]);
-        img_free(&ref_img);
-        run_teardown(&wt);
-        run_teardown(&grid);
-        run_teardown(&ref);
+    for (unsigned v = 0; st == ERR_OK && v < ACC_NVARIANTS; v++) {
+        unsigned i = s * ACC_NVARIANTS + v;
+        struct acc_entry *x = &a->rows[i];
+        struct img_diff d;
+        st = img_compare(&a->pts[i].image, ref, VISIBLE, &d, e);
+        if (st != ERR_OK)
+            break;
+        x->r.scene = figures_scenes[s];
+        x->r.variant = variant_name(v);
+        x->r.depth = variant_depth(v);
+        x->r.psnr = psnr_capped(d.psnr);
+        x->r.rays = a->pts[i].ctr.rays;
+        x->r.point = (int)i;
+        x->what = variant_text(v);
+        x->scene_index = s;
+        x->depth = variant_depth(v);
+        x->rmse = d.rmse;
+        x->max_error = d.max_error;
+        x->share_over = share_over(&d);
+        img_free(&a->pts[i].image);
     }
-    struct results_file csv;
+    return st;
+}
+
+/* Scene s: the reference (Embree, depth 16, every ray), then every
+ * variant timed in the same interleaved rounds, each compared with it. */
+static enum err_status acc_measure_scene(struct figures_ctx *f, struct acc_state *a, unsigned s,
+                                         struct err *e)
+{
+    struct acc_scene *sc = &a->scenes[s];
+    struct img ref_img = {0};
+    enum err_status st = run_setup(figures_scenes[s], NULL, "embree", &f->cli->desc, &sc->ref,
+                                   e);
+    struct render_opts ro = figures_opts(f, ACC_REF_DEPTH);
+    ro.shade.min_weight = -1.0f; /* every ray */
     if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "accuracy.csv",
-                              "scene,scene_index,variant,depth,render_ms,render_ms_q1,"
-                              "render_ms_q3,render_ms_min,render_ms_max,repeats,rays,rmse,"
-                              "psnr_db,max_error,share_over_1_255,time_vs_depth9_pct,"
-                              "psnr_vs_depth9_db",
-                              e);
-    cJSON *j = figures_json(f, "accuracy",
-                            "image error against Embree at depth 16 with every ray, and render "
-                            "time, of the Uniform Grid over depth 0..9 and over methods");
-    cJSON_AddNumberToObject(j, "reference_depth", ACC_REF_DEPTH);
-    cJSON_AddStringToObject(j, "reference", "embree, min-weight 0 (every ray)");
-    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
-    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
-        cJSON *rj = cJSON_CreateObject();
-        cJSON_AddStringToObject(rj, "scene", figures_scenes[s]);
-        cJSON_AddNumberToObject(rj, "reference_rays", (double)ref_rays[s]);
-        cJSON_AddNumberToObject(rj, "reference_ms", ref_ms[s]);
-        cJSON *vs = cJSON_AddArrayToObject(rj, "variants");
-        cJSON_AddItemToArray(rows, rj);
-        const struct acc_row *d9 = &res[s][ACC_DEPTHS - 1];
-        for (unsigned v = 0; v < ACC_NVARIANTS; v++) {
-            const struct acc_row *a = &res[s][v];
-            unsigned depth = v < ACC_DEPTHS ? v : ACC_DEPTHS - 1;
-            fprintf(csv.f, "%s,%u,%s,%u,", figures_scenes[s], s, variant_name(v), depth);
-            fprintf(csv.f, "%.3f,%.3f,%.3f,%.3f,%.3f,%u", a->render.median, a->render.q1,
-                    a->render.q3, a->render.min, a->render.max, a->render.n);
-            fprintf(csv.f, ",%llu,%.6g,%.3f,%.6g,%.6f,%.2f,%.3f\n", (unsigned long long)a->rays,
-                    a->d.rmse, psnr_capped(a->d.psnr), a->d.max_error, share_over(&a->d),
-                    100 * (figures_ratio(a->render.median, d9->render.median) - 1),
-                    psnr_capped(a->d.psnr) - psnr_capped(d9->d.psnr));
-            cJSON *o = cJSON_CreateObject();
-            cJSON_AddStringToObject(o, "variant", variant_name(v));
-            cJSON_AddStringToObject(o, "what", variant_text(v));
-            cJSON_AddNumberToObject(o, "depth", depth);
-            cJSON_AddItemToObject(o, "render_ms", stats_json(&a->render));
-            cJSON_AddNumberToObject(o, "rays", (double)a->rays);
-            cJSON_AddNumberToObject(o, "rmse", a->d.rmse);
-            cJSON_AddNumberToObject(o, "psnr_db", psnr_capped(a->d.psnr));
-            cJSON_AddNumberToObject(o, "share_over_1_255", share_over(&a->d));
-            cJSON_AddItemToArray(vs, o);
-        }
+        st = render_image(f, &sc->ref, &ro, &ref_img, &sc->ref_rays, &sc->ref_ms, e);
+    figures_step(f, "reference (Embree, depth 16, every ray)");
+    sc->watertight_desc = f->cli->desc;
+    sc->watertight_desc.watertight = true;
+    if (st == ERR_OK)
+        st = run_setup_same_scene(&sc->ref, "grid", &f->cli->desc, &sc->grid, e);
+    if (st == ERR_OK)
+        st = run_setup_same_scene(&sc->ref, "grid", &sc->watertight_desc, &sc->watertight, e);
+    acc_points(f, a, s);
+    if (st == ERR_OK)
+        st = figures_time(f, &a->pts[s * ACC_NVARIANTS], ACC_NVARIANTS, e);
+    if (st == ERR_OK)
+        st = acc_compare(a, s, &ref_img, e);
+    img_free(&ref_img);
+    return st;
+}
+
+/* The judge as figures_decide calls it: rows read the points' samples as
+ * they are now (added rounds may have moved them). */
+static unsigned acc_judge(void *arg, struct report_claim *c)
+{
+    struct acc_state *a = arg;
+    for (unsigned i = 0; i < ACC_NROWS; i++) {
+        a->rows[i].r.ms = a->pts[i].ms;
+        a->judged[i] = a->rows[i].r;
     }
-    if (st == ERR_OK)
-        st = results_close(&csv, e);
-    if (st == ERR_OK)
-        st = results_json_write(f->dir, "accuracy.json", j, e);
-    cJSON_Delete(j);
-    static const char *const scene_colours[FIGURES_NSCENES] = {"#1f77b4", "#2ca02c", "#d62728"};
-    if (st == ERR_OK) {
-        struct figures_text gp = {0};
-        figures_cat(&gp,
-                    FIGURES_GP_CSV
-                    "set multiplot layout 2,2 title 'Accuracy versus time: Uniform Grid, "
-                    "%ux%u, against Embree at depth 16 with every ray' font ',12'\n"
-                    "set grid\nset key font ',9'\n",
-                    f->width, f->height);
-        static const struct {
-            const char *x, *y, *title, *xlabel, *ylabel, *extra;
-        } panels[3] = {
-            {"depth", "psnr_db", "image error over depth (PSNR capped at 100 dB)",
-             "maximum recursion depth",
-             "PSNR vs reference (dB)", "set xtics 1\nset key bottom right\n"},
-            {"depth", "render_ms", "render time over depth", "maximum recursion depth",
-             "render time (ms, log scale)", "set logscale y\nset key bottom right\n"},
-            {"render_ms", "psnr_db", "accuracy versus time (points: depth 0..9)",
-             "render time (ms, log scale)", "PSNR vs reference (dB)",
-             "unset logscale y\nset logscale x\nset xtics auto\nset key top left Left reverse\n"},
-        };
-        for (unsigned p = 0; p < 3; p++) {
-            figures_cat(&gp, "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\n%splot ",
-                        panels[p].title, panels[p].xlabel, panels[p].ylabel, panels[p].extra);
-            for (unsigned s = 0; s < FIGURES_NSCENES; s++)
-                figures_cat(&gp,
-                            "%sdatafile using '%s':(strcol('scene') eq '%s' && "
-                            "strcol('variant') eq 'default' ? column('%s') : NaN) with "
-                            "linespoints lw 2 pt 7 lc rgb '%s' title '%s'",
-                            s ? ", " : "", panels[p].x, figures_scenes[s], panels[p].y,
-                            scene_colours[s], figures_scenes[s]);
-            figures_cat(&gp, "\n");
-        }
-        /* The methods at depth 9: what each costs in time (bars) against depth 9. */
-        figures_cat(&gp,
-                    "unset logscale x\nset title 'methods at depth 9: time against the "
-                    "defaults'\nset xlabel ''\nset ylabel 'render time change (%%)'\n"
-                    "set style fill solid 0.85 border -1\nset boxwidth 0.25\nset xrange "
-                    "[-0.5:2.5]\nset xtics ('spherebox' 0, 'eye' 1, 'forest' 2)\n"
-                    "set key top left Left reverse\nset offsets 0,0,graph 0.3,0\nplot ");
-        static const char *const vcol[3] = {"#8c564b", "#e377c2", "#17becf"};
-        for (unsigned k = 0; k < 3; k++)
-            figures_cat(&gp,
-                        "%sdatafile using (column('scene_index')+(%d)*0.27):(strcol('variant') "
-                        "eq '%s' ? column('time_vs_depth9_pct') : NaN) with boxes lc rgb '%s' "
-                        "title '%s'",
-                        k ? ", " : "", (int)k - 1, variant_name(ACC_DEPTHS + k), vcol[k],
-                        k == 0 ? "fixed offset" : k == 1 ? "every ray" : "watertight test");
-        figures_cat(&gp, "\nunset multiplot\n");
-        st = gp.failed ? nomem(e)
-                       : results_plot(f->dir, "accuracy", "accuracy.csv", figures_str(&gp), e);
-        figures_text_free(&gp);
+    return judge_accuracy(a->judged, ACC_NROWS, c);
+}
+
+/* out = num / den a round, over the rounds both have. */
+static enum err_status round_ratio(const struct samples *den, const struct samples *num,
+                                   struct samples *out, struct err *e)
+{
+    return samples_ratio(out, num, den, 1.0, 0.0) ? ERR_OK : nomem(e);
+}
+
+/* Each row's time against the defaults at depth 9 and against its base, a
+ * round each, and its PSNR gain over the base. */
+static enum err_status acc_steps(struct acc_state *a, struct err *e)
+{
+    enum err_status st = ERR_OK;
+    for (unsigned i = 0; st == ERR_OK && i < ACC_NROWS; i++) {
+        unsigned s = i / ACC_NVARIANTS, v = i % ACC_NVARIANTS;
+        struct acc_entry *x = &a->rows[i];
+        x->r.ms = a->pts[i].ms;
+        st = round_ratio(&a->pts[s * ACC_NVARIANTS + ACC_DEPTHS - 1].ms, &x->r.ms,
+                         &x->time_vs_depth9, e);
+        int b = variant_base(v);
+        x->base = b < 0 ? "" : v < ACC_DEPTHS ? "the depth below" : "defaults at depth 9";
+        x->psnr_gain_db = (double)NAN;
+        if (b < 0 || st != ERR_OK)
+            continue;
+        const unsigned bi = s * ACC_NVARIANTS + (unsigned)b;
+        st = round_ratio(&a->pts[bi].ms, &x->r.ms, &x->time_vs_base, e);
+        x->psnr_gain_db = x->r.psnr - a->rows[bi].r.psnr;
     }
+    return st;
+}
+
+static enum err_status acc_emit(const struct figures_ctx *f, const struct acc_state *a,
+                                struct err *e)
+{
+    const struct table t = {acc_cols, NCOLS(acc_cols), a->rows, sizeof a->rows[0], ACC_NROWS};
+    cJSON *head = figures_json(f, "accuracy",
+                               "image error against Embree at depth 16 with every ray, and "
+                               "render time, of the Uniform Grid over depth 0..9 and over "
+                               "methods; times of a scene measured in the same rounds");
+    if (!head)
+        return nomem(e);
+    cJSON_AddNumberToObject(head, "reference_depth", ACC_REF_DEPTH);
+    cJSON_AddStringToObject(head, "reference", "embree, min-weight 0 (every ray)");
+    cJSON_AddNumberToObject(head, "psnr_cap_db", PSNR_CAP);
+    cJSON *refs = cJSON_AddArrayToObject(head, "references");
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddStringToObject(o, "scene", figures_scenes[s]);
+        cJSON_AddNumberToObject(o, "rays", (double)a->scenes[s].ref_rays);
+        cJSON_AddNumberToObject(o, "render_ms", a->scenes[s].ref_ms);
+        cJSON_AddItemToArray(refs, o);
+    }
+    return figures_emit(f, "accuracy", &t, head, e);
+}
+
+/* The point types of the methods in the plot (gnuplot pt). */
+static const unsigned method_pt[3] = {9, 5, 13};
+
+/* One element of a "plot" command: scene's rows of variant, columns cols
+ * (x, y and, for error bars, the interval's low and high; NULL-ended),
+ * each NaN off those rows (the script's on()), so neither the points nor
+ * the autoscaled ranges see other rows. */
+static void acc_series(struct figures_text *gp, bool first, const char *scene,
+                       const char *variant, const char *const *cols, const char *style,
+                       const char *colour)
+{
+    figures_cat(gp, "%sdatafile using ", first ? "plot " : ", \\\n     ");
+    for (unsigned k = 0; cols[k]; k++)
+        figures_cat(gp, "%s(on('%s', '%s', '%s'))", k ? ":" : "", scene, variant, cols[k]);
+    figures_cat(gp, " %s lc rgb '%s' notitle", style, colour);
+}
+
+/* A line a scene through its depth rows. */
+static void acc_plot_depths(struct figures_text *gp, const char *const *cols, const char *style)
+{
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++)
+        acc_series(gp, s == 0, figures_scenes[s], "depth", cols, style,
+                   figures_scene_colour(figures_scenes[s]));
+    figures_cat(gp, "\n");
+}
+
+/* The methods at depth 9: a point each a scene (its colour) and method
+ * (its point type), with its time interval. */
+static void acc_plot_methods(struct figures_text *gp, const char *const *cols)
+{
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++)
+        for (unsigned m = 0; m < 3; m++) {
+            char style[64];
+            snprintf(style, sizeof style, "with xerrorbars pt %u ps 1.4 lw 1.5", method_pt[m]);
+            acc_series(gp, !s && !m, figures_scenes[s], variant_name(ACC_DEPTHS + m), cols,
+                       style, figures_scene_colour(figures_scenes[s]));
+        }
+    figures_cat(gp, "\n");
+}
+
+/* The key strip: scenes by colour, methods by point type. */
+static void acc_plot_key(struct figures_text *gp)
+{
+    const char *titles[FIGURES_NSCENES + 3];
+    char styles[FIGURES_NSCENES + 3][96];
+    const char *sp[FIGURES_NSCENES + 3];
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
+        titles[s] = figures_scenes[s];
+        snprintf(styles[s], sizeof styles[s], "with linespoints lw 2 pt 7 lc rgb '%s'",
+                 figures_scene_colour(figures_scenes[s]));
+    }
+    static const char *const mt[3] = {"fixed offset (depth 9)", "every ray (depth 9)",
+                                      "watertight (depth 9)"};
+    for (unsigned m = 0; m < 3; m++) {
+        titles[FIGURES_NSCENES + m] = mt[m];
+        snprintf(styles[FIGURES_NSCENES + m], sizeof styles[0],
+                 "with points pt %u ps 1.4 lc rgb '#333333'", method_pt[m]);
+    }
+    for (unsigned k = 0; k < FIGURES_NSCENES + 3; k++)
+        sp[k] = styles[k];
+    figures_key_strip(gp, 0.06, titles, sp, FIGURES_NSCENES + 3);
+}
+
+/* 2x2: what each level buys (PSNR over depth), what it costs (time over
+ * depth), both against each other (the cost of accuracy), and the methods'
+ * cost and gain at depth 9. Times are ratios a round against the defaults
+ * at depth 9, with their intervals, on linear axes. */
+static void acc_plot_script(const struct figures_ctx *f, struct figures_text *gp)
+{
+    static const char *const buys[] = {"depth", "psnr_db", NULL};
+    static const char *const costs[] = {"depth", "time_vs_depth9_median", "time_vs_depth9_lo",
+                                        "time_vs_depth9_hi", NULL};
+    static const char *const error_time[] = {"time_vs_depth9_median", "psnr_db",
+                                             "time_vs_depth9_lo", "time_vs_depth9_hi", NULL};
+    static const char *const methods[] = {"time_vs_base_median", "psnr_gain_db",
+                                          "time_vs_base_lo", "time_vs_base_hi", NULL};
+    figures_cat(gp, FIGURES_GP_CSV
+                "on(s, v, c) = strcol('scene') eq s && strcol('variant') eq v ? column(c) : NaN\n"
+                "set multiplot title 'Accuracy versus time: Uniform Grid, %ux%u, against "
+                "Embree at depth 16 with every ray (PSNR capped at %.0f dB)' font ',12'\n"
+                "set grid\nunset key\n",
+                f->width, f->height, PSNR_CAP);
+    figures_panel(gp, 2, 2, 0, 0.06, 0.07);
+    figures_cat(gp, "set title 'what each level buys: image error over depth'\nset xlabel "
+                    "'maximum recursion depth'\nset ylabel 'PSNR vs reference (dB)'\n"
+                    "set xtics 1\n");
+    acc_plot_depths(gp, buys, "with linespoints lw 2 pt 7");
+    figures_panel(gp, 2, 2, 1, 0.06, 0.07);
+    figures_cat(gp, "set title 'what each level costs: render time over depth'\nset ylabel "
+                    "'time / time at depth 9 (95 %% interval)'\n");
+    acc_plot_depths(gp, costs, "with yerrorlines lw 2 pt 7");
+    figures_panel(gp, 2, 2, 2, 0.06, 0.07);
+    figures_cat(gp, "set title 'the cost of accuracy: error against time (depth 0 to 9)'\n"
+                    "set xlabel 'time / time at depth 9 (95 %% interval)'\nset ylabel "
+                    "'PSNR vs reference (dB)'\nset xtics auto\n");
+    acc_plot_depths(gp, error_time, "with xerrorlines lw 2 pt 7");
+    figures_panel(gp, 2, 2, 3, 0.06, 0.07);
+    figures_cat(gp, "set title 'each method at depth 9 against the defaults'\nset xlabel "
+                    "'time / time of the defaults (95 %% interval)'\nset ylabel 'PSNR gained "
+                    "(dB)'\nset arrow 1 from 1, graph 0 to 1, graph 1 nohead dt 2\n"
+                    "set arrow 2 from graph 0, first 0 to graph 1, first 0 nohead dt 2\n"
+                    "set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1\n");
+    acc_plot_methods(gp, methods);
+    acc_plot_key(gp);
+    figures_cat(gp, "unset multiplot\n");
+}
+
+static enum err_status acc_plot(const struct figures_ctx *f, struct err *e)
+{
+    struct figures_text gp = {0};
+    acc_plot_script(f, &gp);
+    enum err_status st = gp.failed ? nomem(e)
+                                   : results_plot(f->dir, "accuracy", "accuracy.csv",
+                                                  figures_str(&gp), e);
+    figures_text_free(&gp);
+    return st;
+}
+
+/* A per-round statistic for a table: "median [lo, hi]" with decimals and
+ * unit after each number, or "-" if there are no rounds. */
+static const char *est_text(const struct samples *s, int decimals, const char *unit, char *buf,
+                            size_t size)
+{
+    if (!s->n) {
+        snprintf(buf, size, "-");
+        return buf;
+    }
+    struct estimate x = paired_estimate(s->v, s->n);
+    snprintf(buf, size, "%.*f%s [%.*f, %.*f]", decimals, x.median, unit, decimals, x.lo,
+             decimals, x.hi);
+    return buf;
+}
+
+/* Scene s's rows: time and its intervals, what each step costs and buys. */
+static void acc_table(struct report_section *r, const struct acc_state *a, unsigned s)
+{
+    fprintf(r->f, "**%s** (reference: %llu rays)\n\n| variant | depth | render ms [95 %% "
+                  "interval] (rounds) | time / depth 9 | step: time | step: PSNR | rays | RMSE "
+                  "| PSNR dB |\n|---|---|---|---|---|---|---|---|---|\n",
+            figures_scenes[s], (unsigned long long)a->scenes[s].ref_rays);
+    for (unsigned v = 0; v < ACC_NVARIANTS; v++) {
+        const struct acc_entry *x = &a->rows[s * ACC_NVARIANTS + v];
+        char ms[96], t9[96], tb[96], pb[16], gain[32];
+        if (isfinite(x->psnr_gain_db))
+            snprintf(gain, sizeof gain, "%+.2f dB", x->psnr_gain_db);
+        else
+            snprintf(gain, sizeof gain, "-");
+        fprintf(r->f, "| %s | %u | %s (%u) | %s | %s | %s | %llu | %.5f | %s |\n", x->what,
+                x->r.depth, est_text(&x->r.ms, 1, "", ms, sizeof ms), x->r.ms.n,
+                est_text(&x->time_vs_depth9, 3, "", t9, sizeof t9),
+                est_text(&x->time_vs_base, 3, "", tb, sizeof tb), gain,
+                (unsigned long long)x->r.rays, x->rmse, psnr_text(x->r.psnr, pb, sizeof pb));
+    }
+    fputs("\n", r->f);
+}
+
+/* What accuracy costs, scene by scene: the depth that reaches 40 dB and
+ * its share of depth 9's time, and the methods' time ratios. */
+static void acc_why_costs(const struct acc_state *a, struct figures_text *why)
+{
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
+        const struct acc_entry *rows = &a->rows[s * ACC_NVARIANTS];
+        unsigned d = 0;
+        while (d < ACC_DEPTHS && rows[d].r.psnr < 40)
+            d++;
+        char t[96];
+        if (d == ACC_DEPTHS)
+            figures_cat(why, "%s stays below 40 dB up to depth 9", figures_scenes[s]);
+        else
+            figures_cat(why, "%s reaches 40 dB at depth %u, in %s of depth 9's time",
+                        figures_scenes[s], d,
+                        est_text(&rows[d].time_vs_depth9, 2, "", t, sizeof t));
+        figures_cat(why, "; at depth 9 every ray takes %s the time for %+.2f dB, ",
+                    est_text(&rows[V_ALLRAYS].time_vs_base, 2, "x", t, sizeof t),
+                    rows[V_ALLRAYS].psnr_gain_db);
+        figures_cat(why, "the watertight test %s for %+.2f dB. ",
+                    est_text(&rows[V_WATERTIGHT].time_vs_base, 2, "x", t, sizeof t),
+                    rows[V_WATERTIGHT].psnr_gain_db);
+    }
+}
+
+/* A decided verdict that is not a full hold. */
+static bool fell_short(enum report_verdict v) { return v == REPORT_PARTLY || v == REPORT_NOT; }
+
+/* The scene's row where method v at depth 9 gains the most PSNR (most:
+ * else the least) over the defaults. */
+static const struct acc_entry *acc_extreme(const struct acc_state *a, unsigned v, bool most)
+{
+    const struct acc_entry *best = &a->rows[v];
+    for (unsigned s = 1; s < FIGURES_NSCENES; s++) {
+        const struct acc_entry *x = &a->rows[s * ACC_NVARIANTS + v];
+        if (most ? x->psnr_gain_db > best->psnr_gain_db : x->psnr_gain_db < best->psnr_gain_db)
+            best = x;
+    }
+    return best;
+}
+
+/* What tracing every ray buys, as numbers: the gain in dB and the errors
+ * it is between (one 8-bit step is 1/255 = 0.0039). */
+static void acc_why_cut(const struct acc_state *a, enum report_verdict cut,
+                        struct figures_text *why)
+{
+    const struct acc_entry *x = acc_extreme(a, V_ALLRAYS, true);
+    const struct acc_entry *d9 = &a->rows[x->scene_index * ACC_NVARIANTS + ACC_DEPTHS - 1];
+    char t[96];
+    if (cut == REPORT_HOLDS)
+        figures_cat(why, "Tracing every ray gains at most %+.2f dB (%s), so the 1/512 cut-off "
+                         "loses nothing visible and saves that time. ",
+                    x->psnr_gain_db, x->r.scene);
+    else if (fell_short(cut))
+        figures_cat(why, "Tracing every ray still gains %+.2f dB on %s, at %s the time; its "
+                         "RMSE against the reference goes from %.5f to %.5f (one 8-bit step is "
+                         "0.0039). ",
+                    x->psnr_gain_db, x->r.scene,
+                    est_text(&x->time_vs_base, 2, "x", t, sizeof t), d9->rmse, x->rmse);
+}
+
+/* Why, from the verdicts and what each bit of accuracy costs. */
+static void acc_why(const struct acc_state *a, const struct report_claim *c, unsigned nc,
+                    struct figures_text *why)
+{
+    enum report_verdict depth = verdict_of(c, nc, "past depth 4"),
+                        offset = verdict_of(c, nc, "scaled offset");
+    if (depth == REPORT_HOLDS)
+        figures_cat(why, "Each level adds fewer and weaker rays, so the error falls fast over "
+                         "the first levels and then flattens while the time still grows. ");
+    else if (fell_short(depth))
+        figures_cat(why, "On spherebox the mirror spheres keep reflecting each other, so "
+                         "levels past 4 still change the image. ");
+    acc_why_cut(a, verdict_of(c, nc, "weight cut-off"), why);
+    const struct acc_entry *fixed = acc_extreme(a, V_FIXED, offset != REPORT_HOLDS);
+    const struct acc_entry *scaled =
+        &a->rows[fixed->scene_index * ACC_NVARIANTS + ACC_DEPTHS - 1];
+    if (offset == REPORT_HOLDS)
+        figures_cat(why, "The fixed offset loses up to %.2f dB (%s) against the scaled one%s. ",
+                    -fixed->psnr_gain_db, fixed->r.scene,
+                    scaled->r.psnr >= PSNR_CAP ? ", whose PSNR is at the cap: more, uncapped"
+                                               : "");
+    else if (fell_short(offset))
+        figures_cat(why, "The fixed offset gains %+.2f dB on %s over the scaled one. ",
+                    fixed->psnr_gain_db, fixed->r.scene);
+    acc_why_costs(a, why);
+}
+
+static enum err_status acc_report(struct figures_ctx *f, const struct acc_state *a,
+                                  const struct report_claim *c, unsigned nc, struct err *e)
+{
+    struct figures_text why = {0};
+    acc_why(a, c, nc, &why);
+    if (why.failed) {
+        figures_text_free(&why);
+        return nomem(e);
+    }
+    char run_line[640];
+    figures_run_line(f, "Uniform Grid against Embree at depth 16, min-weight 0", run_line,
+                     sizeof run_line);
     struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640];
-        figures_run_line(f, "Uniform Grid against Embree at depth 16, min-weight 0", run_line,
-                         sizeof run_line);
-        st = report_begin(&r, f->dir, "accuracy",
-                          "Accuracy versus time: image error and render time over depth",
-                          run_line, e);
-    }
+    enum err_status st = report_begin(&r, f->dir, "accuracy",
+                                      "Accuracy versus time: image error and render time over "
+                                      "depth",
+                                      run_line, e);
     if (st == ERR_OK) {
         report_quote(&r, "§4.3",
                      "only a small fraction of rays is active in the third and following "
                      "recursions [...] The few additional rays don't influence the rendering "
                      "very much.");
         fprintf(r.f, "Beyond the paper: how much each level of recursion costs (render time) "
-                     "and buys (image error). The reference is each scene rendered by Embree "
-                     "at depth %u with every ray (min-weight 0); the Uniform Grid renders "
-                     "depths 0..9 with the defaults (offset scaled to the hit point, rays "
-                     "weaker than 1/512 not spawned, Moller-Trumbore), and at depth 9 one "
-                     "method changed at a time. All points of a scene are timed in one run, "
-                     "interleaved.\n\n",
+                     "and buys (image error). The reference is each scene rendered by Embree at "
+                     "depth %u with every ray (min-weight 0); the Uniform Grid renders depths "
+                     "0..9 with the defaults (offset scaled to the hit point, rays weaker than "
+                     "1/512 not spawned, Moller-Trumbore), and at depth 9 one method changed at "
+                     "a time. All points of a scene are timed in the same interleaved rounds, "
+                     "so each time ratio is one per round, shown as its median with the 95 %% "
+                     "interval.\n\n",
                 ACC_REF_DEPTH);
         report_image(&r, "accuracy.png", "Accuracy versus time");
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
-            fprintf(r.f, "**%s** (reference: %llu rays)\n\n| variant | depth | render ms "
-                         "(min-max) | rays | RMSE | PSNR dB | level costs | level buys |\n"
-                         "|---|---|---|---|---|---|---|---|\n",
-                    figures_scenes[s], (unsigned long long)ref_rays[s]);
-            for (unsigned v = 0; v < ACC_NVARIANTS; v++) {
-                const struct acc_row *a = &res[s][v];
-                unsigned depth = v < ACC_DEPTHS ? v : ACC_DEPTHS - 1;
-                const struct acc_row *prev = v == 0           ? NULL
-                                             : v < ACC_DEPTHS ? &res[s][v - 1]
-                                                              : &res[s][ACC_DEPTHS - 1];
-                char pb[16];
-                fprintf(r.f, "| %s | %u | %.1f (%.1f-%.1f) | %llu | %.5f | %s | ",
-                        variant_text(v), depth, a->render.median, a->render.min, a->render.max,
-                        (unsigned long long)a->rays, a->d.rmse,
-                        psnr_text(a->d.psnr, pb, sizeof pb));
-                if (prev)
-                    fprintf(r.f, "%+.1f %% | %+.2f dB |\n",
-                            100 * (figures_ratio(a->render.median, prev->render.median) - 1),
-                            psnr_capped(a->d.psnr) - psnr_capped(prev->d.psnr));
-                else
-                    fprintf(r.f, "- | - |\n");
-            }
-            fputs("\n", r.f);
-        }
-        fprintf(r.f, "\"level costs\" and \"level buys\" compare each depth with the one below "
-                     "it, and each method with the defaults at depth 9.\n\n");
-        struct report_claim c[3];
-        double p4 = psnr_capped(res[0][4].d.psnr), p9 = psnr_capped(res[0][9].d.psnr);
-        report_claim_set(&c[0], p4 >= 35 ? REPORT_HOLDS : p4 >= 30 ? REPORT_PARTLY : REPORT_NOT,
-              "spherebox: the few rays past depth 4 hardly change the image",
-              "PSNR of depth 4 against the reference: holds if >= 35 dB (an RMSE under 1/56), "
-              "partly if >= 30 dB",
-              "depth 4 %.1f dB (RMSE %.4f); depth 9 %.1f dB", p4, res[0][4].d.rmse, p9);
-        /* Beyond the paper: the defaults' design choices, each a rule. */
-        double worst_cut = 0, worst_off = -1e9;
-        char mc[200] = "", mo[200] = "";
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
-            double pd = psnr_capped(res[s][ACC_DEPTHS - 1].d.psnr);
-            double pa = psnr_capped(res[s][V_ALLRAYS].d.psnr);
-            double pf = psnr_capped(res[s][V_FIXED].d.psnr);
-            worst_cut = fmax(worst_cut, pa - pd);
-            worst_off = fmax(worst_off, pf - pd);
-            snprintf(mc + strlen(mc), sizeof mc - strlen(mc), "%s%s %+.2f dB", s ? ", " : "",
-                     figures_scenes[s], pa - pd);
-            snprintf(mo + strlen(mo), sizeof mo - strlen(mo), "%s%s %+.2f dB", s ? ", " : "",
-                     figures_scenes[s], pf - pd);
-        }
-        report_claim_set(&c[1], worst_cut <= 0.5 ? REPORT_HOLDS : worst_cut <= 2 ? REPORT_PARTLY
-                                                                     : REPORT_NOT,
-              "(design) the 1/512 weight cut-off loses nothing visible",
-              "PSNR gained by tracing every ray at depth 9: holds if <= 0.5 dB on every scene, "
-              "partly if <= 2 dB",
-              "every ray vs cut-off: %s", mc);
-        report_claim_set(&c[2], worst_off <= 0.5 ? REPORT_HOLDS : worst_off <= 2 ? REPORT_PARTLY
-                                                                     : REPORT_NOT,
-              "(design) the scaled offset is at least as accurate as a fixed epsilon",
-              "PSNR gained by the fixed offset at depth 9: holds if <= 0.5 dB on every scene, "
-              "partly if <= 2 dB",
-              "fixed vs scaled: %s", mo);
-        /* Why, from the numbers: where each scene gets within 40 dB of the
-         * reference, and what that depth costs against depth 9. */
-        struct figures_text why = {0};
-        figures_cat(&why, "Each level adds fewer and weaker rays, so the error falls fast over "
-                          "the first levels and then flattens while the time still grows. ");
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
-            unsigned d = 0;
-            while (d < ACC_DEPTHS && psnr_capped(res[s][d].d.psnr) < 40)
-                d++;
-            if (d == ACC_DEPTHS)
-                figures_cat(&why, "%s stays below 40 dB up to depth 9. ", figures_scenes[s]);
-            else
-                figures_cat(&why, "%s reaches 40 dB at depth %u, in %.0f %% of depth 9's time. ",
-                            figures_scenes[s], d,
-                            100 * figures_ratio(res[s][d].render.median,
-                                                res[s][ACC_DEPTHS - 1].render.median));
-        }
-        report_claims(&r, c, 3, figures_str(&why));
-        figures_text_free(&why);
+        for (unsigned s = 0; s < FIGURES_NSCENES; s++)
+            acc_table(&r, a, s);
+        fprintf(r.f, "\"time / depth 9\" is each render's time over the defaults' at depth 9, "
+                     "a round each; \"step\" compares each depth with the one below it, and "
+                     "each method with the defaults at depth 9: what that bit of accuracy "
+                     "costs in time and buys in PSNR.\n\n");
+        report_claims(&r, c, nc, figures_str(&why));
         static const char *const files[] = {"accuracy.csv", "accuracy.json", "accuracy.png",
                                             "accuracy.svg"};
-        report_files(&r, files, 4);
+        report_files(&r, files, NCOLS(files));
         st = report_end(&r, e);
     }
-    free(res);
+    figures_text_free(&why);
+    return st;
+}
+
+enum err_status figures_accuracy(struct figures_ctx *f, struct err *e)
+{
+    struct acc_state *a = calloc(1, sizeof *a);
+    if (!a)
+        return nomem(e);
+    figures_begin(f, FIGURES_NSCENES * (1 + figures_time_steps(f, ACC_NVARIANTS)));
+    enum err_status st = ERR_OK;
+    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++)
+        st = acc_measure_scene(f, a, s, e);
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = 0;
+    if (st == ERR_OK)
+        st = figures_decide(f, a->pts, ACC_NROWS, acc_judge, a, c, &nc, e);
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++)
+        acc_teardown(&a->scenes[s]); /* every round is in: free the scenes before writing */
+    if (st == ERR_OK)
+        st = acc_steps(a, e);
+    if (st == ERR_OK)
+        st = acc_emit(f, a, e);
+    if (st == ERR_OK)
+        st = acc_plot(f, e);
+    if (st == ERR_OK)
+        st = acc_report(f, a, c, nc, e);
+    acc_free(a);
     return st;
 }

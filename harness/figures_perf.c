@@ -1,9 +1,10 @@
 /* The timing figures of rtbench figures: Fig. 2 (speed-up over workers),
  * Fig. 6 (build, render, time-to-image), Fig. 8 (render time over
- * recursion depth), Table 1 (load costs) and the three ablations of the
- * paper's optimisations (§3.5, §3.6, §3.7). Each writes CSV, JSON, a
- * gnuplot plot (PNG and SVG) and its REPORT.md section with verdicts from
- * explicit rules (see figures.h for how points are timed). */
+ * recursion depth), Table 1 (load costs) and the ablations of the paper's
+ * optimisations (§3.5, §3.6, §3.7) and of ours. Each is measure -> rows ->
+ * judge -> emit -> report (figures.h): its points are timed in paired
+ * rounds, read into rows of the structs harness/judge.h judges, written
+ * once through one column schema (CSV and JSON), plotted and reported. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +13,8 @@
 #include "cell/cost.h"
 #include "harness/cli.h"
 #include "harness/figures.h"
+#include "harness/judge.h"
+#include "harness/options.h"
 #include "harness/provenance.h"
 #include "harness/results.h"
 #include "harness/table1.h"
@@ -20,18 +23,9 @@
 /* Every figure here renders at the paper's usual depth unless it sweeps it. */
 #define PERF_DEPTH 9
 
-/* A time counts as clearly below another when it is below by this share
- * (the spread of repeated renders on a quiet machine is a few per cent). */
-#define MARGIN 0.03
-
 #define FIG2_SCENE "eye"
-#define FIG2_MAX_SPES 6
-#define FIG2_MAX_WORKERS 64
-/* Fig. 2: "nearly linear" is at least this parallel efficiency. */
-#define FIG2_LINEAR 0.85
-#define FIG2_PARTLY 0.70
-/* Below this many busy cores per worker, the workers did not get their cores. */
-#define FIG2_BUSY 0.80
+/* A claim names its points as bits of a 64-bit mask: 3 tracers x 21. */
+#define FIG2_MAX_WORKERS 21
 
 #define FIG8_SCENE "spherebox"
 #define FIG8_DEPTHS 10 /* 0 .. 9 */
@@ -41,948 +35,916 @@ static const char *const runtime_tracers[3] = {"grid", "hgrid", "bih"};
 static enum err_status set_fail(struct err *e) { return err_set(e, ERR_NOMEM, "out of memory"); }
 
 /* Writes the plot of body, or fails if the text ran out of memory. */
-static enum err_status plot(const struct figures_ctx *f, const char *stem, const char *csv,
-                            struct figures_text *body, struct err *e)
+static enum err_status plot(const struct figures_ctx *f, const char *stem, struct figures_text *body,
+                            struct err *e)
 {
+    char csv[128];
+    snprintf(csv, sizeof csv, "%s.csv", stem);
     enum err_status st = body->failed ? set_fail(e)
                                       : results_plot(f->dir, stem, csv, figures_str(body), e);
     figures_text_free(body);
     return st;
 }
 
-static void csv_stats(FILE *fp, const struct stats *s)
+/* The data files every timing figure writes, for its report section. */
+static void report_data_files(struct report_section *r, const char *stem)
 {
-    fprintf(fp, "%.3f,%.3f,%.3f,%.3f,%.3f,%u", s->median, s->q1, s->q3, s->min, s->max, s->n);
+    static const char *const ext[] = {"csv", "json", "png", "svg", "gp"};
+    char names[5][96];
+    const char *files[5];
+    for (unsigned i = 0; i < 5; i++) {
+        snprintf(names[i], sizeof names[i], "%s.%s", stem, ext[i]);
+        files[i] = names[i];
+    }
+    report_files(r, files, 5);
 }
 
-static void csv_modelled(FILE *fp, double ms)
+/* "12.3 [12.1, 12.6]": a per-round median and its interval. */
+static const char *est_text(const struct samples *s, const char *fmt, char *out, size_t size)
 {
-    if (ms >= 0)
-        fprintf(fp, "%.3f", ms);
+    struct estimate x = paired_estimate(s->v, s->n);
+    char a[24], b[24], c[24];
+    snprintf(a, sizeof a, fmt, x.median);
+    snprintf(b, sizeof b, fmt, x.lo);
+    snprintf(c, sizeof c, fmt, x.hi);
+    snprintf(out, size, "%.23s [%.23s, %.23s]", a, b, c);
+    return out;
+}
+
+static double median_of(const struct samples *s) { return paired_estimate(s->v, s->n).median; }
+
+/* A figure's points and their labels. */
+struct point_set {
+    struct figures_point *p;
+    char (*label)[96];
+    unsigned n;
+};
+
+static enum err_status points_alloc(struct point_set *ps, unsigned n, struct err *e)
+{
+    ps->n = n;
+    ps->p = calloc(n ? n : 1, sizeof *ps->p);
+    ps->label = calloc(n ? n : 1, sizeof *ps->label);
+    for (unsigned i = 0; ps->p && ps->label && i < n; i++)
+        ps->p[i].label = ps->label[i];
+    return ps->p && ps->label ? ERR_OK : set_fail(e);
+}
+
+static void points_free(struct point_set *ps)
+{
+    for (unsigned i = 0; ps->p && i < ps->n; i++)
+        figures_point_free(&ps->p[i]);
+    free(ps->p);
+    free(ps->label);
+    memset(ps, 0, sizeof *ps);
+}
+
+/* A section's run line, heading and the paper's words. */
+static enum err_status section_begin(const struct figures_ctx *f, struct report_section *r,
+                                     const char *name, const char *title, const char *extra,
+                                     struct err *e)
+{
+    char run_line[768];
+    figures_run_line(f, extra, run_line, sizeof run_line);
+    return report_begin(r, f->dir, name, title, run_line, e);
+}
+
+/* Claims, files and the end of a section. */
+static enum err_status section_end(struct report_section *r, const struct report_claim *c,
+                                   unsigned n, const char *why, const char *stem, struct err *e)
+{
+    report_claims(r, c, n, why);
+    report_data_files(r, stem);
+    return report_end(r, e);
+}
+
+static bool verdict_is(const struct report_claim *c, enum report_verdict v) { return c->verdict == v; }
+
+static bool falls_short(const struct report_claim *c)
+{
+    return c->verdict == REPORT_NOT || c->verdict == REPORT_PARTLY;
 }
 
 /* ---- Fig. 2 ------------------------------------------------------------ */
 
-struct fig2_row {
-    struct stats measured;   /* ms at k workers */
-    struct stats speedup;    /* per round t(1) / t(k) */
-    double cpu_util;         /* cores the render kept busy (CPU time / wall time) */
-    double modelled_ms;      /* MODELLED on k SPEs */
+struct fig2 {
+    struct point_set ps;
+    struct fig2_row *rows;
+    unsigned nrows, nw; /* rows; workers measured */
 };
+
+/* Rows from the points as they are now (speed-ups per round). */
+static void fig2_refresh(struct fig2 *s)
+{
+    for (unsigned i = 0; i < s->nrows; i++) {
+        struct fig2_row *r = &s->rows[i];
+        if (r->point < 0)
+            continue;
+        const struct figures_point *p = &s->ps.p[r->point];
+        const struct figures_point *one = &s->ps.p[r->point - (int)(r->k - 1)];
+        r->ms = p->ms;
+        r->cpu_util = p->cpu_util;
+        samples_ratio(&r->speedup, &one->ms, &p->ms, 1.0, 0.0);
+    }
+}
+
+static unsigned fig2_judge(void *arg, struct report_claim *c)
+{
+    struct fig2 *s = arg;
+    fig2_refresh(s);
+    return judge_fig2(s->rows, s->nrows, s->nw, c);
+}
+
+/* The modelled Cell: one render's per-tile modelled cycles scheduled over
+ * 1..FIG2_SPES SPEs (the counts do not depend on the host's workers). */
+static enum err_status fig2_model(struct figures_ctx *f, const struct run_setup *su,
+                                  struct fig2_row *rows, unsigned per_tracer, struct err *e)
+{
+    struct render_opts o = figures_opts(f, PERF_DEPTH);
+    struct run_render r;
+    enum err_status st = run_render(su, &o, f->spes, &r, e);
+    figures_step(f, "modelled schedule");
+    double *cyc = st == ERR_OK ? malloc((r.res.ntiles + 1) * sizeof *cyc) : NULL;
+    if (st == ERR_OK && !cyc)
+        st = set_fail(e);
+    if (st == ERR_OK) {
+        const struct cost_model *m = cost_paper();
+        for (uint32_t i = 0; i < r.res.ntiles; i++)
+            cyc[i] = cost_cycles(m, &r.res.tile_ctr[i], NULL);
+        for (unsigned k = 0; k < per_tracer && k < FIG2_SPES; k++)
+            rows[k].modelled_ms = cost_schedule_ms(m, cyc, r.res.ntiles, k + 1);
+        for (unsigned k = 0; k < per_tracer && k < FIG2_SPES; k++)
+            rows[k].modelled_speedup = figures_ratio(rows[0].modelled_ms, rows[k].modelled_ms);
+    }
+    free(cyc);
+    run_render_free(&r);
+    return st;
+}
+
+static const struct col fig2_cols[] = {
+    TABLE_COL("tracer", COL_TEXT, struct fig2_row, tracer),
+    TABLE_COL("workers", COL_UNSIGNED, struct fig2_row, k),
+    TABLE_COL("measured", COL_BOOL, struct fig2_row, measured),
+    TABLE_COL("render_ms", COL_SAMPLES, struct fig2_row, ms),
+    TABLE_COL("speedup", COL_SAMPLES, struct fig2_row, speedup),
+    TABLE_COL("cpu_cores_busy", COL_NUM, struct fig2_row, cpu_util),
+    TABLE_COL("modelled_cell_ms", COL_NUM, struct fig2_row, modelled_ms),
+    TABLE_COL("modelled_speedup", COL_NUM, struct fig2_row, modelled_speedup),
+};
+
+static enum err_status fig2_plot(struct figures_ctx *f, unsigned per_tracer, struct err *e)
+{
+    struct figures_text gp = {0};
+    figures_cat(&gp, FIGURES_GP_CSV
+                "set multiplot layout 1,3 title 'Fig. 2: eye, depth %u - measured on this "
+                "CPU cores (medians, %.0f %% intervals) and modelled Cell SPEs'\n"
+                "set xtics 1\nset xrange [0.7:%u.3]\nset grid\nset key top left font ',9'\n",
+                PERF_DEPTH, 100 * PAIRED_LEVEL, per_tracer);
+    figures_cat(&gp, "set title 'measured speed-up'\nset xlabel 'workers'\n"
+                     "set ylabel 'speed-up over one worker (x)'\nset yrange [0:*]\n"
+                     "plot x with lines dt 3 lc rgb '#555555' title 'linear'");
+    for (unsigned t = 0; t < 3; t++) {
+        const char *n = runtime_tracers[t];
+        figures_cat(&gp,
+                    ", datafile using (column('workers')+%.2f):(strcol('tracer') eq '%s' && "
+                    "column('measured') > 0 ? column('speedup_median') : NaN):'speedup_lo':"
+                    "'speedup_hi' with yerrorlines lw 2 pt 7 lc rgb '%s' title '%s'",
+                    0.06 * ((int)t - 1), n, figures_colour(n), figures_label(n));
+    }
+    /* Efficiency, not speed-up: the three modelled curves lie within a
+     * few per cent of linear, where speed-ups would hide each other. */
+    figures_cat(&gp, "\nset title 'modelled Cell (cost model): efficiency'\n"
+                     "set xlabel 'SPEs'\nset ylabel 'speed-up / SPEs (%%)'\nset yrange [*:100.5]\n"
+                     "plot ");
+    for (unsigned t = 0; t < 3; t++) {
+        const char *n = runtime_tracers[t];
+        figures_cat(&gp,
+                    "%sdatafile using 'workers':(strcol('tracer') eq '%s' ? "
+                    "100*column('modelled_speedup')/column('workers') : NaN) with linespoints "
+                    "dt %u lw 2 pt %u ps 1.3 lc rgb '%s' title '%s (modelled)'",
+                    t ? ", " : "", n, t + 2, 4 + 2 * t, figures_colour(n), figures_label(n));
+    }
+    figures_cat(&gp, "\nset title 'measured render time'\nset xlabel 'workers'\n"
+                     "set ylabel 'render time (ms, log scale)'\nset logscale y\n"
+                     "set yrange [*:*]\nset key top right\nplot ");
+    for (unsigned t = 0; t < 3; t++) {
+        const char *n = runtime_tracers[t];
+        figures_cat(&gp,
+                    "%sdatafile using (column('workers')+%.2f):(strcol('tracer') eq '%s' && "
+                    "column('measured') > 0 ? column('render_ms_median') : NaN):'render_ms_lo':"
+                    "'render_ms_hi' with yerrorlines lw 2 pt 7 lc rgb '%s' title '%s'",
+                    t ? ", " : "", 0.06 * ((int)t - 1), n, figures_colour(n), figures_label(n));
+    }
+    figures_cat(&gp, "\nunset multiplot\n");
+    return plot(f, "fig2_speedup", &gp, e);
+}
+
+static void fig2_table(struct report_section *r, const struct fig2 *s)
+{
+    fprintf(r->f, "| tracer | workers | measured ms [interval] | measured speed-up [interval] | "
+                  "cores kept busy | rounds | modelled Cell ms | modelled speed-up |\n"
+                  "|---|---|---|---|---|---|---|---|\n");
+    char a[96], b[96];
+    for (unsigned i = 0; i < s->nrows; i++) {
+        const struct fig2_row *w = &s->rows[i];
+        fprintf(r->f, "| %s | %u | ", figures_label(w->tracer), w->k);
+        if (w->measured)
+            fprintf(r->f, "%s | %s | %.2f | %u | ", est_text(&w->ms, "%.1f", a, sizeof a),
+                    est_text(&w->speedup, "%.2f", b, sizeof b), w->cpu_util, w->ms.n);
+        else
+            fprintf(r->f, "- | - | - | - | ");
+        if (isfinite(w->modelled_ms))
+            fprintf(r->f, "%.1f | %.2f |\n", w->modelled_ms, w->modelled_speedup);
+        else
+            fprintf(r->f, "- | - |\n");
+    }
+    fputs("\n", r->f);
+}
+
+static enum err_status fig2_report(struct figures_ctx *f, const struct fig2 *s,
+                                   const struct report_claim *c, unsigned n, struct err *e)
+{
+    struct report_section r;
+    char extra[128];
+    snprintf(extra, sizeof extra, "scene %s, depth %u; workers 1..%u", FIG2_SCENE, PERF_DEPTH,
+             s->nw);
+    enum err_status st =
+        section_begin(f, &r, "fig2", "Fig. 2: speed-up over workers (eye)", extra, e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§3.9, Fig. 2",
+                 "The speed-up for using one to six SPEs is nearly linear (cf. figure 2). "
+                 "The memory controller which connects all SPEs to main memory limits the "
+                 "parallel processing by only a few percent.");
+    fprintf(r.f, "This machine has %u cores, so the measured curve ends at %u workers; the "
+                 "modelled curve schedules one render's per-tile modelled cycles over 1..%u "
+                 "SPEs (it has no memory contention: only load imbalance and the tile counter "
+                 "bend it). A speed-up is the ratio of the one-worker render to the k-worker "
+                 "render of the same round.\n\n",
+            f->cores, s->nw, FIG2_SPES);
+    report_image(&r, "fig2_speedup.png", "Fig. 2");
+    fig2_table(&r, s);
+    const char *why = verdict_is(&c[0], REPORT_HOLDS)
+                          ? "Workers share nothing but the tile counter, as on the Cell; the "
+                            "measured speed-up is nearly linear here too."
+                      : verdict_is(&c[0], REPORT_UNMEASURED)
+                          ? "Other processes held the cores in this run (see 'cores kept "
+                            "busy'), so the measured curve says nothing about the tracers."
+                      : verdict_is(&c[0], REPORT_NOISE)
+                          ? "The measured efficiency's interval still straddles the threshold "
+                            "after the most rounds this run allows."
+                          : "Workers share nothing but the tile counter, yet the measured "
+                            "curve falls short: see the mechanism beside the claim.";
+    return section_end(&r, c, n, why, "fig2_speedup", e);
+}
 
 enum err_status figures_fig2(struct figures_ctx *f, struct err *e)
 {
-    unsigned nw = f->cores < FIG2_MAX_WORKERS ? f->cores : FIG2_MAX_WORKERS;
-    unsigned rows = nw > FIG2_MAX_SPES ? nw : FIG2_MAX_SPES;
-    struct fig2_row(*res)[FIG2_MAX_WORKERS] = calloc(3, sizeof *res);
-    struct figures_point *pts = calloc(nw, sizeof *pts);
-    char(*labels)[48] = calloc(nw, sizeof *labels);
-    if (!res || !pts || !labels) {
-        free(res), free(pts), free(labels);
-        return set_fail(e);
-    }
-    struct run_setup base;
-    enum err_status st = run_setup(FIG2_SCENE, NULL, "grid", &f->cli->desc, &base, e);
-    figures_begin(f, 3 * (nw * (f->warmup + f->repeats) + 1));
-    const struct cost_model *m = cost_paper();
-    for (unsigned t = 0; st == ERR_OK && t < 3; t++) {
-        struct run_setup other, *s = &base;
-        memset(&other, 0, sizeof other);
-        if (t > 0) {
-            st = run_setup_same_scene(&base, runtime_tracers[t], &f->cli->desc, &other, e);
-            s = &other;
-        }
-        for (unsigned k = 0; st == ERR_OK && k < nw; k++) {
-            snprintf(labels[k], sizeof labels[k], "%s, %u worker%s", runtime_tracers[t], k + 1,
-                     k ? "s" : "");
-            memset(&pts[k], 0, sizeof pts[k]);
-            pts[k].label = labels[k];
-            pts[k].setup = s;
-            pts[k].opts = figures_opts(f, PERF_DEPTH);
-            pts[k].opts.spe.workers = k + 1;
-        }
-        if (st == ERR_OK)
-            st = figures_time(f, pts, nw, f->repeats, e);
-        for (unsigned k = 0; st == ERR_OK && k < nw; k++) {
-            res[t][k].measured = pts[k].render;
-            res[t][k].cpu_util = pts[k].cpu_util;
-            double sp[1024];
-            unsigned n = pts[k].n < 1024 ? pts[k].n : 1024;
-            for (unsigned r = 0; r < n; r++)
-                sp[r] = figures_ratio(pts[0].ms[r], pts[k].ms[r]);
-            res[t][k].speedup = stats_of(sp, n);
-        }
-        for (unsigned k = 0; k < nw; k++)
-            figures_point_free(&pts[k]);
-        /* The modelled Cell: one render's per-tile modelled cycles scheduled
-         * over 1..6 SPEs (the counts do not depend on the host's workers). */
-        if (st == ERR_OK) {
-            struct render_opts o = figures_opts(f, PERF_DEPTH);
-            struct run_render r;
-            st = run_render(s, &o, f->spes, &r, e);
-            figures_step(f, "modelled schedule");
-            double *cyc = st == ERR_OK ? malloc((r.res.ntiles + 1) * sizeof *cyc) : NULL;
-            if (st == ERR_OK && !cyc)
-                st = set_fail(e);
-            if (st == ERR_OK) {
-                for (uint32_t i = 0; i < r.res.ntiles; i++)
-                    cyc[i] = cost_cycles(m, &r.res.tile_ctr[i], NULL);
-                for (unsigned k = 0; k < FIG2_MAX_SPES; k++)
-                    res[t][k].modelled_ms = cost_schedule_ms(m, cyc, r.res.ntiles, k + 1);
-            }
-            free(cyc);
-            run_render_free(&r);
-        }
-        run_teardown(&other);
-    }
-    run_teardown(&base);
-    free(pts);
-    free(labels);
-
-    struct results_file csv;
+    struct fig2 s = {.nw = f->cores < FIG2_MAX_WORKERS ? f->cores : FIG2_MAX_WORKERS};
+    const unsigned per_tracer = s.nw > FIG2_SPES ? s.nw : FIG2_SPES;
+    s.nrows = 3 * per_tracer;
+    s.rows = calloc(s.nrows, sizeof *s.rows);
+    struct run_setup su[3];
+    memset(su, 0, sizeof su);
+    enum err_status st = s.rows ? points_alloc(&s.ps, 3 * s.nw, e) : set_fail(e);
     if (st == ERR_OK)
-        st = results_csv_open(
-            &csv, f->dir, "fig2_speedup.csv",
-            "tracer,label,workers,measured_ms,measured_ms_q1,measured_ms_q3,measured_ms_min,"
-            "measured_ms_max,repeats,measured_speedup,measured_speedup_min,"
-            "measured_speedup_max,measured_efficiency,measured_cpu_cores,modelled_spes,"
-            "modelled_cell_ms,"
-            "modelled_speedup,modelled_efficiency",
-            e);
-    cJSON *j = figures_json(f, "fig2", "speed-up over workers, eye scene, depth 9: measured "
-                                       "on this CPU's cores and modelled Cell SPEs");
-    cJSON_AddStringToObject(j, "scene", FIG2_SCENE);
-    cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
-    cJSON *tj = cJSON_AddArrayToObject(j, "tracers");
-    for (unsigned t = 0; st == ERR_OK && t < 3; t++) {
-        cJSON *o = cJSON_CreateObject();
-        cJSON_AddStringToObject(o, "tracer", runtime_tracers[t]);
-        cJSON_AddStringToObject(o, "label", figures_label(runtime_tracers[t]));
-        cJSON *mj = cJSON_AddArrayToObject(o, "measured");
-        cJSON *dj = cJSON_AddArrayToObject(o, "modelled");
-        cJSON_AddItemToArray(tj, o);
-        for (unsigned k = 0; k < rows; k++) {
-            const struct fig2_row *w = &res[t][k];
-            fprintf(csv.f, "%s,%s,%u,", runtime_tracers[t], figures_label(runtime_tracers[t]),
-                    k + 1);
-            if (k < nw) {
-                csv_stats(csv.f, &w->measured);
-                fprintf(csv.f, ",%.4f,%.4f,%.4f,%.4f,%.3f,", w->speedup.median, w->speedup.min,
-                        w->speedup.max, w->speedup.median / (k + 1), w->cpu_util);
-                cJSON *x = cJSON_CreateObject();
-                cJSON_AddNumberToObject(x, "workers", k + 1);
-                cJSON_AddItemToObject(x, "render_ms", stats_json(&w->measured));
-                cJSON_AddItemToObject(x, "speedup", stats_json(&w->speedup));
-                cJSON_AddNumberToObject(x, "cpu_cores_busy", w->cpu_util);
-                cJSON_AddItemToArray(mj, x);
-            } else {
-                fprintf(csv.f, ",,,,,,,,,,,");
-            }
-            if (k < FIG2_MAX_SPES) {
-                double sp = figures_ratio(res[t][0].modelled_ms, w->modelled_ms);
-                fprintf(csv.f, "%u,%.3f,%.4f,%.4f\n", k + 1, w->modelled_ms, sp, sp / (k + 1));
-                cJSON *x = cJSON_CreateObject();
-                cJSON_AddNumberToObject(x, "modelled_spes", k + 1);
-                cJSON_AddNumberToObject(x, "modelled_cell_ms", w->modelled_ms);
-                cJSON_AddNumberToObject(x, "modelled_speedup", sp);
-                cJSON_AddItemToArray(dj, x);
-            } else {
-                fprintf(csv.f, ",,,\n");
-            }
+        st = run_setup(FIG2_SCENE, NULL, runtime_tracers[0], &f->cli->desc, &su[0], e);
+    for (unsigned t = 1; st == ERR_OK && t < 3; t++)
+        st = run_setup_same_scene(&su[0], runtime_tracers[t], &f->cli->desc, &su[t], e);
+    figures_begin(f, figures_time_steps(f, 3 * s.nw) + 3);
+    for (unsigned t = 0; st == ERR_OK && t < 3; t++)
+        for (unsigned k = 0; k < per_tracer; k++) {
+            struct fig2_row *w = &s.rows[t * per_tracer + k];
+            *w = (struct fig2_row){.tracer = runtime_tracers[t], .k = k + 1,
+                                   .measured = k < s.nw, .modelled_ms = NAN,
+                                   .modelled_speedup = NAN, .cpu_util = NAN, .point = -1};
+            if (k >= s.nw)
+                continue;
+            unsigned i = t * s.nw + k;
+            w->point = (int)i;
+            snprintf(s.ps.label[i], sizeof s.ps.label[i], "%s, %u worker%s", runtime_tracers[t],
+                     k + 1, k ? "s" : "");
+            s.ps.p[i].setup = &su[t];
+            s.ps.p[i].opts = figures_opts(f, PERF_DEPTH);
+            s.ps.p[i].opts.spe.workers = k + 1;
         }
+    if (st == ERR_OK)
+        st = figures_time(f, s.ps.p, s.ps.n, e);
+    for (unsigned t = 0; st == ERR_OK && t < 3; t++)
+        st = fig2_model(f, &su[t], &s.rows[t * per_tracer], per_tracer, e);
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned n = 0;
+    if (st == ERR_OK)
+        st = figures_decide(f, s.ps.p, s.ps.n, fig2_judge, &s, c, &n, e);
+    if (st == ERR_OK) {
+        struct table t = {fig2_cols, sizeof fig2_cols / sizeof fig2_cols[0], s.rows,
+                          sizeof *s.rows, s.nrows};
+        cJSON *j = figures_json(f, "fig2", "speed-up over workers, eye scene, depth 9: measured "
+                                           "on this CPU's cores and modelled Cell SPEs");
+        cJSON_AddStringToObject(j, "scene", FIG2_SCENE);
+        cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
+        st = figures_emit(f, "fig2_speedup", &t, j, e);
     }
     if (st == ERR_OK)
-        st = results_close(&csv, e);
+        st = fig2_plot(f, per_tracer, e);
     if (st == ERR_OK)
-        st = results_json_write(f->dir, "fig2_speedup.json", j, e);
-    cJSON_Delete(j);
-    if (st == ERR_OK) {
-        struct figures_text gp = {0};
-        figures_cat(&gp, FIGURES_GP_CSV
-                         "set multiplot layout 1,2 title 'Fig. 2: eye scene, depth 9 - "
-                         "measured on this CPU (solid) and modelled Cell SPEs (dashed)'\n");
-        figures_cat(&gp, "set xlabel 'workers (measured) / SPEs (modelled)'\nset xtics 1\n"
-                         "set xrange [0.8:%u.2]\nset grid\nset key top left\n",
-                    rows);
-        figures_cat(&gp, "set title 'speed-up over one worker'\nset ylabel 'speed-up (x)'\n"
-                         "set yrange [0:%u.5]\nplot x with lines dt 3 lc rgb '#555555' "
-                         "title 'linear'",
-                    rows);
-        for (unsigned t = 0; t < 3; t++) {
-            const char *n = runtime_tracers[t];
-            figures_cat(&gp,
-                        ", datafile using 'workers':(strcol('tracer') eq '%s' ? "
-                        "column('measured_speedup') : NaN):'measured_speedup_min':"
-                        "'measured_speedup_max' with yerrorlines lw 2 pt 7 lc rgb '%s' "
-                        "title '%s (measured)'",
-                        n, figures_colour(n), figures_label(n));
-            figures_cat(&gp,
-                        ", datafile using 'workers':(strcol('tracer') eq '%s' ? "
-                        "column('modelled_speedup') : NaN) with linespoints dt 2 lw 2 pt 6 "
-                        "lc rgb '%s' title '%s (modelled)'",
-                        n, figures_colour(n), figures_label(n));
-        }
-        figures_cat(&gp, "\nset title 'render time'\nset ylabel 'render time (ms, log scale)'\n"
-                         "set logscale y\nset yrange [*:*]\nset key top right\nplot ");
-        for (unsigned t = 0; t < 3; t++) {
-            const char *n = runtime_tracers[t];
-            figures_cat(&gp,
-                        "%sdatafile using 'workers':(strcol('tracer') eq '%s' ? "
-                        "column('measured_ms') : NaN):'measured_ms_min':'measured_ms_max' "
-                        "with yerrorlines lw 2 pt 7 lc rgb '%s' title '%s (measured)'",
-                        t ? ", " : "", n, figures_colour(n), figures_label(n));
-            figures_cat(&gp,
-                        ", datafile using 'workers':(strcol('tracer') eq '%s' ? "
-                        "column('modelled_cell_ms') : NaN) with linespoints dt 2 lw 2 pt 6 "
-                        "lc rgb '%s' title '%s (modelled Cell)'",
-                        n, figures_colour(n), figures_label(n));
-        }
-        figures_cat(&gp, "\nunset multiplot\n");
-        st = plot(f, "fig2_speedup", "fig2_speedup.csv", &gp, e);
-    }
-    /* The report. */
-    struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640], extra[128];
-        snprintf(extra, sizeof extra, "scene %s, depth %u; workers 1..%u", FIG2_SCENE,
-                 PERF_DEPTH, nw);
-        figures_run_line(f, extra, run_line, sizeof run_line);
-        st = report_begin(&r, f->dir, "fig2", "Fig. 2: speed-up over workers (eye)", run_line, e);
-    }
-    if (st == ERR_OK) {
-        report_quote(&r, "§3.9, Fig. 2",
-                     "The speed-up for using one to six SPEs is nearly linear (cf. figure 2). "
-                     "The memory controller which connects all SPEs to main memory limits the "
-                     "parallel processing by only a few percent.");
-        fprintf(r.f, "This machine has %u cores, so the measured curve ends at %u workers; "
-                     "the modelled curve schedules one render's per-tile modelled cycles over "
-                     "1..%u SPEs (it has no memory contention: only load imbalance and the "
-                     "tile counter bend it).\n\n",
-                nw, nw, FIG2_MAX_SPES);
-        report_image(&r, "fig2_speedup.png", "Fig. 2");
-        fprintf(r.f, "| tracer | workers | measured ms [q1-q3] | measured speed-up [q1-q3] | "
-                     "cores kept busy | modelled SPEs | modelled Cell ms | modelled speed-up |\n"
-                     "|---|---|---|---|---|---|---|---|\n");
-        for (unsigned t = 0; t < 3; t++)
-            for (unsigned k = 0; k < rows; k++) {
-                const struct fig2_row *w = &res[t][k];
-                fprintf(r.f, "| %s | ", figures_label(runtime_tracers[t]));
-                if (k < nw)
-                    fprintf(r.f, "%u | %.1f [%.1f-%.1f] | %.2f [%.2f-%.2f] | %.2f | ", k + 1,
-                            w->measured.median, w->measured.q1, w->measured.q3,
-                            w->speedup.median, w->speedup.q1, w->speedup.q3, w->cpu_util);
-                else
-                    fprintf(r.f, "- | - | - | - | ");
-                if (k < FIG2_MAX_SPES)
-                    fprintf(r.f, "%u | %.1f | %.2f |\n", k + 1, w->modelled_ms,
-                            figures_ratio(res[t][0].modelled_ms, w->modelled_ms));
-                else
-                    fprintf(r.f, "- | - | - |\n");
-            }
-        fputs("\n", r.f);
-        struct report_claim c[2];
-        memset(c, 0, sizeof c);
-        unsigned linear = 0, partly = 0;
-        char meas[256] = "", mod[256] = "";
-        unsigned mlinear = 0;
-        bool noisy = false;
-        double least_util = 1e9;
-        for (unsigned t = 0; t < 3; t++) {
-            const struct stats *sp = &res[t][nw - 1].speedup;
-            double eff = sp->median / nw;
-            linear += figures_at_least(eff, FIG2_LINEAR, 0.5 * (sp->q3 - sp->q1) / nw, &noisy);
-            partly += eff >= FIG2_PARTLY;
-            least_util = fmin(least_util, res[t][nw - 1].cpu_util);
-            snprintf(meas + strlen(meas), sizeof meas - strlen(meas), "%s%s %.0f %%",
-                     t ? ", " : "", runtime_tracers[t], 100 * eff);
-            double meff =
-                figures_ratio(res[t][0].modelled_ms, res[t][FIG2_MAX_SPES - 1].modelled_ms) /
-                FIG2_MAX_SPES;
-            mlinear += meff >= FIG2_LINEAR;
-            snprintf(mod + strlen(mod), sizeof mod - strlen(mod), "%s%s %.0f %%", t ? ", " : "",
-                     runtime_tracers[t], 100 * meff);
-        }
-        snprintf(c[0].claim, sizeof c[0].claim, "measured: the speed-up is nearly linear");
-        snprintf(c[0].rule, sizeof c[0].rule,
-                 "efficiency = speed-up / workers at %u workers; holds if >= %.0f %% for all "
-                 "three tracers, partly if for one, or >= %.0f %% for all; not measured if "
-                 "the %u workers kept fewer than %.1f cores busy (other processes had them)",
-                 nw, 100 * FIG2_LINEAR, 100 * FIG2_PARTLY, nw, FIG2_BUSY * nw);
-        snprintf(c[0].measured, sizeof c[0].measured,
-                 "efficiency at %u workers: %s; cores kept busy >= %.2f", nw, meas, least_util);
-        bool starved = least_util < FIG2_BUSY * nw;
-        c[0].verdict = nw < 2 || starved ? REPORT_UNMEASURED
-                       : figures_unless_noisy(linear == 3 ? REPORT_HOLDS
-                                              : linear > 0 || partly == 3 ? REPORT_PARTLY
-                                                                          : REPORT_NOT,
-                                              noisy);
-        snprintf(c[1].claim, sizeof c[1].claim, "modelled: nearly linear from 1 to 6 SPEs");
-        snprintf(c[1].rule, sizeof c[1].rule,
-                 "modelled efficiency at 6 SPEs; holds if >= %.0f %% for all three, partly if "
-                 "for one",
-                 100 * FIG2_LINEAR);
-        snprintf(c[1].measured, sizeof c[1].measured, "modelled efficiency at 6 SPEs: %s", mod);
-        c[1].verdict = mlinear == 3 ? REPORT_HOLDS : mlinear > 0 ? REPORT_PARTLY : REPORT_NOT;
-        char why[512];
-        snprintf(why, sizeof why,
-                 "Workers share nothing but the tile counter, as on the Cell; %s",
-                 c[0].verdict == REPORT_HOLDS ? "the measured speed-up is nearly linear here too."
-                 : starved ? "but in this run other processes held the cores (see 'cores kept "
-                             "busy'), so the measured curve says nothing about the tracers."
-                 : c[0].verdict == REPORT_NOISE
-                     ? "the measured speed-ups are within the noise of the threshold."
-                     : "the measured curve falls short: the cores share caches, memory "
-                       "bandwidth and turbo headroom, unlike SPEs with private local stores.");
-        report_claims(&r, c, 2, why);
-        static const char *const files[] = {"fig2_speedup.csv", "fig2_speedup.json",
-                                            "fig2_speedup.png", "fig2_speedup.svg"};
-        report_files(&r, files, 4);
-        st = report_end(&r, e);
-    }
-    free(res);
+        st = fig2_report(f, &s, c, n, e);
+    for (unsigned i = 0; s.rows && i < s.nrows; i++)
+        samples_free(&s.rows[i].speedup);
+    free(s.rows);
+    points_free(&s.ps);
+    for (unsigned t = 0; t < 3; t++)
+        run_teardown(&su[2 - t]);
     return st;
 }
 
 /* ---- Fig. 6 ------------------------------------------------------------ */
 
-struct fig6_cell {
-    struct stats build, render;
-    double modelled_ms;
-    uint64_t rays;
-    char detail[256];
+enum { FIG6_ROWS = FIGURES_NSCENES * FIGURES_NTRACERS };
+
+struct fig6 {
+    struct point_set ps; /* row i: render point i, build point FIG6_ROWS + i */
+    struct run_setup su[FIG6_ROWS];
+    struct fig6_row rows[FIG6_ROWS];
+    char phases[FIG6_ROWS][512];
 };
 
-/* c = claim with the verdict from two conditions: both -> holds, one -> partly. */
-static enum report_verdict both(bool a, bool b)
+static void fig6_refresh(struct fig6 *s)
 {
-    return a && b ? REPORT_HOLDS : a || b ? REPORT_PARTLY : REPORT_NOT;
+    for (unsigned i = 0; i < FIG6_ROWS; i++) {
+        struct fig6_row *r = &s->rows[i];
+        const struct figures_point *render = &s->ps.p[i], *build = &s->ps.p[FIG6_ROWS + i];
+        r->render = render->ms;
+        r->build = build->ms;
+        samples_free(&r->tti);
+        r->tti = judge_fig6_tti(r);
+    }
 }
 
-
-/* Fig. 6's claims on render times rd[scene][tracer] (measured or modelled)
- * with their noise nz (zero for modelled times). */
-static unsigned fig6_render_claims(double rd[3][FIGURES_NTRACERS],
-                                   double nz[3][FIGURES_NTRACERS], const char *kind,
-                                   struct report_claim *c)
+static unsigned fig6_judge(void *arg, struct report_claim *c)
 {
-    enum { G, H, B };
-    char text[256], rule[256];
-    unsigned n = 0;
-    const double beat = 1 + MARGIN;
-    bool noisy = false;
-    /* spherebox */
-    snprintf(text, sizeof text, "%s render, spherebox: both grids beat BIH (incoherent rays)",
-             kind);
-    snprintf(rule, sizeof rule,
-             "holds if t(bih)/t(grid) >= %.2f and t(bih)/t(hgrid) >= %.2f; partly if one",
-             beat, beat);
-    bool g = figures_at_least(figures_ratio(rd[0][B], rd[0][G]), beat, nz[0][B] + nz[0][G], &noisy);
-    bool h = figures_at_least(figures_ratio(rd[0][B], rd[0][H]), beat, nz[0][B] + nz[0][H], &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(both(g, h), noisy), text, rule,
-          "grid %.1f, hgrid %.1f, bih %.1f ms", rd[0][G], rd[0][H], rd[0][B]);
-    /* eye: almost equal */
-    unsigned lo = G, hi = G;
-    for (unsigned t = H; t <= B; t++) {
-        lo = rd[1][t] < rd[1][lo] ? t : lo;
-        hi = rd[1][t] > rd[1][hi] ? t : hi;
+    struct fig6 *s = arg;
+    fig6_refresh(s);
+    return judge_fig6(s->rows, FIG6_ROWS, c);
+}
+
+/* Counts and build facts of each row, from the first timed render and build. */
+static void fig6_facts(struct fig6 *s)
+{
+    for (unsigned i = 0; i < FIG6_ROWS; i++) {
+        struct fig6_row *r = &s->rows[i];
+        const struct figures_point *p = &s->ps.p[i];
+        const struct build_stats *b = &s->ps.p[FIG6_ROWS + i].build;
+        r->modelled_ms = p->modelled_cell_ms >= 0 ? p->modelled_cell_ms : (double)NAN;
+        r->rays = p->ctr.rays;
+        r->cells_stepped = p->ctr.cells_stepped;
+        r->packet_tests = p->ctr.packet_tests;
+        r->node_visits = p->ctr.node_visits;
+        r->leaf_visits = p->ctr.leaf_visits;
+        r->build_bytes = b->bytes;
+        r->build_detail = b->detail;
+        run_build_phases_text(b, s->phases[i], sizeof s->phases[i]);
+        r->build_phases = s->phases[i];
     }
-    double gb = figures_ratio(rd[1][G], rd[1][B]);
-    snprintf(text, sizeof text, "%s render, eye: all three almost equally fast", kind);
-    snprintf(rule, sizeof rule,
-             "holds if slowest / fastest < 1.25; partly if grid / bih is within 0.67..1.5");
-    noisy = false;
-    bool apart = figures_at_least(figures_ratio(rd[1][hi], rd[1][lo]), 1.25,
-                                  nz[1][hi] + nz[1][lo], &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(!apart ? REPORT_HOLDS
-                                        : gb >= 0.67 && gb <= 1.5 ? REPORT_PARTLY : REPORT_NOT,
-                                        noisy),
-          text, rule, "grid %.1f, hgrid %.1f, bih %.1f ms (slowest/fastest %.2f)", rd[1][G],
-          rd[1][H], rd[1][B], figures_ratio(rd[1][hi], rd[1][lo]));
-    snprintf(text, sizeof text, "%s render, eye: the hierarchy does not pay off (small scene)",
-             kind);
-    snprintf(rule, sizeof rule, "holds unless t(grid)/t(hgrid) >= %.2f", beat);
-    noisy = false;
-    bool pays = figures_at_least(figures_ratio(rd[1][G], rd[1][H]), beat, nz[1][G] + nz[1][H],
-                                 &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(pays ? REPORT_NOT : REPORT_HOLDS, noisy), text, rule,
-          "grid %.1f, hgrid %.1f ms", rd[1][G], rd[1][H]);
-    /* forest */
-    unsigned fg = rd[2][G] < rd[2][H] ? G : H;
-    snprintf(text, sizeof text, "%s render, forest: a clear advantage of BIH", kind);
-    snprintf(rule, sizeof rule,
-             "holds if t(faster grid)/t(bih) >= 1.25; partly if bih is faster at all");
-    noisy = false;
-    bool clear = figures_at_least(figures_ratio(rd[2][fg], rd[2][B]), 1.25, nz[2][fg] + nz[2][B],
-                                  &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(clear ? REPORT_HOLDS
-                                        : rd[2][B] < rd[2][fg] ? REPORT_PARTLY : REPORT_NOT,
-                                        noisy),
-          text, rule, "bih %.1f ms, faster grid %.1f ms", rd[2][B], rd[2][fg]);
-    snprintf(text, sizeof text, "%s render, forest: the hierarchical grid is the better grid",
-             kind);
-    snprintf(rule, sizeof rule, "holds if t(grid)/t(hgrid) >= %.2f", beat);
-    noisy = false;
-    bool better = figures_at_least(figures_ratio(rd[2][G], rd[2][H]), beat, nz[2][G] + nz[2][H],
-                                   &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(better ? REPORT_HOLDS : REPORT_NOT, noisy), text, rule,
-          "grid %.1f, hgrid %.1f ms", rd[2][G], rd[2][H]);
-    return n;
+}
+
+static const struct col fig6_cols[] = {
+    TABLE_COL("scene", COL_TEXT, struct fig6_row, scene),
+    TABLE_COL("scene_index", COL_UNSIGNED, struct fig6_row, scene_index),
+    TABLE_COL("tracer", COL_TEXT, struct fig6_row, tracer),
+    TABLE_COL("tracer_index", COL_UNSIGNED, struct fig6_row, tracer_index),
+    TABLE_COL("build_ms", COL_SAMPLES, struct fig6_row, build),
+    TABLE_COL("render_ms", COL_SAMPLES, struct fig6_row, render),
+    TABLE_COL("tti_ms", COL_SAMPLES, struct fig6_row, tti),
+    TABLE_COL("modelled_cell_ms", COL_NUM, struct fig6_row, modelled_ms),
+    TABLE_COL("rays", COL_UINT, struct fig6_row, rays),
+    TABLE_COL("cells_stepped", COL_UINT, struct fig6_row, cells_stepped),
+    TABLE_COL("packet_tests", COL_UINT, struct fig6_row, packet_tests),
+    TABLE_COL("node_visits", COL_UINT, struct fig6_row, node_visits),
+    TABLE_COL("leaf_visits", COL_UINT, struct fig6_row, leaf_visits),
+    TABLE_COL("build_bytes", COL_UINT, struct fig6_row, build_bytes),
+    TABLE_COL("build_detail", COL_TEXT, struct fig6_row, build_detail),
+    TABLE_COL("build_phases", COL_TEXT, struct fig6_row, build_phases),
+};
+
+/* Points with interval bars on log axes: a bar's length on a log axis
+ * means nothing, a point's height does. */
+static enum err_status fig6_plot(struct figures_ctx *f, struct err *e)
+{
+    static const struct {
+        const char *col, *title, *ylabel;
+        bool interval;
+        unsigned ntracers;
+    } panels[4] = {
+        {"build_ms", "build time (fresh builds)", "build time (ms, log scale)", true,
+         FIGURES_NTRACERS},
+        {"render_ms", "render time (measured)", "render time (ms, log scale)", true,
+         FIGURES_NTRACERS},
+        {"tti_ms", "time to image = build + render, per round", "time to image (ms, log scale)",
+         true, FIGURES_NTRACERS},
+        {"modelled_cell_ms", "modelled Cell render time (cost model)",
+         "modelled render time (ms, log scale)", false, 3},
+    };
+    struct figures_text gp = {0};
+    figures_cat(&gp,
+                FIGURES_GP_CSV
+                "set multiplot title 'Fig. 6: 3 scenes x 5 tracers, %ux%u, depth %u (medians "
+                "with %.0f %% intervals; modelled: %u SPEs)' font ',12'\n"
+                "set logscale y\nset grid ytics\nset xrange [-0.5:2.5]\n"
+                "set xtics ('spherebox' 0, 'eye' 1, 'forest' 2)\nunset key\n",
+                f->width, f->height, PERF_DEPTH, 100 * PAIRED_LEVEL, f->spes);
+    for (unsigned p = 0; p < 4; p++) {
+        figures_panel(&gp, 2, 2, p, 0.06, 0.07);
+        figures_cat(&gp, "set title '%s'\nset ylabel '%s'\nplot ", panels[p].title,
+                    panels[p].ylabel);
+        for (unsigned t = 0; t < panels[p].ntracers; t++) {
+            const char *x = "column('scene_index')+(column('tracer_index')-2)*0.15";
+            if (panels[p].interval)
+                figures_cat(&gp,
+                            "%sdatafile using (%s):(column('tracer_index')==%u ? "
+                            "column('%s_median') : NaN):'%s_lo':'%s_hi' with yerrorbars pt 7 "
+                            "ps 1.2 lw 1.5 lc rgb '%s' title '%s'",
+                            t ? ", " : "", x, t, panels[p].col, panels[p].col, panels[p].col,
+                            figures_colour(figures_tracers[t]), figures_label(figures_tracers[t]));
+            else
+                figures_cat(&gp,
+                            "%sdatafile using (%s):(column('tracer_index')==%u ? column('%s') : "
+                            "NaN) with points pt 5 ps 1.4 lc rgb '%s' title '%s'",
+                            t ? ", " : "", x, t, panels[p].col, figures_colour(figures_tracers[t]),
+                            figures_label(figures_tracers[t]));
+        }
+        figures_cat(&gp, "\n");
+    }
+    const char *titles[FIGURES_NTRACERS], *styles[FIGURES_NTRACERS];
+    char style[FIGURES_NTRACERS][64];
+    for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
+        snprintf(style[t], sizeof style[t], "with points pt 7 ps 1.5 lc rgb '%s'",
+                 figures_colour(figures_tracers[t]));
+        titles[t] = figures_label(figures_tracers[t]);
+        styles[t] = style[t];
+    }
+    figures_key_strip(&gp, 0.06, titles, styles, FIGURES_NTRACERS);
+    figures_cat(&gp, "unset multiplot\n");
+    return plot(f, "fig6_build_render_tti", &gp, e);
+}
+
+static void fig6_table(struct report_section *r, const struct fig6 *s)
+{
+    fprintf(r->f, "| scene | tracer | build ms [interval] | render ms [interval] | time to "
+                  "image ms [interval] | rounds | modelled Cell ms |\n"
+                  "|---|---|---|---|---|---|---|\n");
+    char a[96], b[96], c[96];
+    for (unsigned i = 0; i < FIG6_ROWS; i++) {
+        const struct fig6_row *w = &s->rows[i];
+        fprintf(r->f, "| %s | %s | %s | %s | %s | %u | ", w->scene, figures_label(w->tracer),
+                est_text(&w->build, "%.1f", a, sizeof a), est_text(&w->render, "%.1f", b, sizeof b),
+                est_text(&w->tti, "%.1f", c, sizeof c), w->render.n);
+        if (isfinite(w->modelled_ms))
+            fprintf(r->f, "%.1f |\n", w->modelled_ms);
+        else
+            fprintf(r->f, "- |\n");
+    }
+    fprintf(r->f, "\nBuild phases (first timed build of each):\n\n");
+    for (unsigned i = 0; i < FIG6_ROWS; i++)
+        if (*s->phases[i])
+            fprintf(r->f, "- %s, %s: %s\n", s->rows[i].scene, s->rows[i].tracer, s->phases[i]);
+    fputs("\n", r->f);
+}
+
+static enum err_status fig6_report(struct figures_ctx *f, const struct fig6 *s,
+                                   const struct report_claim *c, unsigned n, struct err *e)
+{
+    struct report_section r;
+    char extra[64];
+    snprintf(extra, sizeof extra, "depth %u for every scene", PERF_DEPTH);
+    enum err_status st = section_begin(f, &r, "fig6",
+                                       "Fig. 6: build time, render time and time-to-image", extra, e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§4.2",
+                 "both the uniform grid and the hierarchical grid are built faster than the "
+                 "BIH structure [...] sphereBox [...] Both grid-based ray tracers are "
+                 "advantageous over the BIH [...] In the eye-scene all ray tracers are almost "
+                 "equally fast, only the overhead of the hierarchical grid does not pay off "
+                 "[...] The fairy scene [...] shows a clear advantage of the BIH [...] the "
+                 "hierarchical grid is the better one of the grids. [...] For the fairy scene "
+                 "the BIH ray tracer suffers from the very slow buildtime, leading to even "
+                 "slower performance than the uniform grid.");
+    fprintf(r.f, "All scenes at depth %u (the paper rendered each scene at its usual depth and "
+                 "does not state it; 9 is Fig. 7 and 8's deepest). Each round builds every "
+                 "acceleration structure afresh over the loaded scene and renders with every "
+                 "tracer, in alternating order, so build and render ratios pair round by "
+                 "round; Embree builds with all cores, the other builds run on one thread as "
+                 "the paper's PPU builds did.\n\n",
+            PERF_DEPTH);
+    report_image(&r, "fig6_build_render_tti.png", "Fig. 6");
+    fig6_table(&r, s);
+    struct figures_text why = {0};
+    figures_cat(&why, "Render-time claims are judged twice: measured on this CPU and modelled "
+                      "for the Cell (grid, hgrid, bih only). ");
+    if (falls_short(&c[0]) || falls_short(&c[1]))
+        figures_cat(&why, "The builds do not order as on the PPU, and the cause is our code: "
+                          "the grid build tests each triangle against every cell its box "
+                          "overlaps on one thread (its phases are listed above), while the BIH "
+                          "build only sorts box centres. ");
+    if (falls_short(&c[2]) && verdict_is(&c[7], REPORT_HOLDS))
+        figures_cat(&why, "On spherebox the cost model, which charges the Cell's DMA and atomic "
+                          "latencies, keeps the grids ahead of BIH, but on this CPU the packet "
+                          "tracer is not slower: caches hide much of what its incoherent "
+                          "secondary packets would wait for on an SPE (see the counts beside "
+                          "the claim). ");
+    report_claims(&r, c, n, figures_str(&why));
+    figures_text_free(&why);
+    report_data_files(&r, "fig6_build_render_tti");
+    return report_end(&r, e);
+}
+
+/* Setups of every scene and tracer, and their render and build points. */
+static enum err_status fig6_points(struct figures_ctx *f, struct fig6 *s, struct err *e)
+{
+    enum err_status st = points_alloc(&s->ps, 2 * FIG6_ROWS, e);
+    for (unsigned sc = 0; st == ERR_OK && sc < FIGURES_NSCENES; sc++)
+        for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
+            unsigned i = sc * FIGURES_NTRACERS + t;
+            struct run_setup *base = &s->su[sc * FIGURES_NTRACERS];
+            st = t == 0 ? run_setup(figures_scenes[sc], NULL, figures_tracers[t], &f->cli->desc,
+                                    base, e)
+                        : run_setup_same_scene(base, figures_tracers[t], &f->cli->desc,
+                                               &s->su[i], e);
+            s->rows[i] = (struct fig6_row){.scene = figures_scenes[sc],
+                                           .tracer = figures_tracers[t], .scene_index = sc,
+                                           .tracer_index = t, .point = (int)i,
+                                           .build_point = (int)(FIG6_ROWS + i)};
+            struct figures_point *render = &s->ps.p[i], *build = &s->ps.p[FIG6_ROWS + i];
+            snprintf(s->ps.label[i], sizeof s->ps.label[i], "%s on %s", figures_tracers[t],
+                     figures_scenes[sc]);
+            render->setup = &s->su[i];
+            render->opts = figures_opts(f, PERF_DEPTH);
+            snprintf(s->ps.label[FIG6_ROWS + i], sizeof s->ps.label[0], "build %s over %s",
+                     figures_tracers[t], figures_scenes[sc]);
+            build->setup = base;
+            build->build_tracer = figures_tracers[t];
+            build->build_desc = &f->cli->desc;
+        }
+    return st;
 }
 
 enum err_status figures_fig6(struct figures_ctx *f, struct err *e)
 {
-    struct fig6_cell(*res)[FIGURES_NTRACERS] = calloc(FIGURES_NSCENES, sizeof *res);
-    double *bms = calloc((size_t)FIGURES_NTRACERS * f->repeats, sizeof *bms);
-    if (!res || !bms) {
-        free(res), free(bms);
+    struct fig6 *s = calloc(1, sizeof *s);
+    if (!s)
         return set_fail(e);
-    }
-    struct tracer_desc descs[FIGURES_NTRACERS];
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-        descs[t] = f->cli->desc;
-    figures_begin(f, FIGURES_NSCENES * FIGURES_NTRACERS *
-                         (1 + f->repeats + f->warmup + f->repeats));
-    enum err_status st = ERR_OK;
-    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
-        struct run_setup su[FIGURES_NTRACERS];
-        memset(su, 0, sizeof su);
-        st = run_setup(figures_scenes[s], NULL, figures_tracers[0], &descs[0], &su[0], e);
-        figures_step(f, "build");
-        for (unsigned t = 1; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
-            st = run_setup_same_scene(&su[0], figures_tracers[t], &descs[t], &su[t], e);
-            figures_step(f, "build");
-        }
-        if (st == ERR_OK)
-            st = figures_time_builds(f, &su[0], figures_tracers, descs, FIGURES_NTRACERS,
-                                     f->repeats, bms, e);
-        struct figures_point pts[FIGURES_NTRACERS];
-        char labels[FIGURES_NTRACERS][64];
-        memset(pts, 0, sizeof pts);
-        for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
-            snprintf(labels[t], sizeof labels[t], "%s on %s", figures_tracers[t],
-                     figures_scenes[s]);
-            pts[t].label = labels[t];
-            pts[t].setup = &su[t];
-            pts[t].opts = figures_opts(f, PERF_DEPTH);
-        }
-        if (st == ERR_OK)
-            st = figures_time(f, pts, FIGURES_NTRACERS, f->repeats, e);
-        for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
-            struct fig6_cell *c = &res[s][t];
-            c->build = stats_of(bms + (size_t)t * f->repeats, f->repeats);
-            c->render = pts[t].render;
-            c->modelled_ms = pts[t].modelled_cell_ms;
-            c->rays = pts[t].ctr.rays;
-            snprintf(c->detail, sizeof c->detail, "%s", su[t].build.detail);
-        }
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-            figures_point_free(&pts[t]);
-            run_teardown(&su[FIGURES_NTRACERS - 1 - t]);
-        }
-    }
-    free(bms);
-    struct results_file csv;
+    figures_begin(f, figures_time_steps(f, 2 * FIG6_ROWS));
+    enum err_status st = fig6_points(f, s, e);
     if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "fig6_build_render_tti.csv",
-                              "scene,scene_index,tracer,tracer_index,label,build_ms,"
-                              "build_ms_min,build_ms_max,render_ms,render_ms_q1,render_ms_q3,"
-                              "render_ms_min,render_ms_max,repeats,tti_ms,rays,mrays_per_s,"
-                              "modelled_cell_ms,modelled_spes",
-                              e);
-    cJSON *j = figures_json(f, "fig6", "build time, render time and time-to-image, 3 scenes x "
-                                       "5 tracers, depth 9");
-    cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
-    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
-    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++)
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-            const struct fig6_cell *c = &res[s][t];
-            double tti = c->build.median + c->render.median;
-            fprintf(csv.f, "%s,%u,%s,%u,%s,%.3f,%.3f,%.3f,", figures_scenes[s], s,
-                    figures_tracers[t], t, figures_label(figures_tracers[t]), c->build.median,
-                    c->build.min, c->build.max);
-            csv_stats(csv.f, &c->render);
-            fprintf(csv.f, ",%.3f,%llu,%.3f,", tti, (unsigned long long)c->rays,
-                    figures_ratio((double)c->rays / 1e3, c->render.median));
-            csv_modelled(csv.f, c->modelled_ms);
-            fprintf(csv.f, ",%u\n", f->spes);
-            cJSON *o = cJSON_CreateObject();
-            cJSON_AddStringToObject(o, "scene", figures_scenes[s]);
-            cJSON_AddStringToObject(o, "tracer", figures_tracers[t]);
-            cJSON_AddStringToObject(o, "label", figures_label(figures_tracers[t]));
-            cJSON_AddItemToObject(o, "build_ms", stats_json(&c->build));
-            cJSON_AddItemToObject(o, "render_ms", stats_json(&c->render));
-            cJSON_AddNumberToObject(o, "tti_ms", tti);
-            cJSON_AddNumberToObject(o, "rays", (double)c->rays);
-            results_json_number_or_null(o, "modelled_cell_ms", c->modelled_ms);
-            cJSON_AddStringToObject(o, "build_detail", c->detail);
-            cJSON_AddItemToArray(rows, o);
-        }
-    if (st == ERR_OK)
-        st = results_close(&csv, e);
-    if (st == ERR_OK)
-        st = results_json_write(f->dir, "fig6_build_render_tti.json", j, e);
-    cJSON_Delete(j);
+        st = figures_time(f, s->ps.p, s->ps.n, e);
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned n = 0;
     if (st == ERR_OK) {
-        struct figures_text gp = {0};
-        static const struct {
-            const char *col, *title, *ylabel;
-            unsigned ntracers;
-        } panels[4] = {
-            {"build_ms", "build time", "build time (ms, log scale)", FIGURES_NTRACERS},
-            {"render_ms", "render time (measured)", "render time (ms, log scale)",
-             FIGURES_NTRACERS},
-            {"tti_ms", "time to image = build + render", "time to image (ms, log scale)",
-             FIGURES_NTRACERS},
-            {"modelled_cell_ms", "modelled Cell render time (cost model)",
-             "modelled render time (ms, log scale)", 3},
-        };
-        figures_cat(&gp,
-                    FIGURES_GP_CSV
-                    "set multiplot title 'Fig. 6: 3 scenes x 5 tracers, %ux%u, depth %u "
-                    "(modelled: %u SPEs)' font ',12'\n"
-                    "set style fill solid 0.85 border -1\nset boxwidth 0.15\nset logscale y\n"
-                    "set grid ytics\nset xrange [-0.5:2.5]\n"
-                    "set xtics ('spherebox' 0, 'eye' 1, 'forest' 2)\nunset key\n",
-                    f->width, f->height, PERF_DEPTH, f->spes);
-        for (unsigned p = 0; p < 4; p++) {
-            figures_panel(&gp, 2, 2, p, 0.06, 0.07);
-            figures_cat(&gp, "set title '%s'\nset ylabel '%s'\nplot ", panels[p].title,
-                        panels[p].ylabel);
-            for (unsigned t = 0; t < panels[p].ntracers; t++)
-                figures_cat(&gp,
-                            "%sdatafile using (column('scene_index')+(%d)*0.16):"
-                            "(column('tracer_index')==%u ? column('%s') : NaN) with boxes "
-                            "lc rgb '%s' title '%s'",
-                            t ? ", " : "", (int)t - 2, t, panels[p].col,
-                            figures_colour(figures_tracers[t]),
-                            figures_label(figures_tracers[t]));
-            if (p == 1)
-                for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-                    figures_cat(&gp,
-                                ", datafile using (column('scene_index')+(%d)*0.16):"
-                                "(column('tracer_index')==%u ? column('render_ms_min') : NaN):"
-                                "(0):(column('render_ms_max')-column('render_ms_min')) with "
-                                "vectors nohead lc rgb 'black' notitle",
-                                (int)t - 2, t);
-            figures_cat(&gp, "\n");
-        }
-        const char *titles[FIGURES_NTRACERS + 1], *styles[FIGURES_NTRACERS + 1];
-        char style[FIGURES_NTRACERS][64];
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-            snprintf(style[t], sizeof style[t], "with boxes lc rgb '%s'",
-                     figures_colour(figures_tracers[t]));
-            titles[t] = figures_label(figures_tracers[t]);
-            styles[t] = style[t];
-        }
-        titles[FIGURES_NTRACERS] = "min-max of the renders";
-        styles[FIGURES_NTRACERS] = "with vectors nohead lc rgb 'black'";
-        figures_key_strip(&gp, 0.06, titles, styles, FIGURES_NTRACERS + 1);
-        figures_cat(&gp, "unset multiplot\n");
-        st = plot(f, "fig6_build_render_tti", "fig6_build_render_tti.csv", &gp, e);
-    }
-    struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640], extra[64];
-        snprintf(extra, sizeof extra, "depth %u for every scene", PERF_DEPTH);
-        figures_run_line(f, extra, run_line, sizeof run_line);
-        st = report_begin(&r, f->dir, "fig6",
-                          "Fig. 6: build time, render time and time-to-image", run_line, e);
+        fig6_facts(s);
+        st = figures_decide(f, s->ps.p, s->ps.n, fig6_judge, s, c, &n, e);
     }
     if (st == ERR_OK) {
-        report_quote(&r, "§4.2",
-                     "both the uniform grid and the hierarchical grid are built faster than the "
-                     "BIH structure [...] sphereBox [...] Both grid-based ray tracers are "
-                     "advantageous over the BIH [...] In the eye-scene all ray tracers are "
-                     "almost equally fast, only the overhead of the hierarchical grid does not "
-                     "pay off [...] The fairy scene [...] shows a clear advantage of the BIH "
-                     "[...] the hierarchical grid is the better one of the grids. [...] For the "
-                     "fairy scene the BIH ray tracer suffers from the very slow buildtime, "
-                     "leading to even slower performance than the uniform grid.");
-        fprintf(r.f, "All scenes at depth %u (the paper rendered each scene at its usual "
-                     "depth and does not state it; 9 is Fig. 7 and 8's deepest). Builds are "
-                     "fresh builds of the acceleration structure over the loaded scene, "
-                     "repeated and interleaved; Embree builds with all cores, the other "
-                     "builds run on one thread as the paper's PPU builds did.\n\n",
-                PERF_DEPTH);
-        report_image(&r, "fig6_build_render_tti.png", "Fig. 6");
-        fprintf(r.f, "| scene | tracer | build ms [q1-q3] | render ms [q1-q3] | time to image ms | "
-                     "modelled Cell ms |\n|---|---|---|---|---|---|\n");
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++)
-            for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-                const struct fig6_cell *c = &res[s][t];
-                fprintf(r.f, "| %s | %s | %.1f [%.1f-%.1f] | %.1f [%.1f-%.1f] | %.1f | ",
-                        figures_scenes[s], figures_label(figures_tracers[t]), c->build.median,
-                        c->build.q1, c->build.q3, c->render.median, c->render.q1, c->render.q3,
-                        c->build.median + c->render.median);
-                if (c->modelled_ms >= 0)
-                    fprintf(r.f, "%.1f |\n", c->modelled_ms);
-                else
-                    fprintf(r.f, "- |\n");
-            }
-        fputs("\n", r.f);
-        enum { G, H, B };
-        double rd[3][FIGURES_NTRACERS], md[3][FIGURES_NTRACERS];
-        double rn[3][FIGURES_NTRACERS], zero[3][FIGURES_NTRACERS];
-        memset(zero, 0, sizeof zero);
-        for (unsigned s = 0; s < 3; s++)
-            for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-                rd[s][t] = res[s][t].render.median;
-                rn[s][t] = figures_noise(&res[s][t].render);
-                md[s][t] = res[s][t].modelled_ms;
-            }
-        struct report_claim c[16];
-        unsigned n = 0;
-        unsigned faster = 0;
-        bool noisy = false;
-        char meas[320] = "";
-        for (unsigned s = 0; s < 3; s++) {
-            const struct stats *bg = &res[s][G].build, *bh = &res[s][H].build,
-                               *bb = &res[s][B].build;
-            faster += figures_at_least(figures_ratio(bb->median, bg->median), 1.0,
-                                       figures_noise(bb) + figures_noise(bg), &noisy);
-            faster += figures_at_least(figures_ratio(bb->median, bh->median), 1.0,
-                                       figures_noise(bb) + figures_noise(bh), &noisy);
-            snprintf(meas + strlen(meas), sizeof meas - strlen(meas),
-                     "%s%s: grid %.0f, hgrid %.0f, bih %.0f ms", s ? "; " : "",
-                     figures_scenes[s], bg->median, bh->median, bb->median);
-        }
-        report_claim_set(&c[n++],
-              figures_unless_noisy(faster == 6 ? REPORT_HOLDS
-                                   : faster > 0 ? REPORT_PARTLY : REPORT_NOT,
-                                   noisy),
-              "build: both grids build faster than BIH",
-              "holds if t(bih build)/t(grid build) >= 1 and the same for hgrid on all 3 "
-              "scenes; partly if in some of the 6 comparisons",
-              "%s", meas);
-        noisy = false;
-        double fb = figures_ratio(res[2][B].build.median, res[2][G].build.median);
-        bool huge = figures_at_least(fb, 2.0,
-                                     2 * (figures_noise(&res[2][B].build) +
-                                          figures_noise(&res[2][G].build)),
-                                     &noisy);
-        report_claim_set(&c[n++],
-              figures_unless_noisy(huge ? REPORT_HOLDS : fb > 1 ? REPORT_PARTLY : REPORT_NOT,
-                                   noisy),
-              "build, forest: a huge difference in favour of the grid",
-              "holds if bih's build takes >= 2x the grid's on forest; partly if longer at all",
-              "bih / grid build on forest: %.2fx", fb);
-        n += fig6_render_claims(rd, rn, "measured", &c[n]);
-        n += fig6_render_claims(md, zero, "modelled", &c[n]);
-        double tg = res[2][G].build.median + rd[2][G], tb = res[2][B].build.median + rd[2][B];
-        double tn = figures_ratio(0.5 * (res[2][G].build.q3 - res[2][G].build.q1 +
-                                         res[2][G].render.q3 - res[2][G].render.q1),
-                                  tg) +
-                    figures_ratio(0.5 * (res[2][B].build.q3 - res[2][B].build.q1 +
-                                         res[2][B].render.q3 - res[2][B].render.q1),
-                                  tb);
-        noisy = false;
-        bool slower = figures_at_least(figures_ratio(tb, tg), 1.0, tn, &noisy);
-        report_claim_set(&c[n++], figures_unless_noisy(slower ? REPORT_HOLDS : REPORT_NOT, noisy),
-              "time to image, forest: BIH's slow build makes it slower than the uniform grid",
-              "holds if tti(bih) / tti(grid) >= 1 on forest",
-              "forest tti: grid %.1f, bih %.1f ms", tg, tb);
-        bool same = true;
-        for (unsigned s = 0; s < 2; s++) {
-            double a = res[s][G].build.median + rd[s][G] - res[s][B].build.median - rd[s][B];
-            double b = rd[s][G] - rd[s][B];
-            same = same && ((a < 0) == (b < 0));
-        }
-        report_claim_set(&c[n++], same ? REPORT_HOLDS : REPORT_NOT,
-              "time to image, spherebox and eye: the same order as the render times",
-              "holds if grid vs bih orders the same by tti as by render time on both scenes",
-              "%s", same ? "same order on both" : "the order flips on at least one scene");
-        struct figures_text why = {0};
-        figures_cat(&why, "Render-time claims are judged twice: measured on this CPU and "
-                          "modelled for the Cell (grid, hgrid, bih only). ");
-        bool failed_build = c[0].verdict == REPORT_NOT || c[0].verdict == REPORT_PARTLY;
-        bool failed_sb = c[2].verdict == REPORT_NOT || c[2].verdict == REPORT_PARTLY;
-        if (failed_build)
-            figures_cat(&why, "The builds do not order as on the PPU: this BIH build is a "
-                              "streamlined single-thread partition by box centres, while the "
-                              "grid builds insert every triangle into each cell it overlaps "
-                              "(and hgrid builds sub-grids on top). ");
-        if (failed_sb && c[7].verdict == REPORT_HOLDS)
-            figures_cat(&why, "On spherebox the cost model, which charges the Cell's DMA and "
-                              "atomic latencies, keeps the grids ahead of BIH, but on this CPU "
-                              "the packet tracer is not slower: caches hide much of what its "
-                              "incoherent secondary packets would wait for on an SPE. ");
-        else if (failed_sb)
-            figures_cat(&why, "On spherebox neither this CPU nor the cost model puts the "
-                              "grids clearly ahead of BIH at this depth. ");
-        report_claims(&r, c, n, figures_str(&why));
-        figures_text_free(&why);
-        static const char *const files[] = {"fig6_build_render_tti.csv",
-                                            "fig6_build_render_tti.json",
-                                            "fig6_build_render_tti.png",
-                                            "fig6_build_render_tti.svg"};
-        report_files(&r, files, 4);
-        st = report_end(&r, e);
+        struct table t = {fig6_cols, sizeof fig6_cols / sizeof fig6_cols[0], s->rows,
+                          sizeof *s->rows, FIG6_ROWS};
+        cJSON *j = figures_json(f, "fig6", "build time, render time and time-to-image, 3 scenes "
+                                           "x 5 tracers, depth 9");
+        cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
+        st = figures_emit(f, "fig6_build_render_tti", &t, j, e);
     }
-    free(res);
+    if (st == ERR_OK)
+        st = fig6_plot(f, e);
+    if (st == ERR_OK)
+        st = fig6_report(f, s, c, n, e);
+    for (unsigned i = 0; i < FIG6_ROWS; i++)
+        samples_free(&s->rows[i].tti);
+    points_free(&s->ps);
+    for (unsigned i = FIG6_ROWS; i-- > 0;)
+        run_teardown(&s->su[i]);
+    free(s);
     return st;
 }
 
 /* ---- Fig. 8 ------------------------------------------------------------ */
 
-struct fig8_cell {
-    struct stats render;
-    double modelled_ms;
-    uint64_t rays;
-    double lanes; /* packet tracers: active share of lanes over all depths; else -1 */
+enum { FIG8_ROWS = FIG8_DEPTHS * FIGURES_NTRACERS };
+
+struct fig8 {
+    struct point_set ps; /* point d * FIGURES_NTRACERS + t */
+    struct fig8_row rows[FIG8_ROWS]; /* tracer by tracer: each plotted series unbroken */
 };
 
-/* t[d]: times over depth; fills rise4 (t(9)/t(4)), rise0 (t(9)/t(0)), steps (rises 4->9). */
-static void slope(const double *t, double *rise4, double *rise0, unsigned *steps)
+static unsigned fig8_judge(void *arg, struct report_claim *c)
 {
-    *rise4 = figures_ratio(t[9], t[4]);
-    *rise0 = figures_ratio(t[9], t[0]);
-    *steps = 0;
-    for (unsigned d = 4; d < 9; d++)
-        *steps += t[d + 1] > t[d];
+    struct fig8 *s = arg;
+    for (unsigned i = 0; i < FIG8_ROWS; i++)
+        s->rows[i].ms = s->ps.p[s->rows[i].point].ms;
+    return judge_fig8(s->rows, FIG8_ROWS, c);
 }
 
-/* Fig. 8's claims on times t[tracer][depth] with their noise nz (zero for
- * modelled times). */
-static unsigned fig8_claims(double t[FIGURES_NTRACERS][FIG8_DEPTHS],
-                            double nz[FIGURES_NTRACERS][FIG8_DEPTHS], const char *kind,
-                            struct report_claim *c)
+/* Counts of each row from its first timed render. */
+static void fig8_facts(struct fig8 *s)
 {
-    enum { G, H, B };
-    double r4[3], r0[3], n4[3], n0[3];
-    unsigned steps[3];
-    for (unsigned k = 0; k < 3; k++) {
-        slope(t[k], &r4[k], &r0[k], &steps[k]);
-        n4[k] = nz[k][9] + nz[k][4];
-        n0[k] = nz[k][9] + nz[k][0];
+    for (unsigned i = 0; i < FIG8_ROWS; i++) {
+        struct fig8_row *r = &s->rows[i];
+        const struct figures_point *p = &s->ps.p[r->point];
+        r->modelled_ms = p->modelled_cell_ms >= 0 ? p->modelled_cell_ms : (double)NAN;
+        r->rays = p->ctr.rays;
+        uint64_t active = 0, total = 0;
+        for (unsigned k = 0; k <= r->depth; k++) {
+            active += p->ctr.lanes_active_per_depth[k];
+            total += p->ctr.lanes_total_per_depth[k];
+        }
+        r->lane_share = total ? (double)active / (double)total : (double)NAN;
     }
-    char text[256];
-    unsigned n = 0;
-    bool noisy = false;
-    snprintf(text, sizeof text, "%s: from depth 4 on, the grids' render times are stable",
-             kind);
-    bool g = !figures_at_least(r4[G], 1.15, n4[G], &noisy);
-    bool h = !figures_at_least(r4[H], 1.15, n4[H], &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(both(g, h), noisy), text,
-          "t(9) / t(4) < 1.15 (the rays added past depth 4 cost little); holds for both "
-          "grids, partly for one",
-          "t(9)/t(4): grid %.3f, hgrid %.3f", r4[G], r4[H]);
-    unsigned fg = r4[G] > r4[H] ? G : H;
-    snprintf(text, sizeof text,
-             "%s: BIH's time increases with every additional recursion step", kind);
-    noisy = false;
-    bool steeper = figures_at_least(r4[B] - r4[fg], 0.05, n4[B] + n4[fg], &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(both(steps[B] >= 4, steeper), noisy), text,
-          "bih's time rises in >= 4 of the 5 steps 4->9, and its t(9)/t(4) exceeds both "
-          "grids' by >= 0.05; holds if both, partly if one",
-          "bih rises in %u of 5 steps; t(9)/t(4) bih %.3f vs grids <= %.3f", steps[B], r4[B],
-          r4[fg]);
-    snprintf(text, sizeof text, "%s: depth costs BIH more than the uniform grid (0 -> 9)",
-             kind);
-    noisy = false;
-    double rel = figures_ratio(r0[B], r0[G]);
-    bool more = figures_at_least(rel, 1.10, n0[B] + n0[G], &noisy);
-    report_claim_set(&c[n++], figures_unless_noisy(more ? REPORT_HOLDS
-                                        : rel > 1 ? REPORT_PARTLY : REPORT_NOT,
-                                        noisy),
-          text, "holds if bih's t(9)/t(0) >= 1.10 x grid's; partly if larger at all",
-          "t(9)/t(0): bih %.2f, grid %.2f", r0[B], r0[G]);
-    return n;
+}
+
+static const struct col fig8_cols[] = {
+    TABLE_COL("tracer", COL_TEXT, struct fig8_row, tracer),
+    TABLE_COL("depth", COL_UNSIGNED, struct fig8_row, depth),
+    TABLE_COL("render_ms", COL_SAMPLES, struct fig8_row, ms),
+    TABLE_COL("modelled_cell_ms", COL_NUM, struct fig8_row, modelled_ms),
+    TABLE_COL("rays", COL_UINT, struct fig8_row, rays),
+    TABLE_COL("lane_utilisation", COL_NUM, struct fig8_row, lane_share),
+};
+
+static enum err_status fig8_plot(struct figures_ctx *f, struct err *e)
+{
+    struct figures_text gp = {0};
+    figures_cat(&gp,
+                FIGURES_GP_CSV
+                "set multiplot layout 1,2 title 'Fig. 8: spherebox, %ux%u, render time over "
+                "recursion depth'\nset xlabel 'maximum recursion depth (0 = ray casting)'\n"
+                "set xtics 1\nset xrange [-0.3:9.3]\nset grid\nset key top left font ',9'\n"
+                "set yrange [0:*]\n",
+                f->width, f->height);
+    figures_cat(&gp, "set title 'measured on this CPU, %u workers (medians, %.0f %% intervals)'\n"
+                     "set ylabel 'render time (ms)'\nplot ",
+                f->workers, 100 * PAIRED_LEVEL);
+    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+        figures_cat(&gp,
+                    "%sdatafile using 'depth':(strcol('tracer') eq '%s' ? "
+                    "column('render_ms_median') : NaN):'render_ms_lo':'render_ms_hi' with "
+                    "yerrorlines lw 2 pt %u lc rgb '%s' title '%s'",
+                    t ? ", " : "", figures_tracers[t], 5 + 2 * t,
+                    figures_colour(figures_tracers[t]), figures_label(figures_tracers[t]));
+    figures_cat(&gp, "\nset title 'modelled Cell time, %u SPEs (cost model)'\n"
+                     "set ylabel 'modelled render time (ms)'\nplot ",
+                f->spes);
+    for (unsigned t = 0; t < 3; t++)
+        figures_cat(&gp,
+                    "%sdatafile using 'depth':(strcol('tracer') eq '%s' ? "
+                    "column('modelled_cell_ms') : NaN) with linespoints dt 2 lw 2 pt %u "
+                    "lc rgb '%s' title '%s (modelled)'",
+                    t ? ", " : "", figures_tracers[t], 5 + 2 * t,
+                    figures_colour(figures_tracers[t]), figures_label(figures_tracers[t]));
+    figures_cat(&gp, "\nunset multiplot\n");
+    return plot(f, "fig8_depth", &gp, e);
+}
+
+static const struct fig8_row *fig8_at(const struct fig8 *s, unsigned t, unsigned d)
+{
+    return &s->rows[t * FIG8_DEPTHS + d];
+}
+
+static void fig8_table(struct report_section *r, const struct fig8 *s)
+{
+    fprintf(r->f, "Measured: median [%.0f %% interval] of the rounds; modelled: the cost "
+                  "model.\n\n| depth | rays |",
+            100 * PAIRED_LEVEL);
+    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+        fprintf(r->f, " %s ms |", figures_label(figures_tracers[t]));
+    for (unsigned t = 0; t < 3; t++)
+        fprintf(r->f, " %s modelled ms |", figures_label(figures_tracers[t]));
+    fprintf(r->f, " BIH active lanes |\n|---|---|");
+    for (unsigned t = 0; t < FIGURES_NTRACERS + 3 + 1; t++)
+        fprintf(r->f, "---|");
+    fputs("\n", r->f);
+    char a[96];
+    for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
+        fprintf(r->f, "| %u | %llu |", d, (unsigned long long)fig8_at(s, 0, d)->rays);
+        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+            fprintf(r->f, " %s |", est_text(&fig8_at(s, t, d)->ms, "%.1f", a, sizeof a));
+        for (unsigned t = 0; t < 3; t++)
+            fprintf(r->f, " %.1f |", fig8_at(s, t, d)->modelled_ms);
+        fprintf(r->f, " %.1f %% |\n", 100 * fig8_at(s, 2, d)->lane_share);
+    }
+    fputs("\n", r->f);
+}
+
+static enum err_status fig8_report(struct figures_ctx *f, const struct fig8 *s,
+                                   const struct report_claim *c, unsigned n, struct err *e)
+{
+    struct report_section r;
+    enum err_status st = section_begin(f, &r, "fig8",
+                                       "Fig. 8: render time over recursion depth (spherebox)",
+                                       "scene spherebox, depth 0..9", e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§4.3",
+                 "Starting at a depth of four, the render times for the grids are stable [...] "
+                 "The few additional rays don't influence the rendering very much. For the "
+                 "BIH-ray tracer the times increase for every additional recursion step, which "
+                 "indicates a bad efficiency for the ray packets from a recursion depth of 3 "
+                 "upwards.");
+    report_image(&r, "fig8_depth.png", "Fig. 8");
+    fig8_table(&r, s);
+    const struct fig8_row *g4 = fig8_at(s, 0, 4), *g9 = fig8_at(s, 0, 9),
+                          *b0 = fig8_at(s, 2, 0), *b9 = fig8_at(s, 2, 9);
+    char why[768];
+    snprintf(why, sizeof why,
+             "From depth 4 to 9 the image gains %.1f %% more rays, which bounds what a tracer "
+             "whose cost follows its rays should add. BIH's active lanes fall from %.1f %% "
+             "(primary rays only) to %.1f %% over all depths at depth 9: packets of secondary "
+             "rays carry mostly idle lanes; %s",
+             100 * (figures_ratio((double)g9->rays, (double)g4->rays) - 1), 100 * b0->lane_share,
+             100 * b9->lane_share,
+             verdict_is(&c[1], REPORT_HOLDS) ? "and its measured time keeps rising as the paper saw."
+             : verdict_is(&c[1], REPORT_NOISE)
+                 ? "whether its measured time keeps rising is still undecided after the most "
+                   "rounds this run allows."
+             : verdict_is(&c[4], REPORT_HOLDS)
+                 ? "the modelled Cell time shows the paper's rise, but on this CPU the idle lanes "
+                   "cost less and the measured time does not keep rising."
+                 : "yet neither the measured nor the modelled time keeps rising at every step "
+                   "here.");
+    return section_end(&r, c, n, why, "fig8_depth", e);
 }
 
 enum err_status figures_fig8(struct figures_ctx *f, struct err *e)
 {
-    struct fig8_cell(*res)[FIG8_DEPTHS] = calloc(FIGURES_NTRACERS, sizeof *res);
-    if (!res)
+    struct fig8 *s = calloc(1, sizeof *s);
+    if (!s)
         return set_fail(e);
     struct run_setup su[FIGURES_NTRACERS];
     memset(su, 0, sizeof su);
-    enum err_status st = run_setup(FIG8_SCENE, NULL, figures_tracers[0], &f->cli->desc, &su[0], e);
+    enum err_status st = points_alloc(&s->ps, FIG8_ROWS, e);
+    if (st == ERR_OK)
+        st = run_setup(FIG8_SCENE, NULL, figures_tracers[0], &f->cli->desc, &su[0], e);
     for (unsigned t = 1; st == ERR_OK && t < FIGURES_NTRACERS; t++)
         st = run_setup_same_scene(&su[0], figures_tracers[t], &f->cli->desc, &su[t], e);
-    figures_begin(f, FIG8_DEPTHS * FIGURES_NTRACERS * (f->warmup + f->repeats_slow));
-    /* Every depth and tracer in one interleaved run: a burst of load on the
-     * machine then falls on all depths of a round, not on one depth's points. */
-    enum { NP = FIG8_DEPTHS * FIGURES_NTRACERS };
-    struct figures_point *pts = calloc(NP, sizeof *pts);
-    char(*labels)[48] = calloc(NP, sizeof *labels);
-    if (st == ERR_OK && (!pts || !labels))
-        st = set_fail(e);
-    for (unsigned d = 0; st == ERR_OK && d < FIG8_DEPTHS; d++)
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-            unsigned k = d * FIGURES_NTRACERS + t;
-            snprintf(labels[k], sizeof labels[k], "%s depth %u", figures_tracers[t], d);
-            pts[k].label = labels[k];
-            pts[k].setup = &su[t];
-            pts[k].opts = figures_opts(f, d);
-        }
-    if (st == ERR_OK)
-        st = figures_time(f, pts, NP, f->repeats_slow, e);
-    for (unsigned d = 0; st == ERR_OK && d < FIG8_DEPTHS; d++)
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-            const struct figures_point *p = &pts[d * FIGURES_NTRACERS + t];
-            struct fig8_cell *c = &res[t][d];
-            c->render = p->render;
-            c->modelled_ms = p->modelled_cell_ms;
-            c->rays = p->ctr.rays;
-            uint64_t a = 0, tot = 0;
-            for (unsigned k = 0; k <= d; k++) {
-                a += p->ctr.lanes_active_per_depth[k];
-                tot += p->ctr.lanes_total_per_depth[k];
-            }
-            c->lanes = tot ? (double)a / (double)tot : -1.0;
-        }
-    for (unsigned k = 0; pts && k < NP; k++)
-        figures_point_free(&pts[k]);
-    free(pts);
-    free(labels);
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-        run_teardown(&su[FIGURES_NTRACERS - 1 - t]);
-    struct results_file csv;
-    if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "fig8_depth.csv",
-                              "tracer,tracer_index,label,depth,render_ms,render_ms_q1,"
-                              "render_ms_q3,render_ms_min,render_ms_max,repeats,rays,"
-                              "ns_per_ray,lane_utilisation,modelled_cell_ms,modelled_spes",
-                              e);
-    cJSON *j = figures_json(f, "fig8", "render time over recursion depth 0..9, spherebox");
-    cJSON_AddStringToObject(j, "scene", FIG8_SCENE);
-    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
-    /* Rows tracer by tracer, so each plotted series is one unbroken run. */
+    figures_begin(f, figures_time_steps(f, FIG8_ROWS));
+    /* Every depth and tracer in the same rounds: a burst of load on the
+     * machine then falls on all depths of a round, not on one depth. */
     for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++)
         for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
-            const struct fig8_cell *c = &res[t][d];
-            fprintf(csv.f, "%s,%u,%s,%u,", figures_tracers[t], t,
-                    figures_label(figures_tracers[t]), d);
-            csv_stats(csv.f, &c->render);
-            fprintf(csv.f, ",%llu,%.2f,", (unsigned long long)c->rays,
-                    figures_ratio(c->render.median * 1e6, (double)c->rays));
-            if (c->lanes >= 0)
-                fprintf(csv.f, "%.4f", c->lanes);
-            fprintf(csv.f, ",");
-            csv_modelled(csv.f, c->modelled_ms);
-            fprintf(csv.f, ",%u\n", f->spes);
-            cJSON *o = cJSON_CreateObject();
-            cJSON_AddStringToObject(o, "tracer", figures_tracers[t]);
-            cJSON_AddNumberToObject(o, "depth", d);
-            cJSON_AddItemToObject(o, "render_ms", stats_json(&c->render));
-            cJSON_AddNumberToObject(o, "rays", (double)c->rays);
-            results_json_number_or_null(o, "modelled_cell_ms", c->modelled_ms);
-            if (c->lanes >= 0)
-                cJSON_AddNumberToObject(o, "lane_utilisation", c->lanes);
-            cJSON_AddItemToArray(rows, o);
+            unsigned k = d * FIGURES_NTRACERS + t;
+            s->rows[t * FIG8_DEPTHS + d] =
+                (struct fig8_row){.tracer = figures_tracers[t], .depth = d, .point = (int)k};
+            snprintf(s->ps.label[k], sizeof s->ps.label[k], "%s depth %u", figures_tracers[t], d);
+            s->ps.p[k].setup = &su[t];
+            s->ps.p[k].opts = figures_opts(f, d);
         }
     if (st == ERR_OK)
-        st = results_close(&csv, e);
+        st = figures_time(f, s->ps.p, s->ps.n, e);
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned n = 0;
+    if (st == ERR_OK) {
+        fig8_facts(s);
+        st = figures_decide(f, s->ps.p, s->ps.n, fig8_judge, s, c, &n, e);
+    }
+    if (st == ERR_OK) {
+        struct table t = {fig8_cols, sizeof fig8_cols / sizeof fig8_cols[0], s->rows,
+                          sizeof *s->rows, FIG8_ROWS};
+        cJSON *j = figures_json(f, "fig8", "render time over recursion depth 0..9, spherebox");
+        cJSON_AddStringToObject(j, "scene", FIG8_SCENE);
+        st = figures_emit(f, "fig8_depth", &t, j, e);
+    }
     if (st == ERR_OK)
-        st = results_json_write(f->dir, "fig8_depth.json", j, e);
-    cJSON_Delete(j);
-    if (st == ERR_OK) {
-        struct figures_text gp = {0};
-        figures_cat(&gp,
-                    FIGURES_GP_CSV
-                    "set multiplot layout 1,2 title 'Fig. 8: spherebox, %ux%u, render time over "
-                    "recursion depth'\nset xlabel 'maximum recursion depth (0 = ray casting)'\n"
-                    "set xtics 1\nset xrange [-0.3:9.3]\nset grid\nset key top left font ',9'\n"
-                    "set yrange [0:*]\n",
-                    f->width, f->height);
-        figures_cat(&gp, "set title 'measured on this CPU, %u workers (min-max bars)'\n"
-                         "set ylabel 'render time (ms)'\nplot ",
-                    f->workers);
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-            figures_cat(&gp,
-                        "%sdatafile using 'depth':(strcol('tracer') eq '%s' ? "
-                        "column('render_ms') : NaN):'render_ms_min':'render_ms_max' with "
-                        "yerrorlines lw 2 pt %u lc rgb '%s' title '%s'",
-                        t ? ", " : "", figures_tracers[t], 5 + 2 * t,
-                        figures_colour(figures_tracers[t]), figures_label(figures_tracers[t]));
-        figures_cat(&gp, "\nset title 'modelled Cell time, %u SPEs (cost model)'\n"
-                         "set ylabel 'modelled render time (ms)'\nplot ",
-                    f->spes);
-        for (unsigned t = 0; t < 3; t++)
-            figures_cat(&gp,
-                        "%sdatafile using 'depth':(strcol('tracer') eq '%s' ? "
-                        "column('modelled_cell_ms') : NaN) with linespoints dt 2 lw 2 pt %u "
-                        "lc rgb '%s' title '%s (modelled)'",
-                        t ? ", " : "", figures_tracers[t], 5 + 2 * t,
-                        figures_colour(figures_tracers[t]), figures_label(figures_tracers[t]));
-        figures_cat(&gp, "\nunset multiplot\n");
-        st = plot(f, "fig8_depth", "fig8_depth.csv", &gp, e);
-    }
-    struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640];
-        figures_run_line(f, "scene spherebox, depth 0..9", run_line, sizeof run_line);
-        st = report_begin(&r, f->dir, "fig8",
-                          "Fig. 8: render time over recursion depth (spherebox)", run_line, e);
-    }
-    if (st == ERR_OK) {
-        report_quote(&r, "§4.3",
-                     "Starting at a depth of four, the render times for the grids are stable "
-                     "[...] The few additional rays don't influence the rendering very much. "
-                     "For the BIH-ray tracer the times increase for every additional recursion "
-                     "step, which indicates a bad efficiency for the ray packets from a "
-                     "recursion depth of 3 upwards.");
-        report_image(&r, "fig8_depth.png", "Fig. 8");
-        fprintf(r.f, "Measured: median [q1-q3] of the repeats; modelled: the cost model.\n\n"
-                     "| depth | rays |");
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-            fprintf(r.f, " %s ms |", figures_label(figures_tracers[t]));
-        for (unsigned t = 0; t < 3; t++)
-            fprintf(r.f, " %s modelled ms |", figures_label(figures_tracers[t]));
-        fprintf(r.f, " BIH active lanes |\n|---|---|");
-        for (unsigned t = 0; t < FIGURES_NTRACERS + 3 + 1; t++)
-            fprintf(r.f, "---|");
-        fputs("\n", r.f);
-        for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
-            fprintf(r.f, "| %u | %llu |", d, (unsigned long long)res[0][d].rays);
-            for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-                fprintf(r.f, " %.1f [%.1f-%.1f] |", res[t][d].render.median,
-                        res[t][d].render.q1, res[t][d].render.q3);
-            for (unsigned t = 0; t < 3; t++)
-                fprintf(r.f, " %.1f |", res[t][d].modelled_ms);
-            fprintf(r.f, " %.1f %% |\n", 100 * res[2][d].lanes);
-        }
-        fputs("\n", r.f);
-        double tm[FIGURES_NTRACERS][FIG8_DEPTHS], tmod[FIGURES_NTRACERS][FIG8_DEPTHS];
-        double nz[FIGURES_NTRACERS][FIG8_DEPTHS], zero[FIGURES_NTRACERS][FIG8_DEPTHS];
-        memset(zero, 0, sizeof zero);
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-            for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
-                tm[t][d] = res[t][d].render.median;
-                nz[t][d] = figures_noise(&res[t][d].render);
-                tmod[t][d] = res[t][d].modelled_ms;
-            }
-        struct report_claim c[8];
-        unsigned n = fig8_claims(tm, nz, "measured", c);
-        n += fig8_claims(tmod, zero, "modelled", c + n);
-        double added = figures_ratio((double)res[0][9].rays, (double)res[0][4].rays) - 1;
-        char why[640];
-        snprintf(why, sizeof why,
-                 "From depth 4 to 9 the image gains %.1f %% more rays, which bounds what a "
-                 "tracer whose cost follows its rays should add. BIH's active lanes fall from "
-                 "%.1f %% (primary rays only) to %.1f %% over all depths at depth 9: packets "
-                 "of secondary rays carry mostly idle lanes; %s",
-                 100 * added, 100 * res[2][0].lanes, 100 * res[2][9].lanes,
-                 c[1].verdict == REPORT_HOLDS
-                     ? "and its measured time keeps rising as the paper saw."
-                 : c[1].verdict == REPORT_NOISE
-                     ? "whether its measured time keeps rising is within the noise of this run."
-                 : c[4].verdict == REPORT_HOLDS
-                     ? "the modelled Cell time shows the paper's rise, but on this CPU the idle "
-                       "lanes cost less and the measured time does not keep rising."
-                     : "yet neither the measured nor the modelled time keeps rising at every "
-                       "step here.");
-        report_claims(&r, c, n, why);
-        static const char *const files[] = {"fig8_depth.csv", "fig8_depth.json",
-                                            "fig8_depth.png", "fig8_depth.svg"};
-        report_files(&r, files, 4);
-        st = report_end(&r, e);
-    }
-    free(res);
+        st = fig8_plot(f, e);
+    if (st == ERR_OK)
+        st = fig8_report(f, s, c, n, e);
+    points_free(&s->ps);
+    for (unsigned t = FIGURES_NTRACERS; t-- > 0;)
+        run_teardown(&su[t]);
+    free(s);
     return st;
 }
 
 /* ---- Table 1 ----------------------------------------------------------- */
+
+/* One pattern of the table as emitted. */
+struct table1_line {
+    const char *pattern, *column, *method;
+    unsigned index;
+    double modelled_cycles, modelled_ns, modelled_run_cycles, swc_hit_rate;
+    struct samples ns; /* measured per load, a repeat each */
+};
+
+static const struct col table1_cols[] = {
+    TABLE_COL("pattern", COL_TEXT, struct table1_line, pattern),
+    TABLE_COL("index", COL_UNSIGNED, struct table1_line, index),
+    TABLE_COL("paper_column", COL_TEXT, struct table1_line, column),
+    TABLE_COL("modelled_cycles", COL_NUM, struct table1_line, modelled_cycles),
+    TABLE_COL("modelled_ns", COL_NUM, struct table1_line, modelled_ns),
+    TABLE_COL("modelled_run_cycles", COL_NUM, struct table1_line, modelled_run_cycles),
+    TABLE_COL("measured_ns", COL_SAMPLES, struct table1_line, ns),
+    TABLE_COL("swc_hit_rate", COL_NUM, struct table1_line, swc_hit_rate),
+    TABLE_COL("method", COL_TEXT, struct table1_line, method),
+};
+
+/* The judge's rows: the methods its rules name, from the table's patterns. */
+static void table1_judge_rows(const struct table1_line *l, struct table1_load_row *r)
+{
+    static const struct {
+        enum table1_method_id id;
+        enum table1_pattern pattern;
+    } map[T1_METHODS] = {
+        {T1_DMA_SYNC, TABLE1_dma_sync},       {T1_DMA_ASYNC, TABLE1_dma_async},
+        {T1_ATOMIC_SYNC, TABLE1_atomic_sync}, {T1_ATOMIC_ASYNC, TABLE1_atomic_async},
+        {T1_CACHE_HOT, TABLE1_swc_hot},       {T1_CACHE_COLD, TABLE1_swc},
+    };
+    for (unsigned i = 0; i < T1_METHODS; i++) {
+        const struct table1_line *x = &l[map[i].pattern];
+        r[map[i].id] = (struct table1_load_row){.method = x->pattern,
+                                                .paper_cycles = x->modelled_cycles,
+                                                .modelled_cycles = x->modelled_cycles,
+                                                .ns = x->ns};
+    }
+}
+
+static enum err_status table1_plot(struct figures_ctx *f, const struct table1_result *t,
+                                   struct err *e)
+{
+    struct figures_text gp = {0};
+    figures_cat(&gp,
+                FIGURES_GP_CSV
+                "set title 'Table 1: cost of one 8-byte load from main memory (%s, %zu MiB "
+                "buffer)'\nset ylabel 'ns per load (log scale)'\nset logscale y\nset grid ytics\n"
+                "set xrange [-0.6:%u.6]\nset key below\nset xtics rotate by -20 nomirror\n",
+                t->cpu, t->opts.bytes >> 20, TABLE1_NPATTERNS - 1);
+    figures_cat(&gp,
+                "plot datafile using ($2-0.12):'modelled_ns':xtic(3) with points pt 5 ps 1.6 "
+                "lc rgb '#1f77b4' title 'modelled: Cell SPE (paper Table 1 cycles at 3.2 GHz)', "
+                "'' using ($2+0.12):'measured_ns_median':'measured_ns_lo':'measured_ns_hi' with "
+                "yerrorbars pt 7 ps 1.6 lw 1.5 lc rgb '#d62728' title 'measured: this CPU "
+                "through the cellrt runtime (median, %.0f %% interval)'\n",
+                100 * PAIRED_LEVEL);
+    return plot(f, "table1_load_costs", &gp, e);
+}
+
+static enum err_status table1_text(struct figures_ctx *f, const struct table1_result *t,
+                                   struct err *e)
+{
+    struct results_file txt;
+    enum err_status st = results_open(&txt, f->dir, "table1_load_costs.txt", e);
+    if (st != ERR_OK)
+        return st;
+    struct provenance pv;
+    char line[1024];
+    provenance_get(&pv);
+    provenance_line(&pv, line, sizeof line);
+    fprintf(txt.f, "# %s\n\n", line);
+    table1_print(t, txt.f);
+    return results_close(&txt, e);
+}
+
+static enum err_status table1_report(struct figures_ctx *f, const struct table1_result *t,
+                                     const struct table1_line *l, const struct report_claim *c,
+                                     unsigned n, struct err *e)
+{
+    struct report_section r;
+    char extra[200];
+    snprintf(extra, sizeof extra,
+             "%zu MiB buffer, %u loads per pattern, %u repeats in alternating pattern order, "
+             "1 worker",
+             t->opts.bytes >> 20, t->opts.loads, t->opts.repeats);
+    enum err_status st = section_begin(f, &r, "table1",
+                                       "Table 1: cost of loading 8 bytes from main memory",
+                                       extra, e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§3.4, Table 1",
+                 "This operation implements a high priority, 128 Byte load in about 200 - 300 "
+                 "processor cycles, opposed to at least 800 - 900 cycles latency needed for a "
+                 "standard DMA access. [...] By using an asynchronous atomic load, the latency "
+                 "can be minimized without the need of a software managed cache.");
+    fprintf(r.f, "The modelled half is the cost model's constants, which are the paper's "
+                 "Table 1, so it matches the paper by construction; the verdicts read the "
+                 "measured half, as ratios of patterns measured in the same repeat.%s\n\n",
+            f->quick ? " **--quick: the 4 MiB buffer fits in this CPU's caches, so the measured "
+                       "half says little about main memory.**"
+                     : "");
+    report_image(&r, "table1_load_costs.png", "Table 1");
+    fprintf(r.f, "| pattern | paper cycles (modelled) | modelled ns @3.2 GHz | measured ns "
+                 "[interval] |\n|---|---|---|---|\n");
+    char a[96];
+    for (unsigned p = 0; p < TABLE1_NPATTERNS; p++)
+        fprintf(r.f, "| %s | %.0f | %.1f | %s |\n", l[p].column, l[p].modelled_cycles,
+                l[p].modelled_ns, est_text(&l[p].ns, "%.1f", a, sizeof a));
+    fputs("\n", r.f);
+    char why[512];
+    snprintf(why, sizeof why,
+             "On a CPU an atomic line load and a DMA are both ordinary loads through the same "
+             "caches, so what the Cell's atomic unit bought (priority and a short path) %s; "
+             "keeping %u loads in flight, the asynchronous patterns, is what hides latency "
+             "here.",
+             verdict_is(&c[0], REPORT_HOLDS)     ? "shows here as well"
+             : verdict_is(&c[0], REPORT_PARTLY) ? "shows only weakly here"
+                                                 : "does not exist here",
+             TABLE1_INFLIGHT);
+    return section_end(&r, c, n, why, "table1_load_costs", e);
+}
 
 enum err_status figures_table1(struct figures_ctx *f, struct err *e)
 {
@@ -991,546 +953,368 @@ enum err_status figures_table1(struct figures_ctx *f, struct err *e)
         table1_opts_quick(&o);
     else
         table1_opts_default(&o);
-    if (f->cli->repeats)
-        o.repeats = f->cli->repeats;
+    /* Repeats are cheap here (milliseconds each): every repeat the budget
+     * allows, so no claim waits for more. */
+    o.repeats = f->max_rounds < TABLE1_MAX_REPEATS ? f->max_rounds : TABLE1_MAX_REPEATS;
     o.mode = f->cli->render.spe.dma;
     struct table1_result *t = calloc(1, sizeof *t);
+    struct table1_line l[TABLE1_NPATTERNS];
+    memset(l, 0, sizeof l);
     if (!t)
         return set_fail(e);
     figures_begin(f, 1);
     enum err_status st = table1_run(&o, t, e);
     figures_step(f, "table1");
-    struct results_file txt, csv;
-    if (st == ERR_OK)
-        st = results_open(&txt, f->dir, "table1_load_costs.txt", e);
-    if (st == ERR_OK) {
-        struct provenance pv;
-        char line[1024];
-        provenance_get(&pv);
-        provenance_line(&pv, line, sizeof line);
-        fprintf(txt.f, "# %s\n\n", line);
-        table1_print(t, txt.f);
-        st = results_close(&txt, e);
+    for (unsigned p = 0; st == ERR_OK && p < TABLE1_NPATTERNS; p++) {
+        const struct table1_row *w = &t->rows[p];
+        l[p] = (struct table1_line){w->name, w->column, w->method, p, w->modelled_cycles,
+                                    w->modelled_ns, w->modelled_run_cycles, w->swc_hit_rate,
+                                    {0}};
+        for (unsigned k = 0; k < t->opts.repeats; k++)
+            if (!samples_add(&l[p].ns, w->ns[k]))
+                st = set_fail(e);
     }
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned n = 0;
     if (st == ERR_OK) {
-        cJSON *j = table1_json(t);
-        if (!j)
-            st = set_fail(e);
-        else {
-            cJSON_AddBoolToObject(j, "quick", f->quick);
-            st = results_json_write(f->dir, "table1_load_costs.json", j, e);
-            cJSON_Delete(j);
-        }
+        struct table1_load_row jr[T1_METHODS];
+        table1_judge_rows(l, jr);
+        n = judge_table1(jr, c);
     }
     if (st == ERR_OK)
-        st = results_csv_open(&csv, f->dir, "table1_load_costs.csv",
-                              "pattern,index,paper_column,modelled_cycles,modelled_ns,"
-                              "modelled_run_cycles,measured_ns,measured_ns_min,measured_ns_max,"
-                              "swc_hit_rate,method",
-                              e);
+        st = table1_text(f, t, e);
     if (st == ERR_OK) {
-        for (unsigned p = 0; p < TABLE1_NPATTERNS; p++) {
-            const struct table1_row *w = &t->rows[p];
-            char column[64]; /* the paper's column name, without the CSV's separator */
-            snprintf(column, sizeof column, "%s", w->column);
-            for (char *q = column; *q; q++)
-                if (*q == ',')
-                    *q = ';';
-            fprintf(csv.f, "%s,%u,%s,%.0f,%.2f,%.1f,%.2f,%.2f,%.2f,%.4f,\"", w->name, p,
-                    column, w->modelled_cycles, w->modelled_ns, w->modelled_run_cycles,
-                    w->ns_median, w->ns_min, w->ns_max, w->swc_hit_rate);
-            for (const char *q = w->method; *q; q++)
-                fputc(*q == '"' ? '\'' : *q, csv.f);
-            fputs("\"\n", csv.f);
-        }
-        st = results_close(&csv, e);
+        struct table tb = {table1_cols, sizeof table1_cols / sizeof table1_cols[0], l, sizeof *l,
+                           TABLE1_NPATTERNS};
+        cJSON *j = figures_json(f, "table1", "cost of one 8-byte load from main memory, five "
+                                             "ways, modelled and measured");
+        cJSON *full = table1_json(t);
+        if (full)
+            cJSON_AddItemToObject(j, "table1", full);
+        st = figures_emit(f, "table1_load_costs", &tb, j, e);
     }
-    if (st == ERR_OK) {
-        struct figures_text gp = {0};
-        figures_cat(&gp,
-                    FIGURES_GP_CSV
-                    "set title 'Table 1: cost of one 8-byte load from main memory (%s, %zu MiB "
-                    "buffer)'\nset ylabel 'ns per load (log scale)'\nset logscale y\n"
-                    "set style fill solid 0.85 border -1\nset boxwidth 0.35\nset grid ytics\n"
-                    "set xrange [-0.6:%u.6]\nset key below\n"
-                    "set xtics rotate by -20 nomirror\n",
-                    t->cpu, o.bytes >> 20, TABLE1_NPATTERNS - 1);
-        figures_cat(&gp,
-                    "plot datafile using ($2-0.18):'modelled_ns':xtic(3) with boxes lc rgb "
-                    "'#1f77b4' title 'modelled: Cell SPE (paper Table 1 cycles at 3.2 GHz)', "
-                    "'' using ($2+0.18):'measured_ns' with boxes lc rgb '#d62728' title "
-                    "'measured: this CPU through the cellrt runtime (median)', "
-                    "'' using ($2+0.18):'measured_ns_min':(0):(column('measured_ns_max')-"
-                    "column('measured_ns_min')) with vectors nohead lc rgb 'black' "
-                    "title 'measured min-max'\n");
-        st = plot(f, "table1_load_costs", "table1_load_costs.csv", &gp, e);
-    }
-    struct report_section r;
-    if (st == ERR_OK) {
-        char run_line[640], extra[200];
-        snprintf(extra, sizeof extra, "%zu MiB buffer, %u loads per pattern, %u repeats, 1 worker",
-                 o.bytes >> 20, o.loads, o.repeats);
-        figures_run_line(f, extra, run_line, sizeof run_line);
-        st = report_begin(&r, f->dir, "table1",
-                          "Table 1: cost of loading 8 bytes from main memory", run_line, e);
-    }
-    if (st == ERR_OK) {
-        report_quote(&r, "§3.4, Table 1",
-                     "This operation implements a high priority, 128 Byte load in about 200 - "
-                     "300 processor cycles, opposed to at least 800 - 900 cycles latency needed "
-                     "for a standard DMA access. [...] By using an asynchronous atomic load, "
-                     "the latency can be minimized without the need of a software managed "
-                     "cache.");
-        fprintf(r.f, "The modelled half is the cost model's constants, which are the paper's "
-                     "Table 1, so it matches the paper by construction; the verdicts read the "
-                     "measured half.%s\n\n",
-                f->quick ? " **--quick: the 4 MiB buffer fits in this CPU's caches, so the "
-                           "measured half says little about main memory.**"
-                         : "");
-        report_image(&r, "table1_load_costs.png", "Table 1");
-        fprintf(r.f, "| pattern | paper cycles (modelled) | modelled ns @3.2 GHz | measured ns "
-                     "(min-max) |\n|---|---|---|---|\n");
-        for (unsigned p = 0; p < TABLE1_NPATTERNS; p++) {
-            const struct table1_row *w = &t->rows[p];
-            fprintf(r.f, "| %s | %.0f | %.1f | %.1f (%.1f-%.1f) |\n", w->column,
-                    w->modelled_cycles, w->modelled_ns, w->ns_median, w->ns_min, w->ns_max);
-        }
-        fputs("\n", r.f);
-        const struct table1_row *R = t->rows;
-        double as = R[TABLE1_atomic_sync].ns_median, ds = R[TABLE1_dma_sync].ns_median,
-               aa = R[TABLE1_atomic_async].ns_median, da = R[TABLE1_dma_async].ns_median,
-               sc = R[TABLE1_swc].ns_median, sh = R[TABLE1_swc_hot].ns_median;
-        double cheapest = fmin(fmin(as, ds), fmin(da, sc));
-        struct report_claim c[3];
-        report_claim_set(&c[0], as <= 0.67 * ds ? REPORT_HOLDS : as < 0.9 * ds ? REPORT_PARTLY : REPORT_NOT,
-              "a synchronous atomic line load is about half the latency of a DMA",
-              "holds if atomic sync <= 0.67 x DMA sync (paper 470 / 986 = 0.48); partly if < "
-              "0.9 x",
-              "atomic sync %.1f ns, DMA sync %.1f ns (%.2fx)", as, ds, figures_ratio(as, ds));
-        report_claim_set(&c[1], aa <= 1.1 * cheapest ? REPORT_HOLDS
-                     : aa < as / 1.5 ? REPORT_PARTLY : REPORT_NOT,
-              "the asynchronous atomic load is the cheapest way, no software cache needed",
-              "holds if atomic async is within 10 % of the cheapest of the other cold "
-              "patterns or below; partly if it is at least 1.5x faster than atomic sync",
-              "atomic async %.1f ns; cheapest other cold pattern %.1f ns", aa, cheapest);
-        report_claim_set(&c[2], sc >= 1.5 * sh ? REPORT_HOLDS : sc > sh ? REPORT_PARTLY : REPORT_NOT,
-              "the software cache's 315 cycles are a best case, higher in practice",
-              "holds if the cold software cache costs >= 1.5x the hot one; partly if more",
-              "cold %.1f ns, hot %.1f ns", sc, sh);
-        char why[512];
-        snprintf(why, sizeof why,
-                 "On a CPU an atomic line load and a DMA are both ordinary loads through the "
-                 "same caches, so what the Cell's atomic unit bought (priority and a short "
-                 "path) %s; keeping 16 loads in flight, the asynchronous patterns, is what "
-                 "hides latency here.",
-                 c[0].verdict == REPORT_HOLDS     ? "shows here as well"
-                 : c[0].verdict == REPORT_PARTLY ? "shows only weakly here"
-                                                 : "does not exist here");
-        report_claims(&r, c, 3, why);
-        static const char *const files[] = {"table1_load_costs.csv", "table1_load_costs.json",
-                                            "table1_load_costs.txt", "table1_load_costs.png",
-                                            "table1_load_costs.svg"};
-        report_files(&r, files, 5);
-        st = report_end(&r, e);
-    }
+    if (st == ERR_OK)
+        st = table1_plot(f, t, e);
+    if (st == ERR_OK)
+        st = table1_report(f, t, l, c, n, e);
+    for (unsigned p = 0; p < TABLE1_NPATTERNS; p++)
+        samples_free(&l[p].ns);
     free(t);
     return st;
 }
 
 /* ---- Ablations ---------------------------------------------------------- */
 
-/* The paper's three optimisations, then three of ours (no paper figure, 0).
- * A switch on by default is "off" in the run that flips it; one off by
- * default is "on" there. */
-#define NSWITCH 6
-#define NPAPER 3
-static const struct {
-    const char *name, *title, *counter;
-    double paper_pct; /* the paper's speed-up */
-    bool default_on;
-} switches[NSWITCH] = {
-    {"microcache", "micro-cache (3.5)", "microcache_hits", 20, true},
-    {"unroll", "loop unrolling (3.6)", "packet_tests", 10, true},
-    {"direct_secondary", "direct secondary intersection (3.7)", "direct_secondary_hits", 4, true},
-    {"block_skip", "empty-block skipping (ours)", "block_jumps", 0, false},
-    {"cell_boxes", "cell boxes (ours)", "box_culls", 0, true},
-    {"walk_on", "walk-on (ours)", "walk_ons", 0, true},
+/* The switches, named by their options: the paper's three optimisations,
+ * then three of ours. An option called "no-..." turns its optimisation
+ * off; any other turns one on (so block-skip is off by default). */
+static const struct ablation_switch {
+    enum opt_id option;
+    const char *title;
+    const char *counter; /* the count the switch changes (cell/counters.h) */
+    double paper_pct;    /* the paper's gain; NaN for ours */
+} switches[] = {
+    {OPT_NO_MICROCACHE, "micro-cache (3.5)", "microcache_hits", 20},
+    {OPT_NO_UNROLL, "loop unrolling (3.6)", "packet_tests", 10},
+    {OPT_NO_DIRECT_SECONDARY, "direct secondary intersection (3.7)", "direct_secondary_hits", 4},
+    {OPT_BLOCK_SKIP, "empty-block skipping (ours)", "block_jumps", NAN},
+    {OPT_NO_CELL_BOXES, "cell boxes (ours)", "box_culls", NAN},
+    {OPT_NO_WALK_ON, "walk-on (ours)", "walk_ons", NAN},
 };
+#define NSWITCH (sizeof switches / sizeof switches[0])
 static const char *const ablation_tracers[2] = {"grid", "hgrid"};
+/* Per scene and tracer: the defaults, then each switch flipped alone. */
+#define NVARIANT (NSWITCH + 1)
+enum { AB_GROUPS = FIGURES_NSCENES * 2, AB_ROWS = AB_GROUPS * NSWITCH };
 
-struct ablation {
-    struct stats on, off, speedup; /* speed-up % per round: off / on - 1 */
-    double mod_on, mod_off;        /* MODELLED */
-    struct spe_counters c_on, c_off;
-};
-
-static double modelled_pct(const struct ablation *a)
+static bool switch_disables(const struct ablation_switch *w)
 {
-    return 100 * (figures_ratio(a->mod_off, a->mod_on) - 1);
+    return strncmp(options_name(w->option), "no-", 3) == 0;
 }
 
-enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
+/* Whether the optimisation of w is on in d. */
+static bool optimisation_on(const struct ablation_switch *w, const struct tracer_desc *d)
 {
-    struct ablation(*res)[FIGURES_NSCENES][NSWITCH] = calloc(2, sizeof *res);
-    if (!res)
-        return set_fail(e);
-    figures_begin(f, 2 * FIGURES_NSCENES * (NSWITCH + 1) * (1 + f->warmup + f->repeats));
-    enum err_status st = ERR_OK;
-    for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++) {
-        struct scene *scene = NULL;
-        st = scene_load(figures_scenes[s], NULL, &scene, e);
-        for (unsigned t = 0; st == ERR_OK && t < 2; t++) {
-            struct run_setup su[NSWITCH + 1];
-            struct run_setup host = {.scene = scene};
-            memset(su, 0, sizeof su);
-            for (unsigned v = 0; st == ERR_OK && v <= NSWITCH; v++) {
-                struct tracer_desc d = f->cli->desc;
-                d.no_microcache = d.no_microcache || v == 1;
-                d.no_unroll = d.no_unroll || v == 2;
-                d.no_direct_secondary = d.no_direct_secondary || v == 3;
-                d.block_skip = d.block_skip || v == 4;
-                d.no_cell_boxes = d.no_cell_boxes || v == 5;
-                d.no_walk_on = d.no_walk_on || v == 6;
-                st = run_setup_same_scene(&host, ablation_tracers[t], &d, &su[v], e);
-                figures_step(f, "build");
-            }
-            struct figures_point pts[NSWITCH + 1];
-            char labels[NSWITCH + 1][80];
-            memset(pts, 0, sizeof pts);
-            for (unsigned v = 0; st == ERR_OK && v <= NSWITCH; v++) {
-                snprintf(labels[v], sizeof labels[v], "%s on %s, %s%s", ablation_tracers[t],
-                         figures_scenes[s], !v ? "defaults"
-                                            : switches[v - 1].default_on ? "no " : "with ",
-                         v ? switches[v - 1].name : "");
-                pts[v].label = labels[v];
-                pts[v].setup = &su[v];
-                pts[v].opts = figures_opts(f, PERF_DEPTH);
-            }
-            if (st == ERR_OK)
-                st = figures_time(f, pts, NSWITCH + 1, f->repeats, e);
-            for (unsigned v = 1; st == ERR_OK && v <= NSWITCH; v++) {
-                struct ablation *a = &res[t][s][v - 1];
-                /* Which run has the optimisation on. */
-                bool flipped_off = switches[v - 1].default_on;
-                const struct figures_point *on = flipped_off ? &pts[0] : &pts[v];
-                const struct figures_point *off = flipped_off ? &pts[v] : &pts[0];
-                a->on = on->render;
-                a->off = off->render;
-                double pct[1024];
-                unsigned n = pts[v].n < 1024 ? pts[v].n : 1024;
-                for (unsigned k = 0; k < n; k++)
-                    pct[k] = 100 * (figures_ratio(off->ms[k], on->ms[k]) - 1);
-                a->speedup = stats_of(pct, n);
-                a->mod_on = on->modelled_cell_ms;
-                a->mod_off = off->modelled_cell_ms;
-                a->c_on = on->ctr;
-                a->c_off = off->ctr;
-            }
-            for (unsigned v = 0; v <= NSWITCH; v++) {
-                figures_point_free(&pts[v]);
-                run_teardown(&su[v]);
-            }
-        }
-        scene_free(scene);
+    struct tracer_desc x = *d;
+    const bool *flag = options_desc_flag(&x, w->option);
+    return flag && *flag != switch_disables(w);
+}
+
+static uint64_t counter_named(const struct spe_counters *c, const char *name)
+{
+    for (unsigned i = 0; i < counters_count(); i++)
+        if (strcmp(counters_name(i), name) == 0)
+            return counters_get(c, i);
+    return 0;
+}
+
+struct ablations {
+    struct point_set ps; /* group g's variant v: point g * NVARIANT + v */
+    struct tracer_desc desc[AB_GROUPS * NVARIANT];
+    struct run_setup su[AB_GROUPS * NVARIANT];
+    struct scene *scenes[FIGURES_NSCENES];
+    struct ablation_row rows[AB_ROWS]; /* group by group, switch by switch */
+};
+
+static unsigned ablations_judge(void *arg, struct report_claim *c)
+{
+    struct ablations *s = arg;
+    for (unsigned i = 0; i < AB_ROWS; i++) {
+        struct ablation_row *r = &s->rows[i];
+        r->on = s->ps.p[r->point_on].ms;
+        r->off = s->ps.p[r->point_off].ms;
+        samples_ratio(&r->gain_pct, &r->off, &r->on, 100.0, 1.0);
     }
-    struct results_file csv;
-    if (st == ERR_OK)
-        st = results_csv_open(
-            &csv, f->dir, "ablations.csv",
-            "tracer,label,scene,switch,group,switch_index,paper_pct,on_ms,on_ms_min,on_ms_max,"
-            "off_ms,off_ms_min,off_ms_max,repeats,speedup_pct,speedup_pct_min,speedup_pct_max,"
-            "modelled_on_cell_ms,modelled_off_cell_ms,modelled_speedup_pct,microcache_lookups_on,"
-            "microcache_hits_on,packet_tests_on,packet_tests_off,direct_secondary_hits_on,"
-            "atomic_loads_on,atomic_loads_off,dma_gets_on,dma_gets_off,block_jumps_on,"
-            "cells_stepped_on,cells_stepped_off,box_tests_on,box_culls_on,walk_ons_on",
-            e);
-    cJSON *j = figures_json(f, "ablations",
-                            "speed-up of each optimisation (off -> on), depth 9: the paper's "
-                            "three, our empty-block skipping, cell boxes and walk-on");
-    cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
-    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
-    for (unsigned t = 0; st == ERR_OK && t < 2; t++)
-        for (unsigned s = 0; s < FIGURES_NSCENES; s++)
-            for (unsigned w = 0; w < NSWITCH; w++) {
-                const struct ablation *a = &res[t][s][w];
-                fprintf(csv.f,
-                        "%s,%s,%s,%s,%u,%u,%.0f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%u,%.3f,%.3f,"
-                        "%.3f,%.3f,%.3f,%.3f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
-                        "%llu,%llu,%llu\n",
-                        ablation_tracers[t], figures_label(ablation_tracers[t]),
-                        figures_scenes[s], switches[w].name, t * FIGURES_NSCENES + s, w,
-                        switches[w].paper_pct, a->on.median, a->on.min, a->on.max,
-                        a->off.median, a->off.min, a->off.max, a->on.n, a->speedup.median,
-                        a->speedup.min, a->speedup.max, a->mod_on, a->mod_off, modelled_pct(a),
-                        (unsigned long long)a->c_on.microcache_lookups,
-                        (unsigned long long)a->c_on.microcache_hits,
-                        (unsigned long long)a->c_on.packet_tests,
-                        (unsigned long long)a->c_off.packet_tests,
-                        (unsigned long long)a->c_on.direct_secondary_hits,
-                        (unsigned long long)a->c_on.atomic_loads,
-                        (unsigned long long)a->c_off.atomic_loads,
-                        (unsigned long long)a->c_on.dma_gets,
-                        (unsigned long long)a->c_off.dma_gets,
-                        (unsigned long long)a->c_on.block_jumps,
-                        (unsigned long long)a->c_on.cells_stepped,
-                        (unsigned long long)a->c_off.cells_stepped,
-                        (unsigned long long)a->c_on.box_tests,
-                        (unsigned long long)a->c_on.box_culls,
-                        (unsigned long long)a->c_on.walk_ons);
-                cJSON *o = cJSON_CreateObject();
-                cJSON_AddStringToObject(o, "tracer", ablation_tracers[t]);
-                cJSON_AddStringToObject(o, "scene", figures_scenes[s]);
-                cJSON_AddStringToObject(o, "switch", switches[w].name);
-                cJSON_AddNumberToObject(o, "paper_pct", switches[w].paper_pct);
-                cJSON_AddItemToObject(o, "on_ms", stats_json(&a->on));
-                cJSON_AddItemToObject(o, "off_ms", stats_json(&a->off));
-                cJSON_AddItemToObject(o, "speedup_pct", stats_json(&a->speedup));
-                cJSON_AddNumberToObject(o, "modelled_on_cell_ms", a->mod_on);
-                cJSON_AddNumberToObject(o, "modelled_off_cell_ms", a->mod_off);
-                cJSON_AddNumberToObject(o, "modelled_speedup_pct", modelled_pct(a));
-                cJSON_AddItemToObject(o, "counters_on", run_counters_json(&a->c_on, 0));
-                cJSON_AddItemToObject(o, "counters_off", run_counters_json(&a->c_off, 0));
-                cJSON_AddItemToArray(rows, o);
+    return judge_ablations(s->rows, AB_ROWS, c);
+}
+
+/* The builds of every group's variants and their points. */
+static enum err_status ablations_points(struct figures_ctx *f, struct ablations *s,
+                                        struct err *e)
+{
+    enum err_status st = points_alloc(&s->ps, AB_GROUPS * NVARIANT, e);
+    for (unsigned sc = 0; st == ERR_OK && sc < FIGURES_NSCENES; sc++)
+        st = scene_load(figures_scenes[sc], NULL, &s->scenes[sc], e);
+    for (unsigned g = 0; st == ERR_OK && g < AB_GROUPS; g++) {
+        unsigned sc = g % FIGURES_NSCENES, t = g / FIGURES_NSCENES;
+        struct run_setup host = {.scene = s->scenes[sc]};
+        for (unsigned v = 0; st == ERR_OK && v < NVARIANT; v++) {
+            unsigned i = g * NVARIANT + v;
+            s->desc[i] = f->cli->desc;
+            if (v > 0) {
+                bool *flag = options_desc_flag(&s->desc[i], switches[v - 1].option);
+                *flag = !*flag;
             }
-    if (st == ERR_OK)
-        st = results_close(&csv, e);
-    if (st == ERR_OK)
-        st = results_json_write(f->dir, "ablations.json", j, e);
-    cJSON_Delete(j);
+            st = run_setup_same_scene(&host, ablation_tracers[t], &s->desc[i], &s->su[i], e);
+            figures_step(f, "build");
+            snprintf(s->ps.label[i], sizeof s->ps.label[i], "%s on %s, %s%s",
+                     ablation_tracers[t], figures_scenes[sc], v ? "flipped " : "defaults",
+                     v ? options_name(switches[v - 1].option) : "");
+            s->ps.p[i].setup = &s->su[i];
+            s->ps.p[i].opts = figures_opts(f, PERF_DEPTH);
+        }
+    }
+    return st;
+}
+
+/* Rows: which point has each optimisation on, and its counts. */
+static void ablations_rows(struct ablations *s)
+{
+    for (unsigned g = 0; g < AB_GROUPS; g++)
+        for (unsigned w = 0; w < NSWITCH; w++) {
+            const struct ablation_switch *sw = &switches[w];
+            int base = (int)(g * NVARIANT), flipped = base + 1 + (int)w;
+            bool on_by_default = optimisation_on(sw, &s->desc[base]);
+            int on = on_by_default ? base : flipped, off = on_by_default ? flipped : base;
+            const struct figures_point *pon = &s->ps.p[on], *poff = &s->ps.p[off];
+            s->rows[g * NSWITCH + w] = (struct ablation_row){
+                .scene = figures_scenes[g % FIGURES_NSCENES],
+                .tracer = ablation_tracers[g / FIGURES_NSCENES],
+                .option = options_name(sw->option),
+                .title = sw->title,
+                .ours = isnan(sw->paper_pct),
+                .paper_pct = sw->paper_pct,
+                .group = g,
+                .switch_index = w,
+                .modelled_gain_pct =
+                    100 * (figures_ratio(poff->modelled_cell_ms, pon->modelled_cell_ms) - 1),
+                .counter_on = counter_named(&pon->ctr, sw->counter),
+                .counter_off = counter_named(&poff->ctr, sw->counter),
+                .counter = sw->counter,
+                .point_on = on,
+                .point_off = off,
+            };
+        }
+}
+
+static const struct col ablation_cols[] = {
+    TABLE_COL("tracer", COL_TEXT, struct ablation_row, tracer),
+    TABLE_COL("scene", COL_TEXT, struct ablation_row, scene),
+    TABLE_COL("option", COL_TEXT, struct ablation_row, option),
+    TABLE_COL("switch", COL_TEXT, struct ablation_row, title),
+    TABLE_COL("ours", COL_BOOL, struct ablation_row, ours),
+    TABLE_COL("group", COL_UNSIGNED, struct ablation_row, group),
+    TABLE_COL("switch_index", COL_UNSIGNED, struct ablation_row, switch_index),
+    TABLE_COL("paper_pct", COL_NUM, struct ablation_row, paper_pct),
+    TABLE_COL("on_ms", COL_SAMPLES, struct ablation_row, on),
+    TABLE_COL("off_ms", COL_SAMPLES, struct ablation_row, off),
+    TABLE_COL("gain_pct", COL_SAMPLES, struct ablation_row, gain_pct),
+    TABLE_COL("modelled_gain_pct", COL_NUM, struct ablation_row, modelled_gain_pct),
+    TABLE_COL("counter", COL_TEXT, struct ablation_row, counter),
+    TABLE_COL("counter_on", COL_UINT, struct ablation_row, counter_on),
+    TABLE_COL("counter_off", COL_UINT, struct ablation_row, counter_off),
+};
+
+static enum err_status ablations_plot(struct figures_ctx *f, struct err *e)
+{
     static const char *const colours[NSWITCH] = {"#1f77b4", "#ff7f0e", "#2ca02c",
                                                  "#9467bd", "#8c564b", "#e377c2"};
     /* NSWITCH bars per group, bar_step apart and centred on the group. */
     const double bar_step = 0.14, bar_first = -0.5 * (NSWITCH - 1) * bar_step;
-    if (st == ERR_OK) {
-        struct figures_text gp = {0};
-        figures_cat(&gp,
-                    FIGURES_GP_CSV
-                    "set multiplot title 'Ablations: speed-up from each optimisation (switch "
-                    "off -> on), %ux%u, depth %u' font ',12'\n"
-                    "set style fill solid 0.85 border -1\nset boxwidth 0.12\nset grid ytics\n"
-                    "set xrange [-0.5:5.5]\nunset key\n"
-                    "set xtics (\"spherebox\\nUniform Grid\" 0, \"eye\\nUniform Grid\" 1, "
-                    "\"forest\\nUniform Grid\" 2, \"spherebox\\nHier. Grid\" 3, "
-                    "\"eye\\nHier. Grid\" 4, \"forest\\nHier. Grid\" 5) font ',9'\n"
-                    "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb "
-                    "'black'\n",
-                    f->width, f->height, PERF_DEPTH);
-        for (unsigned p = 0; p < 2; p++) {
-            const char *col = p ? "modelled_speedup_pct" : "speedup_pct";
-            /* The key below holds four rows. */
-            figures_panel(&gp, 2, 1, p, 0.06, 0.14);
-            figures_cat(&gp, "set title '%s'\nset ylabel '%sspeed-up (%%)'\nplot ",
-                        p ? "modelled Cell time (cost model)"
-                          : "measured on this CPU (median of paired rounds, bars min-max)",
-                        p ? "modelled " : "");
-            for (unsigned w = 0; w < NSWITCH; w++) {
-                figures_cat(&gp,
-                            "%sdatafile using (column('group')+(%.2f)):"
-                            "(column('switch_index')==%u ? column('%s') : NaN) with boxes lc "
-                            "rgb '%s' notitle",
-                            w ? ", " : "", bar_first + w * bar_step, w, col, colours[w]);
-                if (!p)
-                    figures_cat(&gp,
-                                ", datafile using (column('group')+(%.2f)):"
-                                "(column('switch_index')==%u ? column('speedup_pct_min') : "
-                                "NaN):(0):(column('speedup_pct_max')-column('speedup_pct_min')) "
-                                "with vectors nohead lc rgb 'black' notitle",
-                                bar_first + w * bar_step, w);
-            }
-            figures_cat(&gp,
-                        ", 20 with lines dt 2 lc rgb '%s' notitle, 10 with lines dt 2 lc rgb "
-                        "'%s' notitle, 7 with lines dt 3 lc rgb '%s' notitle, 1 with lines dt 3 "
-                        "lc rgb '%s' notitle\n",
-                        colours[0], colours[1], colours[2], colours[2]);
-        }
-        const char *titles[NSWITCH + NPAPER + 1], *styles[NSWITCH + NPAPER + 1];
-        char style[NSWITCH + NPAPER][64];
-        static const char *const paper[NPAPER] = {"paper: micro-cache about 20 %",
-                                                  "paper: unrolling about 10 %",
-                                                  "paper: direct secondary 1-7 %"};
+    struct figures_text gp = {0};
+    figures_cat(&gp,
+                FIGURES_GP_CSV
+                "set multiplot title 'Ablations: gain from each optimisation (switch off -> on), "
+                "%ux%u, depth %u' font ',12'\n"
+                "set style fill solid 0.85 border -1\nset boxwidth 0.12\nset grid ytics\n"
+                "set xrange [-0.5:5.5]\nunset key\n"
+                "set xtics (\"spherebox\\nUniform Grid\" 0, \"eye\\nUniform Grid\" 1, "
+                "\"forest\\nUniform Grid\" 2, \"spherebox\\nHier. Grid\" 3, "
+                "\"eye\\nHier. Grid\" 4, \"forest\\nHier. Grid\" 5) font ',9'\n"
+                "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'black'\n",
+                f->width, f->height, PERF_DEPTH);
+    for (unsigned p = 0; p < 2; p++) {
+        figures_panel(&gp, 2, 1, p, 0.06, 0.14); /* the key below holds four rows */
+        figures_cat(&gp, "set title '%s'\nset ylabel '%sgain (%%)'\nplot ",
+                    p ? "modelled Cell time (cost model)"
+                      : "measured on this CPU (median of per-round gains, bars: its interval)",
+                    p ? "modelled " : "");
         for (unsigned w = 0; w < NSWITCH; w++) {
-            snprintf(style[w], sizeof style[w], "with boxes lc rgb '%s'", colours[w]);
-            titles[w] = switches[w].title;
-            styles[w] = style[w];
+            double x = bar_first + w * bar_step;
+            if (p)
+                figures_cat(&gp,
+                            "%sdatafile using (column('group')+(%.2f)):(column('switch_index')=="
+                            "%u ? column('modelled_gain_pct') : NaN) with boxes lc rgb '%s' "
+                            "notitle",
+                            w ? ", " : "", x, w, colours[w]);
+            else
+                figures_cat(&gp,
+                            "%sdatafile using (column('group')+(%.2f)):(column('switch_index')=="
+                            "%u ? column('gain_pct_median') : NaN) with boxes lc rgb '%s' "
+                            "notitle, datafile using (column('group')+(%.2f)):"
+                            "(column('switch_index')==%u ? column('gain_pct_median') : NaN):"
+                            "'gain_pct_lo':'gain_pct_hi' with yerrorbars pt -1 lc rgb 'black' "
+                            "notitle",
+                            w ? ", " : "", x, w, colours[w], x, w);
         }
-        for (unsigned w = 0; w < NPAPER; w++) {
-            snprintf(style[NSWITCH + w], sizeof style[0], "with lines dt %d lc rgb '%s'",
-                     w < 2 ? 2 : 3, colours[w]);
-            titles[NSWITCH + w] = paper[w];
-            styles[NSWITCH + w] = style[NSWITCH + w];
-        }
-        titles[NSWITCH + NPAPER] = "min-max over rounds";
-        styles[NSWITCH + NPAPER] = "with vectors nohead lc rgb 'black'";
-        figures_key_strip(&gp, 0.13, titles, styles, NSWITCH + NPAPER + 1);
-        figures_cat(&gp, "unset multiplot\n");
-        st = plot(f, "ablations", "ablations.csv", &gp, e);
+        figures_cat(&gp,
+                    ", 20 with lines dt 2 lc rgb '%s' notitle, 10 with lines dt 2 lc rgb '%s' "
+                    "notitle, 7 with lines dt 3 lc rgb '%s' notitle, 1 with lines dt 3 lc rgb "
+                    "'%s' notitle\n",
+                    colours[0], colours[1], colours[2], colours[2]);
     }
+    enum { NPAPER = 3 };
+    const char *titles[NSWITCH + NPAPER + 1], *styles[NSWITCH + NPAPER + 1];
+    char style[NSWITCH + NPAPER][64];
+    static const char *const paper[NPAPER] = {"paper: micro-cache about 20 %",
+                                              "paper: unrolling about 10 %",
+                                              "paper: direct secondary 1-7 %"};
+    for (unsigned w = 0; w < NSWITCH; w++) {
+        snprintf(style[w], sizeof style[w], "with boxes lc rgb '%s'", colours[w]);
+        titles[w] = switches[w].title;
+        styles[w] = style[w];
+    }
+    for (unsigned w = 0; w < NPAPER; w++) {
+        snprintf(style[NSWITCH + w], sizeof style[0], "with lines dt %d lc rgb '%s'",
+                 w < 2 ? 2 : 3, colours[w]);
+        titles[NSWITCH + w] = paper[w];
+        styles[NSWITCH + w] = style[NSWITCH + w];
+    }
+    titles[NSWITCH + NPAPER] = "interval of the measured gain";
+    styles[NSWITCH + NPAPER] = "with vectors nohead lc rgb 'black'";
+    figures_key_strip(&gp, 0.13, titles, styles, NSWITCH + NPAPER + 1);
+    figures_cat(&gp, "unset multiplot\n");
+    return plot(f, "ablations", &gp, e);
+}
+
+static void ablations_table(struct report_section *r, const struct ablations *s)
+{
+    fprintf(r->f, "| tracer | scene | switch | on ms | off ms | gain %% [interval] | rounds | "
+                  "modelled gain %% | count it changes: on / off |\n"
+                  "|---|---|---|---|---|---|---|---|---|\n");
+    char a[96];
+    for (unsigned i = 0; i < AB_ROWS; i++) {
+        const struct ablation_row *w = &s->rows[i];
+        fprintf(r->f, "| %s | %s | %s (`--%s`) | %.1f | %.1f | %s | %u | %+.1f | %s %llu / %llu |\n",
+                figures_label(w->tracer), w->scene, w->title, w->option, median_of(&w->on),
+                median_of(&w->off), est_text(&w->gain_pct, "%+.1f", a, sizeof a), w->gain_pct.n,
+                w->modelled_gain_pct, w->counter, (unsigned long long)w->counter_on,
+                (unsigned long long)w->counter_off);
+    }
+    fputs("\n", r->f);
+}
+
+static enum err_status ablations_report(struct figures_ctx *f, const struct ablations *s,
+                                        const struct report_claim *c, unsigned n, struct err *e)
+{
     struct report_section r;
+    char extra[64];
+    snprintf(extra, sizeof extra, "depth %u", PERF_DEPTH);
+    enum err_status st = section_begin(f, &r, "ablations",
+                                       "Ablations: micro-cache, loop unrolling, direct secondary "
+                                       "intersection",
+                                       extra, e);
+    if (st != ERR_OK)
+        return st;
+    report_quote(&r, "§3.5",
+                 "In scenes producing high coherent rays this can lead to a speed-up of about "
+                 "20%, whereas in scenes producing low-coherent rays no drawback is noticed");
+    report_quote(&r, "§3.6", "This loop-unrolling showed an increase of performance of about 10%");
+    report_quote(&r, "§3.7", "This optimization resulted in a speed-up of 1 to 7%.");
+    fprintf(r.f, "Each switch is flipped alone against the defaults (the paper's three "
+                 "optimisations, our cell boxes and our walk-on on, our empty-block skipping "
+                 "off); the %u variants of a scene and tracer are rendered in the same rounds, "
+                 "in alternating order, and a gain is the median over rounds of "
+                 "100 (t(off) / t(on) - 1), with its %.0f %% interval. The switches marked "
+                 "(ours) are beyond the paper and carry no claim.\n\n",
+            (unsigned)NVARIANT, 100 * PAIRED_LEVEL);
+    report_image(&r, "ablations.png", "Ablations");
+    ablations_table(&r, s);
+    struct figures_text why = {0};
+    figures_cat(&why, "The counts say what each switch changes: the micro-cache saves atomic line "
+                      "loads and triangle DMAs of cells a neighbouring ray of the same 8-ray "
+                      "iteration already fetched; unrolling changes no count (it only "
+                      "schedules two packet tests per loop), so its modelled effect is nil by "
+                      "construction; direct intersection resolves secondary rays in their start "
+                      "cell; a cell box culls the visits whose ray misses the box of the cell's "
+                      "triangles; walk-on sends such a ray on to its next cell in the same "
+                      "iteration. ");
+    if (falls_short(&c[0]) && verdict_is(&c[3], REPORT_HOLDS))
+        figures_cat(&why, "On this CPU a line load that the micro-cache saves usually hits in "
+                          "the CPU's own cache, so the measured saving is smaller than the "
+                          "modelled one at the Cell's %.0f-cycle atomic latency. ",
+                    cost_paper()->atomic_exposed);
+    report_claims(&r, c, n, figures_str(&why));
+    figures_text_free(&why);
+    report_data_files(&r, "ablations");
+    return report_end(&r, e);
+}
+
+enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
+{
+    struct ablations *s = calloc(1, sizeof *s);
+    if (!s)
+        return set_fail(e);
+    figures_begin(f, AB_GROUPS * NVARIANT + figures_time_steps(f, AB_GROUPS * NVARIANT));
+    enum err_status st = ablations_points(f, s, e);
+    if (st == ERR_OK)
+        st = figures_time(f, s->ps.p, s->ps.n, e);
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned n = 0;
     if (st == ERR_OK) {
-        char run_line[640], extra[64];
-        snprintf(extra, sizeof extra, "depth %u", PERF_DEPTH);
-        figures_run_line(f, extra, run_line, sizeof run_line);
-        st = report_begin(&r, f->dir, "ablations",
-                          "Ablations: micro-cache, loop unrolling, direct secondary "
-                          "intersection",
-                          run_line, e);
+        ablations_rows(s);
+        st = figures_decide(f, s->ps.p, s->ps.n, ablations_judge, s, c, &n, e);
     }
     if (st == ERR_OK) {
-        report_quote(&r, "§3.5",
-                     "In scenes producing high coherent rays this can lead to a speed-up of "
-                     "about 20%, whereas in scenes producing low-coherent rays no drawback is "
-                     "noticed");
-        report_quote(&r, "§3.6",
-                     "This loop-unrolling showed an increase of performance of about 10%");
-        report_quote(&r, "§3.7", "This optimization resulted in a speed-up of 1 to 7%.");
-        fprintf(r.f, "Each switch is flipped alone against the defaults (the paper's three "
-                     "optimisations, our cell boxes and our walk-on on, our empty-block skipping "
-                     "off); the seven builds of a scene and tracer are rendered in one run, interleaved, "
-                     "and the speed-up is the median over rounds of t(off) / t(on) - 1, with "
-                     "its min-max over rounds.\n\n");
-        report_image(&r, "ablations.png", "Ablations");
-        fprintf(r.f, "| tracer | scene | switch | on ms | off ms | speed-up %% [q1-q3] (min-max) | "
-                     "modelled speed-up %% | counter (on) | atomic loads on / off |\n"
-                     "|---|---|---|---|---|---|---|---|---|\n");
-        for (unsigned t = 0; t < 2; t++)
-            for (unsigned s = 0; s < FIGURES_NSCENES; s++)
-                for (unsigned w = 0; w < NSWITCH; w++) {
-                    const struct ablation *a = &res[t][s][w];
-                    char ctr[160];
-                    if (w == 0)
-                        snprintf(ctr, sizeof ctr, "micro-cache hits %llu of %llu",
-                                 (unsigned long long)a->c_on.microcache_hits,
-                                 (unsigned long long)a->c_on.microcache_lookups);
-                    else if (w == 1)
-                        snprintf(ctr, sizeof ctr, "packet tests %llu (off: %llu)",
-                                 (unsigned long long)a->c_on.packet_tests,
-                                 (unsigned long long)a->c_off.packet_tests);
-                    else if (w == 2)
-                        snprintf(ctr, sizeof ctr, "direct secondary hits %llu",
-                                 (unsigned long long)a->c_on.direct_secondary_hits);
-                    else if (w == 3)
-                        snprintf(ctr, sizeof ctr, "block jumps %llu; cells stepped %llu (off: %llu)",
-                                 (unsigned long long)a->c_on.block_jumps,
-                                 (unsigned long long)a->c_on.cells_stepped,
-                                 (unsigned long long)a->c_off.cells_stepped);
-                    else if (w == 5)
-                        snprintf(ctr, sizeof ctr, "lanes walked on %llu; atomic loads %llu "
-                                 "(off: %llu)",
-                                 (unsigned long long)a->c_on.walk_ons,
-                                 (unsigned long long)a->c_on.atomic_loads,
-                                 (unsigned long long)a->c_off.atomic_loads);
-                    else
-                        snprintf(ctr, sizeof ctr,
-                                 "visits culled %llu of %llu; packet tests %llu (off: %llu)",
-                                 (unsigned long long)a->c_on.box_culls,
-                                 (unsigned long long)a->c_on.box_tests,
-                                 (unsigned long long)a->c_on.packet_tests,
-                                 (unsigned long long)a->c_off.packet_tests);
-                    fprintf(r.f,
-                            "| %s | %s | %s | %.1f | %.1f | %+.1f [%+.1f..%+.1f] (%+.1f..%+.1f) | "
-                            "%+.1f | %s | %llu / %llu |\n",
-                            figures_label(ablation_tracers[t]), figures_scenes[s],
-                            switches[w].title, a->on.median, a->off.median, a->speedup.median,
-                            a->speedup.q1, a->speedup.q3, a->speedup.min, a->speedup.max,
-                            modelled_pct(a), ctr,
-                            (unsigned long long)a->c_on.atomic_loads,
-                            (unsigned long long)a->c_off.atomic_loads);
-                }
-        fputs("\n", r.f);
-        /* The rules read the uniform grid, the paper's tracer (index 0). */
-        struct report_claim c[6];
-        unsigned n = 0;
-        for (unsigned p = 0; p < 2; p++) {
-            const char *kind = p ? "modelled" : "measured";
-            double v[NSWITCH][FIGURES_NSCENES], z[NSWITCH][FIGURES_NSCENES];
-            for (unsigned w = 0; w < NSWITCH; w++)
-                for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
-                    const struct stats *sp = &res[0][s][w].speedup;
-                    v[w][s] = p ? modelled_pct(&res[0][s][w]) : sp->median;
-                    z[w][s] = p ? 0.0 : 0.5 * (sp->q3 - sp->q1); /* percentage points */
-                }
-            char text[200];
-            bool noisy = false;
-            /* scenes: 0 spherebox (incoherent), 1 eye, 2 forest (coherent) */
-            snprintf(text, sizeof text,
-                     "%s: micro-cache about 20 %% on coherent scenes, no loss on incoherent",
-                     kind);
-            bool no_loss = figures_at_least(v[0][0], -3, z[0][0], &noisy);
-            bool eye10 = figures_at_least(v[0][1], 10, z[0][1], &noisy);
-            bool forest10 = figures_at_least(v[0][2], 10, z[0][2], &noisy);
-            bool some3 = v[0][1] >= 3 || v[0][2] >= 3;
-            report_claim_set(&c[n++],
-                  figures_unless_noisy(no_loss && eye10 && forest10 ? REPORT_HOLDS
-                                       : no_loss && some3 ? REPORT_PARTLY : REPORT_NOT,
-                                       noisy),
-                  text,
-                  "Uniform Grid; holds if eye and forest gain >= 10 % and spherebox >= -3 %; "
-                  "partly if one coherent scene gains >= 3 % and spherebox >= -3 %",
-                  "spherebox %+.1f %%, eye %+.1f %%, forest %+.1f %%", v[0][0], v[0][1],
-                  v[0][2]);
-            double u[3] = {v[1][0], v[1][1], v[1][2]};
-            double uz[3] = {z[1][0], z[1][1], z[1][2]};
-            double um = stats_of(u, 3).median, uzm = stats_of(uz, 3).median;
-            noisy = false;
-            bool u5 = figures_at_least(um, 5, uzm, &noisy);
-            snprintf(text, sizeof text, "%s: loop unrolling about 10 %%", kind);
-            report_claim_set(&c[n++],
-                  figures_unless_noisy(u5 ? REPORT_HOLDS : um >= 1.5 ? REPORT_PARTLY : REPORT_NOT,
-                                       noisy),
-                  text,
-                  "Uniform Grid; median over the 3 scenes: holds if >= 5 %, partly if >= 1.5 %",
-                  "spherebox %+.1f %%, eye %+.1f %%, forest %+.1f %% (median %+.1f %%)", u[0],
-                  u[1], u[2], um);
-            unsigned best = 0, worst = 0;
-            for (unsigned s = 1; s < FIGURES_NSCENES; s++) {
-                best = v[2][s] > v[2][best] ? s : best;
-                worst = v[2][s] < v[2][worst] ? s : worst;
-            }
-            noisy = false;
-            bool gains = figures_at_least(v[2][best], 1, z[2][best], &noisy);
-            bool modest = !figures_at_least(v[2][best], 10, z[2][best], &noisy);
-            bool no_loss2 = figures_at_least(v[2][worst], -1, z[2][worst], &noisy);
-            snprintf(text, sizeof text, "%s: direct secondary intersection 1-7 %%", kind);
-            report_claim_set(&c[n++],
-                  figures_unless_noisy(gains && modest && no_loss2 ? REPORT_HOLDS
-                                       : v[2][best] >= 0.5 ? REPORT_PARTLY : REPORT_NOT,
-                                       noisy),
-                  text,
-                  "Uniform Grid; holds if the best scene gains 1..10 % and none loses more "
-                  "than 1 %; partly if one gains >= 0.5 %",
-                  "spherebox %+.1f %%, eye %+.1f %%, forest %+.1f %%", v[2][0], v[2][1],
-                  v[2][2]);
-        }
-        struct figures_text why = {0};
-        figures_cat(&why, "The counters say what each switch changes: the micro-cache saves "
-                          "atomic line loads and triangle DMAs of cells a neighbouring ray "
-                          "of the same 8-ray iteration already fetched; unrolling changes no "
-                          "count (it only schedules two packet tests per loop) so its "
-                          "modelled effect is nil by construction; direct intersection "
-                          "resolves secondary rays in their start cell; a cell box culls "
-                          "the visits whose ray misses the box of the cell's triangles, "
-                          "saving their triangle DMA and packet tests but not the walk or "
-                          "the line load; walk-on sends such a ray on to its next cell in "
-                          "the same iteration, which saves an iteration but exposes the "
-                          "latency of one more round of line loads. ");
-        if ((c[0].verdict == REPORT_NOT || c[0].verdict == REPORT_PARTLY) &&
-            c[3].verdict == REPORT_HOLDS)
-            figures_cat(&why, "On this CPU a line load that the micro-cache saves usually "
-                              "hits in the CPU's own cache, so the measured saving is smaller "
-                              "than the modelled one at the Cell's %.0f-cycle atomic latency. ",
-                        cost_paper()->atomic_exposed);
-        if (c[0].verdict == REPORT_NOISE || c[1].verdict == REPORT_NOISE ||
-            c[2].verdict == REPORT_NOISE)
-            figures_cat(&why, "Some measured effects are smaller than the round-to-round "
-                              "spread of this run; more repeats on a quieter machine decide "
-                              "them. ");
-        report_claims(&r, c, n, figures_str(&why));
-        figures_text_free(&why);
-        static const char *const files[] = {"ablations.csv", "ablations.json", "ablations.png",
-                                            "ablations.svg"};
-        report_files(&r, files, 4);
-        st = report_end(&r, e);
+        struct table t = {ablation_cols, sizeof ablation_cols / sizeof ablation_cols[0], s->rows,
+                          sizeof *s->rows, AB_ROWS};
+        cJSON *j = figures_json(f, "ablations",
+                                "gain of each optimisation (off -> on), depth 9: the paper's "
+                                "three, our empty-block skipping, cell boxes and walk-on");
+        cJSON_AddNumberToObject(j, "depth", PERF_DEPTH);
+        st = figures_emit(f, "ablations", &t, j, e);
     }
-    free(res);
+    if (st == ERR_OK)
+        st = ablations_plot(f, e);
+    if (st == ERR_OK)
+        st = ablations_report(f, s, c, n, e);
+    for (unsigned i = 0; i < AB_ROWS; i++)
+        samples_free(&s->rows[i].gain_pct);
+    points_free(&s->ps);
+    for (unsigned i = AB_GROUPS * NVARIANT; i-- > 0;)
+        run_teardown(&s->su[i]);
+    for (unsigned sc = 0; sc < FIGURES_NSCENES; sc++)
+        scene_free(s->scenes[sc]);
+    free(s);
     return st;
 }

@@ -81,8 +81,14 @@
       1000000, HGRID_DEFAULT_THRESHOLD, 1, "hgrid: triangles above which a cell holds a sub-grid") \
     X(BIH_LEAF, "bih-leaf", "N", CMD_TRACING, UINT, desc.bih_leaf_size, 1, 1024,                  \
       BIH_DEFAULT_LEAF_SIZE, 1, "bih: triangles per leaf")                                       \
+    X(NO_PIN, "no-pin", NULL, CMD_TRACING | CMD_FIGURES, FLAG, render.spe.no_pin, 0, 0, 0, 1,     \
+      "do not pin worker threads to CPUs (pinned when each worker gets its own)")               \
+    X(MAX_ROUNDS, "max-rounds", "N", CMD_FIGURES, UINT, max_rounds, 2, 1000, 0, 0,               \
+      "most timed rounds a point gets while a claim reading it is undecided (default 14, 8 "    \
+      "with --quick)")                                                                           \
     X(REPEATS, "repeats", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES | CMD_TABLE1, UINT, repeats,   \
-      1, 1000, 0, 0, "timed repeats (medians are reported)")                                     \
+      1, 1000, 0, 0, "timed repeats (medians are reported); figures: rounds every point starts "\
+      "with (default 6)")                                     \
     X(WARMUP, "warmup", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES, UINT, warmup, 0, 1000, 0, 0,    \
       "untimed warm-up runs")                                                                    \
     X(QUICK, "quick", NULL, CMD_FIGURES | CMD_TABLE1, FLAG, quick, 0, 0, 0, 0,                    \

@@ -8,6 +8,8 @@
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
+    if (isnan(x) || isnan(y)) /* rounds with no number sort last */
+        return isnan(x) - isnan(y);
     return (x > y) - (x < y);
 }
 
@@ -33,6 +35,13 @@ struct estimate paired_estimate(const double *x, unsigned n)
         return e;
     memcpy(s, x, n * sizeof *s);
     qsort(s, n, sizeof *s, cmp_double);
+    while (n && isnan(s[n - 1])) /* left out: the estimate is of the rounds that have one */
+        n--;
+    e.n = n;
+    if (!n) {
+        free(s);
+        return e;
+    }
     e.median = n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
     /* The largest k with coverage 1 - 2 P(B < k) >= the level; at least 1. */
     unsigned k = 1;

@@ -34,7 +34,7 @@
 #define QUICK_REPEATS 3u
 #define MIN_BYTES ((size_t)64 << 10)
 #define MAX_LOADS 100000000u
-#define MAX_REPEATS 1000u
+#define MAX_REPEATS TABLE1_MAX_REPEATS
 #define SEED 0x7ab1e1c311ull /* fixed: the same addresses every run */
 #define WORD_KEY 0x9e3779b97f4a7c15ull
 
@@ -250,7 +250,9 @@ static void prog_table1(struct spe *spe, void *arg)
         uint64_t sink = overhead_loop(&b, &g, n);
         j->loop[r] = (now_ns() - t0) / n;
         j->sink += sink;
-        for (unsigned p = 0; p < TABLE1_NPATTERNS; p++) {
+        for (unsigned k = 0; k < TABLE1_NPATTERNS; k++) {
+            /* Forward, then backward: drift falls on every pattern alike. */
+            unsigned p = r % 2 ? TABLE1_NPATTERNS - 1 - k : k;
             g = gen_for(j, (enum table1_pattern)p, r);
             struct spe_counters before = *spe_counters(spe);
             t0 = now_ns();
@@ -386,6 +388,7 @@ enum err_status table1_run(const struct table1_opts *opts, struct table1_result 
         for (unsigned p = 0; p < TABLE1_NPATTERNS; p++) {
             struct table1_row *row = &r->rows[p];
             double *v = j.ns + (size_t)p * o.repeats;
+            memcpy(row->ns, v, o.repeats * sizeof *v);
             qsort(v, o.repeats, sizeof *v, cmp_double);
             row->name = patterns[p].name;
             row->column = patterns[p].column;

@@ -50,11 +50,14 @@ enum table1_pattern {
 struct table1_opts {
     size_t bytes;       /* main-memory buffer; 0: 256 MiB */
     unsigned loads;     /* loads per pattern and repeat (rounded up to 16); 0: 100000 */
-    unsigned repeats;   /* 0: 5 */
+    unsigned repeats;   /* 0: 5; at most TABLE1_MAX_REPEATS */
     enum dma_mode mode; /* the runtime's DMA mode (default prefetch) */
     bool small_pages;   /* do not ask for 2 MiB pages (then TLB misses and page walks
                            join the latency) */
 };
+
+/* Most repeats a table holds (each keeps its own sample). */
+#define TABLE1_MAX_REPEATS 100u
 
 /* One row of the table. */
 struct table1_row {
@@ -65,6 +68,9 @@ struct table1_row {
     double modelled_ns;       /* the same at the modelled clock */
     double modelled_run_cycles; /* cost_cycles of this pattern's own counts, per load */
     double ns_median, ns_min, ns_max; /* measured per load, over the repeats */
+    double ns[TABLE1_MAX_REPEATS];    /* measured per load in each repeat, in repeat order: the
+                                         patterns of one repeat ran back to back, so ratios of
+                                         two rows pair repeat by repeat */
     double swc_hit_rate;      /* software-cache rows: hits / accesses; else 0 */
 };
 

@@ -62,11 +62,17 @@ Test(figures, quick_fig5_writes_csv_json_plots_and_its_report_section, .timeout 
     cr_assert_eq(rc, 0, "rtbench %s: exit %d (stderr: %s)", args, rc, err);
     cr_assert(strstr(err, "fig5"), "a progress line names the figure: %s", err);
 
-    /* CSV: provenance line, the header, one row per depth 0..8. */
+    /* CSV: provenance line, options line, the header, one row per depth 0..8. */
     char *csv = slurp(dir, "fig5_rays_per_depth.csv", NULL);
     cr_assert(strncmp(csv, "# commit ", 9) == 0, "provenance first: %.80s", csv);
     cr_assert(strstr(csv, "cpu "), "the provenance names the CPU");
-    char *header = strchr(csv, '\n');
+    char *options = strchr(csv, '\n');
+    cr_assert_not_null(options);
+    options++;
+    cr_assert(strncmp(options, "# options {", 11) == 0, "the options second: %.80s", options);
+    cr_assert(strstr(options, "\"width\":320"), "with the figure's own size: %.200s", options);
+    cr_assert(strstr(options, "\"no_microcache\":false"), "and every switch: %.200s", options);
+    char *header = strchr(options, '\n');
     cr_assert_not_null(header);
     header++;
     static const char want[] = "depth,spherebox_rays,eye_rays,forest_rays,spherebox_share,"
@@ -107,7 +113,7 @@ Test(figures, quick_fig5_writes_csv_json_plots_and_its_report_section, .timeout 
     free(svg);
     free(slurp(dir, "fig5_rays_per_depth.gp", NULL)); /* the script stays for reruns */
 
-    /* JSON with provenance and the three scenes. */
+    /* JSON with provenance, options and a row per depth. */
     char *text = slurp(dir, "fig5_rays_per_depth.json", NULL);
     cJSON *j = cJSON_Parse(text);
     cr_assert_not_null(j, "the JSON parses");
@@ -116,10 +122,14 @@ Test(figures, quick_fig5_writes_csv_json_plots_and_its_report_section, .timeout 
     cr_assert(cJSON_IsString(cJSON_GetObjectItem(prov, "commit")));
     cr_assert(cJSON_IsString(cJSON_GetObjectItem(prov, "cpu")));
     cr_assert(cJSON_IsString(cJSON_GetObjectItem(prov, "flags")));
-    cJSON *scenes = cJSON_GetObjectItem(j, "scenes");
-    cr_assert_eq(cJSON_GetArraySize(scenes), 3);
-    cJSON *sb = cJSON_GetObjectItem(scenes, "spherebox");
-    cr_assert_eq(cJSON_GetArraySize(cJSON_GetObjectItem(sb, "rays_per_depth")), 9);
+    cr_assert(cJSON_IsString(cJSON_GetObjectItem(prov, "embree_version")));
+    cr_assert_eq(cJSON_GetObjectItem(j, "schema_version")->valueint, 2);
+    cJSON *depths = cJSON_GetObjectItem(j, "rows");
+    cr_assert_eq(cJSON_GetArraySize(depths), 9, "a row per depth");
+    cJSON *d0 = cJSON_GetArrayItem(depths, 0);
+    cr_assert(cJSON_IsNumber(cJSON_GetObjectItem(d0, "spherebox_rays")));
+    cr_assert_gt(cJSON_GetObjectItem(d0, "forest_share")->valuedouble, 0.5,
+                 "forest's rays are mostly primary");
     cr_assert(cJSON_IsObject(cJSON_GetObjectItem(j, "options")));
     cJSON_Delete(j);
     free(text);
@@ -134,8 +144,8 @@ Test(figures, quick_fig5_writes_csv_json_plots_and_its_report_section, .timeout 
     cr_assert(strstr(sec, "§4.1"), "the section quotes the paper with its section");
     cr_assert(strstr(sec, "**Verdict: "), "the section has a verdict");
     cr_assert(strstr(sec, "of 4 claims decided)"), "from its four claims");
-    cr_assert(strstr(sec, "| claim | rule (in code) | measured | verdict |"),
-              "each claim beside its rule and numbers");
+    cr_assert(strstr(sec, "| claim | rule (in code) | measured | interval (rounds) | verdict |"),
+              "each claim beside its rule, numbers and interval");
     const char *row = strstr(report, "| [Fig. 5: share of rays per recursion depth](#fig5) | ");
     cr_assert_not_null(row, "the summary lists Fig. 5");
     cr_assert(strncmp(row + strlen("| [Fig. 5: share of rays per recursion depth](#fig5) | "),
@@ -145,6 +155,25 @@ Test(figures, quick_fig5_writes_csv_json_plots_and_its_report_section, .timeout 
               "sections not made say how to make them");
     free(report);
     free(slurp(dir, "report/fig5.md", NULL));
+
+    /* verdicts.json: the section's four claims as data. */
+    text = slurp(dir, "verdicts.json", NULL);
+    j = cJSON_Parse(text);
+    cr_assert_not_null(j, "verdicts.json parses");
+    unsigned fig5_claims = 0;
+    const cJSON *claim;
+    cJSON_ArrayForEach(claim, cJSON_GetObjectItem(j, "claims"))
+    {
+        const cJSON *section = cJSON_GetObjectItem(claim, "section");
+        if (cJSON_IsString(section) && strcmp(section->valuestring, "fig5") == 0) {
+            fig5_claims++;
+            cr_assert(cJSON_IsString(cJSON_GetObjectItem(claim, "rule")));
+            cr_assert(cJSON_IsString(cJSON_GetObjectItem(claim, "verdict")));
+        }
+    }
+    cr_assert_eq(fig5_claims, 4, "Fig. 5's claims are in verdicts.json");
+    cJSON_Delete(j);
+    free(text);
     remove_tree(dir);
 }
 

@@ -45,8 +45,9 @@ struct figure {
     const char *name;
     const char *title;
     enum err_status (*run)(struct figures_ctx *, struct err *);
-    double est_quick_s, est_full_s; /* seconds measured on the 2-core AMD EPYC machine this was
-                                       written on (under other load): --quick, and full size */
+    double est_quick_s, est_full_s; /* estimated seconds for --quick and for full size,
+                                       from runs on an idle 2-core AMD EPYC; the progress
+                                       line's "expected" reads them */
 };
 
 static const struct figure figures[] = {
@@ -780,7 +781,7 @@ static void report_header(const struct figures_ctx *f, double total_s, struct fi
                 "figures of *Streamed Ray Tracing of Single Rays on the Cell Processor* "
                 "(Bingel & Hinkenjann, EGPGV 2010) on a current CPU and sets each of the "
                 "paper's findings beside what was measured here. Every verdict is computed "
-                "by a rule written in code (`harness/figures*.c`, `harness/tiles.c`); the "
+                "by a rule written in code (`harness/judge.c`, tested in `tests/test_judge.c`); the "
                 "rule, the numbers it read and the outcome are printed together.\n\n");
     figures_cat(t, "| | |\n|---|---|\n");
     figures_cat(t, "| machine | %s, %u cores online |\n", p.cpu, p.cores);

@@ -464,6 +464,24 @@ enum err_status figures_time_more(struct figures_ctx *f, struct figures_point *p
     return st;
 }
 
+/* Whether point i gets the warm-up: every build point does, and of the
+ * renders over one built tracer only the deepest (the first of equals), so
+ * a figure that renders one structure at ten depths warms it once, with the
+ * render that touches most of it. */
+static bool warms_up(const struct figures_point *p, unsigned np, unsigned i)
+{
+    if (p[i].build_tracer)
+        return true;
+    for (unsigned j = 0; j < np; j++) {
+        if (j == i || p[j].build_tracer || p[j].setup != p[i].setup)
+            continue;
+        unsigned dj = p[j].opts.shade.max_depth, di = p[i].opts.shade.max_depth;
+        if (dj > di || (dj == di && j < i))
+            return false;
+    }
+    return true;
+}
+
 unsigned figures_time_steps(const struct figures_ctx *f, unsigned np)
 {
     return np * (f->warmup + f->rounds);
@@ -484,6 +502,10 @@ enum err_status figures_time(struct figures_ctx *f, struct figures_point *p, uns
     enum err_status st = ERR_OK;
     for (unsigned w = 0; st == ERR_OK && w < f->warmup; w++)
         for (unsigned i = 0; st == ERR_OK && i < np; i++) {
+            if (!warms_up(p, np, i)) {
+                f->prog.total--;
+                continue;
+            }
             st = time_one(f, &p[i], false, e);
             snprintf(what, sizeof what, "%s (warm-up)", p[i].label);
             figures_step(f, what);

@@ -63,7 +63,8 @@ struct figures_ctx {
     unsigned workers;       /* workers of every render but Fig. 2's sweep */
     unsigned cores;         /* online cores of this machine */
     unsigned spes;          /* SPEs of the modelled Cell */
-    unsigned warmup;        /* untimed renders before the timed ones */
+    unsigned warmup;        /* untimed renders before the timed ones (of each build point,
+                               and of the deepest render over each built tracer) */
     unsigned rounds;        /* timed rounds every point starts with */
     unsigned max_rounds;    /* most rounds a point gets while a claim reading it is undecided */
     bool quick;
@@ -101,7 +102,7 @@ struct figures_point {
 #define FIGURES_LOAD_CORES 0.25
 
 /* Default budgets of rounds for an undecided claim's points. */
-#define FIGURES_MAX_ROUNDS 14
+#define FIGURES_MAX_ROUNDS 10
 #define FIGURES_MAX_ROUNDS_QUICK 8
 
 /* Fills in the run's settings from the command line (defaults: 1280x1024,

@@ -1134,8 +1134,10 @@ static enum err_status acc_report(struct figures_ctx *f, const struct acc_state 
                      "1/512 not spawned, Moller-Trumbore), and at depth 9 one method changed at "
                      "a time. All points of a scene are timed in the same interleaved rounds, "
                      "so each time ratio is one per round, shown as its median with the 95 %% "
-                     "interval.\n\n",
-                ACC_REF_DEPTH);
+                     "interval. It renders at %ux%u, every render and the reference alike: "
+                     "a full run halves the paper's size here, since this study has the most "
+                     "renders of any and is ours, not the paper's.\n\n",
+                ACC_REF_DEPTH, f->width, f->height);
         report_image(&r, "accuracy.png", "Accuracy versus time");
         for (unsigned s = 0; s < FIGURES_NSCENES; s++)
             acc_table(&r, a, s);
@@ -1153,11 +1155,25 @@ static enum err_status acc_report(struct figures_ctx *f, const struct acc_state 
     return st;
 }
 
+/* The accuracy study is ours, not the paper's, and its renders are the
+ * run's largest share: unless the size was given, it renders at half the
+ * run's width and height while those exceed ACC_MAX_W x ACC_MAX_H (640x512
+ * for the paper's 1280x1024), which keeps a full run within 15 minutes.
+ * Its errors and time ratios compare renders of that one size. */
+#define ACC_MAX_W 640
+#define ACC_MAX_H 512
+
 enum err_status figures_accuracy(struct figures_ctx *f, struct err *e)
 {
     struct acc_state *a = calloc(1, sizeof *a);
     if (!a)
         return nomem(e);
+    const uint32_t run_w = f->width, run_h = f->height;
+    if (!f->cli->render.width && !f->cli->render.height)
+        while (f->width > ACC_MAX_W || f->height > ACC_MAX_H) {
+            f->width /= 2;
+            f->height /= 2;
+        }
     figures_begin(f, FIGURES_NSCENES * (1 + figures_time_steps(f, ACC_NVARIANTS)));
     enum err_status st = ERR_OK;
     for (unsigned s = 0; st == ERR_OK && s < FIGURES_NSCENES; s++)
@@ -1177,5 +1193,7 @@ enum err_status figures_accuracy(struct figures_ctx *f, struct err *e)
     if (st == ERR_OK)
         st = acc_report(f, a, c, nc, e);
     acc_free(a);
+    f->width = run_w;
+    f->height = run_h;
     return st;
 }

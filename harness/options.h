@@ -84,7 +84,7 @@
     X(NO_PIN, "no-pin", NULL, CMD_TRACING | CMD_FIGURES, FLAG, render.spe.no_pin, 0, 0, 0, 1,     \
       "do not pin worker threads to CPUs (pinned when each worker gets its own)")               \
     X(MAX_ROUNDS, "max-rounds", "N", CMD_FIGURES, UINT, max_rounds, 2, 1000, 0, 0,               \
-      "most timed rounds a point gets while a claim reading it is undecided (default 14, 8 "    \
+      "most timed rounds a point gets while a claim reading it is undecided (default 10, 8 "    \
       "with --quick)")                                                                           \
     X(REPEATS, "repeats", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES | CMD_TABLE1, UINT, repeats,   \
       1, 1000, 0, 0, "timed repeats (medians are reported); figures: rounds every point starts "\

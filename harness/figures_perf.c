@@ -871,7 +871,8 @@ static enum err_status table1_plot(struct figures_ctx *f, const struct table1_re
                 FIGURES_GP_CSV
                 "set title 'Table 1: cost of one 8-byte load from main memory (%s, %zu MiB "
                 "buffer)'\nset ylabel 'ns per load (log scale)'\nset logscale y\nset grid ytics\n"
-                "set xrange [-0.6:%u.6]\nset key below\nset xtics rotate by -20 nomirror\n",
+                "set xrange [-0.6:%u.6]\nset key top right box opaque\nset rmargin 8\n"
+                "set xtics rotate by -20 nomirror\n",
                 t->cpu, t->opts.bytes >> 20, TABLE1_NPATTERNS - 1);
     figures_cat(&gp,
                 "plot datafile using ($2-0.12):'modelled_ns':xtic(3) with points pt 5 ps 1.6 "

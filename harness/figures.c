@@ -51,18 +51,18 @@ struct figure {
 };
 
 static const struct figure figures[] = {
-    {"images", "Reference images of every scene by every tracer", figures_images, 4, 55},
-    {"fig2", "Fig. 2: speed-up over workers (eye)", figures_fig2, 3, 75},
-    {"fig3", "Fig. 3: render time over tile size and shape", figures_fig3, 18, 175},
-    {"fig5", "Fig. 5: share of rays per recursion depth", figures_fig5, 2, 20},
-    {"fig6", "Fig. 6: build time, render time and time-to-image", figures_fig6, 18, 165},
-    {"fig7", "Fig. 7: spherebox at recursion depth 0, 1, 2 and 9", figures_fig7, 2, 20},
-    {"fig8", "Fig. 8: render time over recursion depth (spherebox)", figures_fig8, 36, 550},
-    {"table1", "Table 1: cost of loading 8 bytes from main memory", figures_table1, 1, 5},
+    {"images", "Reference images of every scene by every tracer", figures_images, 4, 17},
+    {"fig2", "Fig. 2: speed-up over workers (eye)", figures_fig2, 3, 31},
+    {"fig3", "Fig. 3: render time over tile size and shape", figures_fig3, 18, 62},
+    {"fig5", "Fig. 5: share of rays per recursion depth", figures_fig5, 2, 3},
+    {"fig6", "Fig. 6: build time, render time and time-to-image", figures_fig6, 18, 108},
+    {"fig7", "Fig. 7: spherebox at recursion depth 0, 1, 2 and 9", figures_fig7, 2, 5},
+    {"fig8", "Fig. 8: render time over recursion depth (spherebox)", figures_fig8, 19, 225},
+    {"table1", "Table 1: cost of loading 8 bytes from main memory", figures_table1, 1, 2},
     {"ablations", "Ablations: micro-cache, loop unrolling, direct secondary intersection",
-     figures_ablations, 38, 495},
+     figures_ablations, 24, 290},
     {"accuracy", "Accuracy versus time: image error and render time over depth",
-     figures_accuracy, 33, 540},
+     figures_accuracy, 33, 105},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 
@@ -465,15 +465,18 @@ enum err_status figures_time_more(struct figures_ctx *f, struct figures_point *p
 }
 
 /* Whether point i gets the warm-up: every build point does, and of the
- * renders over one built tracer only the deepest (the first of equals), so
- * a figure that renders one structure at ten depths warms it once, with the
- * render that touches most of it. */
+ * renders of one scene only the deepest (the first of equals). The
+ * warm-up is for what the first renders of a process and of a scene pay
+ * (code and scene pages, the workers' first start); a structure is warm
+ * from its build, and every render's own memory is fresh in every round
+ * (rtbench fixes the mmap threshold), so a warm-up per structure measured
+ * nothing the rounds do not. */
 static bool warms_up(const struct figures_point *p, unsigned np, unsigned i)
 {
     if (p[i].build_tracer)
         return true;
     for (unsigned j = 0; j < np; j++) {
-        if (j == i || p[j].build_tracer || p[j].setup != p[i].setup)
+        if (j == i || p[j].build_tracer || p[j].setup->scene != p[i].setup->scene)
             continue;
         unsigned dj = p[j].opts.shade.max_depth, di = p[i].opts.shade.max_depth;
         if (dj > di || (dj == di && j < i))

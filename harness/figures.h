@@ -63,8 +63,8 @@ struct figures_ctx {
     unsigned workers;       /* workers of every render but Fig. 2's sweep */
     unsigned cores;         /* online cores of this machine */
     unsigned spes;          /* SPEs of the modelled Cell */
-    unsigned warmup;        /* untimed renders before the timed ones (of each build point,
-                               and of the deepest render over each built tracer) */
+    unsigned warmup;        /* untimed runs before the timed ones (of each build point,
+                               and of the deepest render of each scene) */
     unsigned rounds;        /* timed rounds every point starts with */
     unsigned max_rounds;    /* most rounds a point gets while a claim reading it is undecided */
     bool quick;

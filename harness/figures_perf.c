@@ -627,10 +627,13 @@ enum err_status figures_fig6(struct figures_ctx *f, struct err *e)
 
 /* ---- Fig. 8 ------------------------------------------------------------ */
 
-enum { FIG8_ROWS = FIG8_DEPTHS * FIGURES_NTRACERS };
+/* Fig. 8's tracers: the paper's three and Embree's single rays, the first
+ * FIG8_NTRACERS of figures_tracers (Embree's packets carry no claim here
+ * and would add a fifth of the figure's time). */
+enum { FIG8_NTRACERS = 4, FIG8_ROWS = FIG8_DEPTHS * FIG8_NTRACERS };
 
 struct fig8 {
-    struct point_set ps; /* point d * FIGURES_NTRACERS + t */
+    struct point_set ps; /* point t * FIG8_DEPTHS + d, as the rows */
     struct fig8_row rows[FIG8_ROWS]; /* tracer by tracer: each plotted series unbroken */
 };
 
@@ -681,7 +684,7 @@ static enum err_status fig8_plot(struct figures_ctx *f, struct err *e)
     figures_cat(&gp, "set title 'measured on this CPU, %u workers (medians, %.0f %% intervals)'\n"
                      "set ylabel 'render time (ms)'\nplot ",
                 f->workers, 100 * PAIRED_LEVEL);
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+    for (unsigned t = 0; t < FIG8_NTRACERS; t++)
         figures_cat(&gp,
                     "%sdatafile using 'depth':(strcol('tracer') eq '%s' ? "
                     "column('render_ms_median') : NaN):'render_ms_lo':'render_ms_hi' with "
@@ -712,18 +715,18 @@ static void fig8_table(struct report_section *r, const struct fig8 *s)
     fprintf(r->f, "Measured: median [%.0f %% interval] of the rounds; modelled: the cost "
                   "model.\n\n| depth | rays |",
             100 * PAIRED_LEVEL);
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+    for (unsigned t = 0; t < FIG8_NTRACERS; t++)
         fprintf(r->f, " %s ms |", figures_label(figures_tracers[t]));
     for (unsigned t = 0; t < 3; t++)
         fprintf(r->f, " %s modelled ms |", figures_label(figures_tracers[t]));
     fprintf(r->f, " BIH active lanes |\n|---|---|");
-    for (unsigned t = 0; t < FIGURES_NTRACERS + 3 + 1; t++)
+    for (unsigned t = 0; t < FIG8_NTRACERS + 3 + 1; t++)
         fprintf(r->f, "---|");
     fputs("\n", r->f);
     char a[96];
     for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
         fprintf(r->f, "| %u | %llu |", d, (unsigned long long)fig8_at(s, 0, d)->rays);
-        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+        for (unsigned t = 0; t < FIG8_NTRACERS; t++)
             fprintf(r->f, " %s |", est_text(&fig8_at(s, t, d)->ms, "%.1f", a, sizeof a));
         for (unsigned t = 0; t < 3; t++)
             fprintf(r->f, " %.1f |", fig8_at(s, t, d)->modelled_ms);
@@ -776,19 +779,20 @@ enum err_status figures_fig8(struct figures_ctx *f, struct err *e)
     struct fig8 *s = calloc(1, sizeof *s);
     if (!s)
         return set_fail(e);
-    struct run_setup su[FIGURES_NTRACERS];
+    struct run_setup su[FIG8_NTRACERS];
     memset(su, 0, sizeof su);
     enum err_status st = points_alloc(&s->ps, FIG8_ROWS, e);
     if (st == ERR_OK)
         st = run_setup(FIG8_SCENE, NULL, figures_tracers[0], &f->cli->desc, &su[0], e);
-    for (unsigned t = 1; st == ERR_OK && t < FIGURES_NTRACERS; t++)
+    for (unsigned t = 1; st == ERR_OK && t < FIG8_NTRACERS; t++)
         st = run_setup_same_scene(&su[0], figures_tracers[t], &f->cli->desc, &su[t], e);
     figures_begin(f, figures_time_steps(f, FIG8_ROWS));
-    /* Every depth and tracer in the same rounds: a burst of load on the
-     * machine then falls on all depths of a round, not on one depth. */
-    for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++)
+    /* Every depth and tracer in the same rounds, a tracer's depths one
+     * after another: its claims compare its own depths (t(9) / t(4)), which
+     * are then measured seconds apart, not a whole round. */
+    for (unsigned t = 0; st == ERR_OK && t < FIG8_NTRACERS; t++)
         for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
-            unsigned k = d * FIGURES_NTRACERS + t;
+            unsigned k = t * FIG8_DEPTHS + d;
             s->rows[t * FIG8_DEPTHS + d] =
                 (struct fig8_row){.tracer = figures_tracers[t], .depth = d, .point = (int)k};
             snprintf(s->ps.label[k], sizeof s->ps.label[k], "%s depth %u", figures_tracers[t], d);
@@ -815,7 +819,7 @@ enum err_status figures_fig8(struct figures_ctx *f, struct err *e)
     if (st == ERR_OK)
         st = fig8_report(f, s, c, n, e);
     points_free(&s->ps);
-    for (unsigned t = FIGURES_NTRACERS; t-- > 0;)
+    for (unsigned t = FIG8_NTRACERS; t-- > 0;)
         run_teardown(&su[t]);
     free(s);
     return st;
@@ -1023,10 +1027,24 @@ static const struct ablation_switch {
     {OPT_NO_WALK_ON, "walk-on (ours)", "walk_ons", NAN},
 };
 #define NSWITCH (sizeof switches / sizeof switches[0])
-static const char *const ablation_tracers[2] = {"grid", "hgrid"};
-/* Per scene and tracer: the defaults, then each switch flipped alone. */
+/* The groups: a tracer on a scene (an index into figures_scenes). The
+ * uniform grid on every scene; the hierarchical grid where it has
+ * sub-grids: on spherebox it has none (threshold 96) and is the uniform
+ * grid cell for cell, so its rows there only repeated the grid's. */
+static const struct {
+    const char *tracer;
+    unsigned scene;
+    const char *tic; /* the plot's label */
+} ab_groups[] = {
+    {"grid", 0, "spherebox\\nUniform Grid"},
+    {"grid", 1, "eye\\nUniform Grid"},
+    {"grid", 2, "forest\\nUniform Grid"},
+    {"hgrid", 1, "eye\\nHier. Grid"},
+    {"hgrid", 2, "forest\\nHier. Grid"},
+};
+/* Per group: the defaults, then each switch flipped alone. */
 #define NVARIANT (NSWITCH + 1)
-enum { AB_GROUPS = FIGURES_NSCENES * 2, AB_ROWS = AB_GROUPS * NSWITCH };
+enum { AB_GROUPS = sizeof ab_groups / sizeof ab_groups[0], AB_ROWS = AB_GROUPS * NSWITCH };
 
 static bool switch_disables(const struct ablation_switch *w)
 {
@@ -1077,7 +1095,8 @@ static enum err_status ablations_points(struct figures_ctx *f, struct ablations 
     for (unsigned sc = 0; st == ERR_OK && sc < FIGURES_NSCENES; sc++)
         st = scene_load(figures_scenes[sc], NULL, &s->scenes[sc], e);
     for (unsigned g = 0; st == ERR_OK && g < AB_GROUPS; g++) {
-        unsigned sc = g % FIGURES_NSCENES, t = g / FIGURES_NSCENES;
+        const unsigned sc = ab_groups[g].scene;
+        const char *tracer = ab_groups[g].tracer;
         struct run_setup host = {.scene = s->scenes[sc]};
         for (unsigned v = 0; st == ERR_OK && v < NVARIANT; v++) {
             unsigned i = g * NVARIANT + v;
@@ -1086,10 +1105,10 @@ static enum err_status ablations_points(struct figures_ctx *f, struct ablations 
                 bool *flag = options_desc_flag(&s->desc[i], switches[v - 1].option);
                 *flag = !*flag;
             }
-            st = run_setup_same_scene(&host, ablation_tracers[t], &s->desc[i], &s->su[i], e);
+            st = run_setup_same_scene(&host, tracer, &s->desc[i], &s->su[i], e);
             figures_step(f, "build");
-            snprintf(s->ps.label[i], sizeof s->ps.label[i], "%s on %s, %s%s",
-                     ablation_tracers[t], figures_scenes[sc], v ? "flipped " : "defaults",
+            snprintf(s->ps.label[i], sizeof s->ps.label[i], "%s on %s, %s%s", tracer,
+                     figures_scenes[sc], v ? "flipped " : "defaults",
                      v ? options_name(switches[v - 1].option) : "");
             s->ps.p[i].setup = &s->su[i];
             s->ps.p[i].opts = figures_opts(f, PERF_DEPTH);
@@ -1109,8 +1128,8 @@ static void ablations_rows(struct ablations *s)
             int on = on_by_default ? base : flipped, off = on_by_default ? flipped : base;
             const struct figures_point *pon = &s->ps.p[on], *poff = &s->ps.p[off];
             s->rows[g * NSWITCH + w] = (struct ablation_row){
-                .scene = figures_scenes[g % FIGURES_NSCENES],
-                .tracer = ablation_tracers[g / FIGURES_NSCENES],
+                .scene = figures_scenes[ab_groups[g].scene],
+                .tracer = ab_groups[g].tracer,
                 .option = options_name(sw->option),
                 .title = sw->title,
                 .ours = isnan(sw->paper_pct),
@@ -1121,6 +1140,7 @@ static void ablations_rows(struct ablations *s)
                     100 * (figures_ratio(poff->modelled_cell_ms, pon->modelled_cell_ms) - 1),
                 .counter_on = counter_named(&pon->ctr, sw->counter),
                 .counter_off = counter_named(&poff->ctr, sw->counter),
+                .rays = pon->ctr.rays,
                 .counter = sw->counter,
                 .point_on = on,
                 .point_off = off,
@@ -1140,6 +1160,7 @@ static const struct col ablation_cols[] = {
     TABLE_COL("on_ms", COL_SAMPLES, struct ablation_row, on),
     TABLE_COL("off_ms", COL_SAMPLES, struct ablation_row, off),
     TABLE_COL("gain_pct", COL_SAMPLES, struct ablation_row, gain_pct),
+    TABLE_COL("rays", COL_UINT, struct ablation_row, rays),
     TABLE_COL("modelled_gain_pct", COL_NUM, struct ablation_row, modelled_gain_pct),
     TABLE_COL("counter", COL_TEXT, struct ablation_row, counter),
     TABLE_COL("counter_on", COL_UINT, struct ablation_row, counter_on),
@@ -1158,12 +1179,13 @@ static enum err_status ablations_plot(struct figures_ctx *f, struct err *e)
                 "set multiplot title 'Ablations: gain from each optimisation (switch off -> on), "
                 "%ux%u, depth %u' font ',12'\n"
                 "set style fill solid 0.85 border -1\nset boxwidth 0.12\nset grid ytics\n"
-                "set xrange [-0.5:5.5]\nunset key\n"
-                "set xtics (\"spherebox\\nUniform Grid\" 0, \"eye\\nUniform Grid\" 1, "
-                "\"forest\\nUniform Grid\" 2, \"spherebox\\nHier. Grid\" 3, "
-                "\"eye\\nHier. Grid\" 4, \"forest\\nHier. Grid\" 5) font ',9'\n"
-                "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'black'\n",
-                f->width, f->height, PERF_DEPTH);
+                "set xrange [-0.5:%u.5]\nunset key\n"
+                "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'black'\n"
+                "set xtics (",
+                f->width, f->height, PERF_DEPTH, (unsigned)AB_GROUPS - 1);
+    for (unsigned g = 0; g < AB_GROUPS; g++)
+        figures_cat(&gp, "%s\"%s\" %u", g ? ", " : "", ab_groups[g].tic, g);
+    figures_cat(&gp, ") font ',9'\n");
     for (unsigned p = 0; p < 2; p++) {
         figures_panel(&gp, 2, 1, p, 0.06, 0.14); /* the key below holds four rows */
         figures_cat(&gp, "set title '%s'\nset ylabel '%sgain (%%)'\nplot ",
@@ -1257,7 +1279,9 @@ static enum err_status ablations_report(struct figures_ctx *f, const struct abla
                  "off); the %u variants of a scene and tracer are rendered in the same rounds, "
                  "in alternating order, and a gain is the median over rounds of "
                  "100 (t(off) / t(on) - 1), with its %.0f %% interval. The switches marked "
-                 "(ours) are beyond the paper and carry no claim.\n\n",
+                 "(ours) are beyond the paper and carry no claim. The Hierarchical Grid is "
+                 "ablated where it has sub-grids, on eye and forest: on spherebox it has "
+                 "none and is the Uniform Grid cell for cell.\n\n",
             (unsigned)NVARIANT, 100 * PAIRED_LEVEL);
     report_image(&r, "ablations.png", "Ablations");
     ablations_table(&r, s);

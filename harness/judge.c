@@ -100,12 +100,6 @@ static struct estimate est_max(struct estimate a, struct estimate b)
                              fmax(a.hi, b.hi), fmin(a.coverage, b.coverage)};
 }
 
-static struct estimate est_min(struct estimate a, struct estimate b)
-{
-    return (struct estimate){a.n < b.n ? a.n : b.n, fmin(a.median, b.median), fmin(a.lo, b.lo),
-                             fmin(a.hi, b.hi), fmin(a.coverage, b.coverage)};
-}
-
 struct estimate judge_ratio(const struct samples *den, const struct samples *num)
 {
     unsigned n = den->n < num->n ? den->n : num->n;
@@ -1125,16 +1119,38 @@ static void ablation_kind(const struct ablation_row *rows, unsigned n, bool mode
             (unsigned long long)un[1]->counter_on);
 
     snprintf(text, sizeof text, "%s: direct intersection of secondary rays gains 1-7 %%", kind);
-    x = claim(c, k, text,
-              "holds if the best scene gains >= 1 %% and <= 10 %% and the worst >= -1 %%; partly "
-              "if the best gains >= 0.5 %%");
+    char rule[320];
+    snprintf(rule, sizeof rule,
+             "holds if the best scene gains >= 1 %% and <= 10 %% and the worst >= -1 %%, where "
+             "a scene on which it resolves under %.0f %% of the rays counts for the worst only "
+             "with a clear loss; partly if the best gains >= 0.5 %%",
+             100 * AB_DIRECT_ACTS);
+    x = claim(c, k, text, rule);
     struct estimate best = est_max(est_max(gain(ds[0], modelled), gain(ds[1], modelled)),
                                    gain(ds[2], modelled));
-    struct estimate worst = est_min(est_min(gain(ds[0], modelled), gain(ds[1], modelled)),
-                                    gain(ds[2], modelled));
-    say(x->measured, sizeof x->measured, "gain: spherebox %+.1f, eye %+.1f, forest %+.1f %%",
-        gain(ds[0], modelled).median, gain(ds[1], modelled).median, gain(ds[2], modelled).median);
-    decide(x, and_test(and_test(at_least(best, 1), at_most(best, 10)), at_least(worst, -1)),
+    /* A scene where direct intersection resolves almost no ray (forest's
+     * secondary rays are under 2 % of its rays) has next to nothing to gain
+     * or lose: its gain is noise about zero, which must not keep "the
+     * worst" undecided. A clear loss there still counts (the start-cell
+     * test runs on every secondary ray). */
+    struct test no_loss = exact_test(true);
+    char left_out[200] = "";
+    for (int s = 0; s < 3; s++) {
+        struct test t = at_least(gain(ds[s], modelled), -1);
+        if ((double)ds[s]->counter_on >= AB_DIRECT_ACTS * (double)ds[s]->rays) {
+            no_loss = and_test(no_loss, t);
+            continue;
+        }
+        if (t.t == TRI_FALSE)
+            no_loss = and_test(no_loss, t);
+        size_t m = strlen(left_out);
+        say(left_out + m, sizeof left_out - m, "%s %s %.1f %%", m ? "," : "; it resolves few rays on:",
+            scenes[s], ds[s]->rays ? 100.0 * (double)ds[s]->counter_on / (double)ds[s]->rays : 0.0);
+    }
+    say(x->measured, sizeof x->measured, "gain: spherebox %+.1f, eye %+.1f, forest %+.1f %%%s",
+        gain(ds[0], modelled).median, gain(ds[1], modelled).median, gain(ds[2], modelled).median,
+        left_out);
+    decide(x, and_test(and_test(at_least(best, 1), at_most(best, 10)), no_loss),
            at_least(best, 0.5), timed,
            timed ? ab_points(ds[0]) | ab_points(ds[1]) | ab_points(ds[2]) : 0);
     if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY) {
@@ -1201,15 +1217,18 @@ static void accuracy_visible(const struct accuracy_row *rows, unsigned n, const 
 }
 
 /* A timed claim on what a variant costs at depth 9: t(variant) / t(default)
- * on every scene, a round each. */
+ * on every scene, a round each. With only_more_rays, a scene where the
+ * variant traces no more rays than the defaults (ACC_MORE_RAYS) is left
+ * out: the variant changes nothing there to cost time. */
 static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const char *variant,
-                          bool at_least_t, double t, double partly_t, struct report_claim *x)
+                          bool at_least_t, double t, double partly_t, bool only_more_rays,
+                          struct report_claim *x)
 {
     static const char *const scenes[3] = {"spherebox", "eye", "forest"};
     struct test all = {TRI_TRUE, exact(at_least_t ? INFINITY : -INFINITY), t};
     struct test part = {TRI_TRUE, exact(at_least_t ? INFINITY : -INFINITY), partly_t};
     uint64_t points = 0;
-    unsigned have = 0;
+    unsigned have = 0, kept = 0;
     char text[300] = "";
     for (int s = 0; s < 3; s++) {
         const struct accuracy_row *d9 = acc_find(rows, n, scenes[s], "depth", 9),
@@ -1218,10 +1237,17 @@ static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const cha
             continue;
         have++;
         struct estimate r = judge_ratio(&d9->ms, &v->ms);
+        size_t m = strlen(text);
+        if (only_more_rays && (double)v->rays < ACC_MORE_RAYS * (double)d9->rays) {
+            say(text + m, sizeof text - m, "%s%s left out (%+.1f %% rays: %.2fx)", m ? ", " : "",
+                scenes[s],
+                d9->rays ? 100.0 * ((double)v->rays / (double)d9->rays - 1) : 0.0, r.median);
+            continue;
+        }
+        kept++;
         all = and_test(all, at_least_t ? at_least(r, t) : at_most(r, t));
         part = and_test(part, at_least_t ? at_least(r, partly_t) : at_most(r, partly_t));
         points |= bit(d9->point) | bit(v->point);
-        size_t m = strlen(text);
         say(text + m, sizeof text - m, "%s%s %.2fx [%.2f, %.2f]", m ? ", " : "", scenes[s],
             r.median, r.lo, r.hi);
     }
@@ -1230,6 +1256,10 @@ static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const cha
         return;
     }
     say(x->measured, sizeof x->measured, "t(%s) / t(default) at depth 9: %s", variant, text);
+    if (!kept) { /* it changed nothing on any scene: nothing was saved */
+        decide(x, exact_test(false), exact_test(false), false, 0);
+        return;
+    }
     decide(x, all, part, true, points);
 }
 
@@ -1261,13 +1291,15 @@ unsigned judge_accuracy(const struct accuracy_row *rows, unsigned n, struct repo
     accuracy_visible(rows, n, "fixed offset", x);
     x = claim(c, &k, "(design) what the cut-off saves: tracing every ray costs more time",
               "t(every ray) / t(cut-off) at depth 9, a round each: holds if >= %.2f on every "
-              "scene; partly if >= 1 on every scene",
-              ACC_CUTOFF_SAVES);
-    accuracy_cost(rows, n, "every ray", true, ACC_CUTOFF_SAVES, 1.0, x);
+              "scene where the every-ray render traces >= %.0f %% more rays (elsewhere the "
+              "cut-off cut nothing); partly if >= 1 on each of them; does not hold if it cut "
+              "nothing anywhere",
+              ACC_CUTOFF_SAVES, 100 * (ACC_MORE_RAYS - 1));
+    accuracy_cost(rows, n, "every ray", true, ACC_CUTOFF_SAVES, 1.0, true, x);
     x = claim(c, &k, "(ours) the watertight triangle test costs little time",
               "t(watertight) / t(Moller-Trumbore) at depth 9, a round each: holds if <= %.2f on "
               "every scene; partly if <= %.2f",
               ACC_WATERTIGHT_COST, 1.25);
-    accuracy_cost(rows, n, "watertight", false, ACC_WATERTIGHT_COST, 1.25, x);
+    accuracy_cost(rows, n, "watertight", false, ACC_WATERTIGHT_COST, 1.25, false, x);
     return k;
 }

@@ -165,12 +165,17 @@ struct ablation_row {
     struct samples gain_pct;  /* 100 (off / on - 1), a round each */
     double modelled_gain_pct; /* MODELLED */
     uint64_t counter_on, counter_off; /* the switch's own count with it and without */
+    uint64_t rays;            /* rays of the render with it */
     const char *counter;      /* its name */
     int point_on, point_off;
 };
 /* rows: scene x tracer x switch; the paper's claims read the uniform grid's
  * rows of no-microcache, no-unroll and no-direct-secondary. */
 unsigned judge_ablations(const struct ablation_row *rows, unsigned n, struct report_claim *c);
+/* Direct intersection's share of a scene's rays (direct_secondary_hits /
+ * rays) below which the scene is left out of "the worst scene loses
+ * nothing": it has nothing there to gain or lose. */
+#define AB_DIRECT_ACTS 0.05
 
 /* ---- Accuracy ---- */
 
@@ -186,6 +191,7 @@ struct accuracy_row {
  * difference a viewer could see, whatever another variant gains. */
 #define ACC_INVISIBLE_DB IMAGES_PSNR_HOLDS
 #define ACC_CUTOFF_SAVES 1.03   /* t(every ray) / t(cut-off) that counts as a saving */
+#define ACC_MORE_RAYS 1.01      /* rays(every ray) / rays(cut-off) below which it cut nothing */
 #define ACC_WATERTIGHT_COST 1.10 /* t(watertight) / t(default) at most: "costs little" */
 unsigned judge_accuracy(const struct accuracy_row *rows, unsigned n, struct report_claim *c);
 

@@ -2,6 +2,7 @@
  * Each command is a function here; shared steps live in run.c, options in
  * cli.c. Exit status: 0 success, 2 bad usage or bad input (a limit the
  * input or the options pass included), 1 otherwise. */
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +14,9 @@
 #include "harness/run.h"
 #include "harness/table1.h"
 #include "scenes/scene.h"
+
+/* glibc's own default: blocks from 128 KiB up are mapped fresh. */
+#define RTBENCH_MMAP_THRESHOLD (128 * 1024)
 
 static int exit_code(enum err_status st)
 {
@@ -177,6 +181,16 @@ static enum err_status check_outputs(const struct cli *c, struct err *e)
 
 int main(int argc, char **argv)
 {
+    /* A fixed mmap threshold: every big block (builds' arrays, frames) is
+     * a fresh mapping each time, as in a fresh process. glibc otherwise
+     * raises its threshold once a big block is freed and then serves big
+     * blocks from heap pages already faulted in, so a figure's first two
+     * rounds built about 1.5x slower than its later ones (Fig. 6's grid on
+     * spherebox: 47 and 46 ms, then 28-33). Fixed, every round pays the
+     * same pages. */
+    if (mallopt(M_MMAP_THRESHOLD, RTBENCH_MMAP_THRESHOLD) != 1)
+        fprintf(stderr, "rtbench: warning: the allocator refused a fixed mmap threshold; "
+                        "repeated builds may reuse memory and time faster than fresh ones\n");
     struct cli c;
     struct err e = {0};
     enum err_status st = cli_parse(argc, argv, &c, &e);

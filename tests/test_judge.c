@@ -1894,6 +1894,7 @@ static void ablations_make(struct ablation_row *r)
         x->modelled_gain_pct = g;
         x->counter = sw == MC ? "micro-cache hits" : sw == UN ? "packet tests" : "direct tests";
         x->counter_on = sw == MC ? 5000 : 777;
+        x->rays = 10000;
         x->counter_off = sw == MC ? 0 : sw == UN ? 777 : 0;
         x->point_on = (int)(2 * i);
         x->point_off = (int)(2 * i + 1);
@@ -2104,6 +2105,33 @@ Test(judge_ablations, direct_secondary_best_straddling_1pct_is_inconclusive)
     EXACT(&c[5], REPORT_HOLDS); /* modelled: best gain 1.0 %, worst 0.5 %, exactly */
 }
 
+/* forest's secondary rays are under 2 % of its rays: its gain, noise about
+ * zero, is left out of "the worst scene loses nothing". */
+Test(judge_ablations, a_scene_where_direct_intersection_acts_on_few_rays_is_left_out_of_the_worst)
+{
+    struct ablation_row r[AB_N];
+    ablations_make(r);
+    ab_set(r, DS, 2, -1.5, -0.3, 1.2); /* straddles -1 */
+    struct report_claim c[ROOM];
+    ablations_judge(r, c);
+    INCONCLUSIVE(&c[2], ab_bits(DS));
+    r[AB(DS, 2)].counter_on = 200; /* 2 % of forest's 10000 rays */
+    ablations_judge(r, c);
+    TIMED(&c[2], REPORT_HOLDS);
+    SAYS(&c[2], "it resolves few rays on: forest 2.0 %");
+    EXACT(&c[5], REPORT_HOLDS);
+    /* a clear loss there still counts */
+    ab_set(r, DS, 2, -9, -8, -7);
+    ablations_judge(r, c);
+    TIMED(&c[2], REPORT_PARTLY);
+    /* two such scenes are both named */
+    ab_set(r, DS, 2, -1.5, -0.3, 1.2);
+    r[AB(DS, 1)].counter_on = 300;
+    ablations_judge(r, c);
+    TIMED(&c[2], REPORT_HOLDS);
+    SAYS(&c[2], "it resolves few rays on: eye 3.0 %, forest 2.0 %");
+}
+
 Test(judge_ablations, a_missing_switch_leaves_the_claims_unmeasured)
 {
     struct ablation_row r[AB_N];
@@ -2125,8 +2153,8 @@ static const char *const acc_variants[4] = {"depth", "every ray", "fixed offset"
 
 /* Row 0: spherebox at depth 4, 36 dB. Rows ACC(scene, variant) at depth
  * 9: the defaults 35 dB (below ACC_INVISIBLE_DB: their losses count),
- * every ray +0.2 dB and 1.1x the time, a fixed offset -1 dB, watertight
- * 1.05x the time. Row i has point i. */
+ * every ray +0.2 dB, 1.2x the rays and 1.1x the time, a fixed offset
+ * -1 dB, watertight 1.05x the time. Row i has point i. */
 static void accuracy_make(struct accuracy_row *r, bool noise)
 {
     static const double psnr[4] = {35, 35.2, 34, 35}, ms[4] = {100, 110, 100, 105};
@@ -2136,7 +2164,8 @@ static void accuracy_make(struct accuracy_row *r, bool noise)
         for (unsigned v = 0; v < 4; v++)
             r[ACC(s, v)] = (struct accuracy_row){.scene = scenes3[s], .variant = acc_variants[v],
                                                  .depth = 9, .psnr = psnr[v],
-                                                 .ms = times(ms[v], noise), .rays = 1000,
+                                                 .ms = times(ms[v], noise),
+                                                 .rays = v == ACC_EVERY ? 1200 : 1000,
                                                  .point = ACC(s, v)};
 }
 
@@ -2271,6 +2300,30 @@ Test(judge_accuracy, cut_off_saving_straddling_equal_is_inconclusive)
     accuracy_judge(r, ACC_N, c);
     INCONCLUSIVE(&c[3], acc_bits(ACC_EVERY));
     cr_assert_eq(c[3].threshold, 1.0, "shown: the partial level, undecided");
+}
+
+/* forest traces no ray more without the cut-off: it cuts nothing there,
+ * so forest's time ratio, noise about 1, does not decide the saving. */
+Test(judge_accuracy, a_scene_where_the_cut_off_cuts_nothing_is_left_out_of_its_saving)
+{
+    struct accuracy_row r[ACC_N];
+    accuracy_make(r, false);
+    r[ACC(FOREST, ACC_EVERY)].ms = around(90, 99, 104);
+    struct report_claim c[ROOM];
+    accuracy_judge(r, ACC_N, c);
+    INCONCLUSIVE(&c[3], acc_bits(ACC_EVERY));
+    r[ACC(FOREST, ACC_EVERY)].rays = 1005; /* under ACC_MORE_RAYS times the defaults' */
+    accuracy_judge(r, ACC_N, c);
+    TIMED(&c[3], REPORT_HOLDS);
+    SAYS(&c[3], "forest left out (+0.5 % rays: 0.99x)");
+    cr_assert_eq(c[3].points, acc_bits(ACC_EVERY) & ~(bit(ACC(FOREST, ACC_D9)) |
+                                                       bit(ACC(FOREST, ACC_EVERY))),
+                 "a scene left out gets no rounds for this claim");
+    /* a cut-off that cuts nothing anywhere saves nothing */
+    for (unsigned s = 0; s < 3; s++)
+        r[ACC(s, ACC_EVERY)].rays = 1000;
+    accuracy_judge(r, ACC_N, c);
+    EXACT(&c[3], REPORT_NOT);
 }
 
 Test(judge_accuracy, watertight_cost_straddling_10pct_is_inconclusive)

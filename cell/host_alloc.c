@@ -5,11 +5,12 @@
  * 3 does for its BVH blocks on Linux by default (after trying MAP_HUGETLB).
  * Where the array is a fresh mapping, the build's first touch of it then
  * takes one page fault per 2 MiB instead of one per 4 KiB, which made
- * fresh builds much faster (results/notes/measurements.md). glibc would
- * serve big blocks from its heap, already faulted in, once a big block has
- * been freed (its mmap threshold rises), so that repeated builds in one
- * process got cheaper than the first; rtbench fixes the threshold
- * (harness/rtbench.c), so every build is a fresh build. */
+ * fresh builds much faster (results/notes/measurements.md). glibc serves
+ * big blocks from its heap, already faulted in, once a big block has been
+ * freed (its mmap threshold rises), so repeated builds in one process gain
+ * less; rtbench sets the thresholds where glibc's adjustment takes them
+ * (harness/rtbench.c), so that a run's first builds are timed as its later
+ * ones. */
 #include "cell/host_alloc.h"
 
 #include <assert.h>

@@ -15,8 +15,9 @@
 #include "harness/table1.h"
 #include "scenes/scene.h"
 
-/* glibc's own default: blocks from 128 KiB up are mapped fresh. */
-#define RTBENCH_MMAP_THRESHOLD (128 * 1024)
+/* The highest mmap threshold glibc's own adjustment reaches on 64-bit
+ * (DEFAULT_MMAP_THRESHOLD_MAX): blocks under it come from the heap. */
+#define RTBENCH_MMAP_THRESHOLD (32 * 1024 * 1024)
 
 static int exit_code(enum err_status st)
 {
@@ -181,16 +182,19 @@ static enum err_status check_outputs(const struct cli *c, struct err *e)
 
 int main(int argc, char **argv)
 {
-    /* A fixed mmap threshold: every big block (builds' arrays, frames) is
-     * a fresh mapping each time, as in a fresh process. glibc otherwise
-     * raises its threshold once a big block is freed and then serves big
-     * blocks from heap pages already faulted in, so a figure's first two
-     * rounds built about 1.5x slower than its later ones (Fig. 6's grid on
-     * spherebox: 47 and 46 ms, then 28-33). Fixed, every round pays the
-     * same pages. */
-    if (mallopt(M_MMAP_THRESHOLD, RTBENCH_MMAP_THRESHOLD) != 1)
-        fprintf(stderr, "rtbench: warning: the allocator refused a fixed mmap threshold; "
-                        "repeated builds may reuse memory and time faster than fresh ones\n");
+    /* glibc's allocator in its steady state from the start. glibc raises
+     * its mmap threshold (up to 32 MiB) the first time a big block is
+     * freed, and from then on serves big blocks from heap pages already
+     * faulted in; a figure's first two rounds therefore built about 1.5x
+     * slower than its later ones (Fig. 6's grid on spherebox: 47 and 46 ms,
+     * then 28-33). Fixing the threshold low instead (every big block a
+     * fresh mapping) made renders 10 % slower, each paying for its
+     * buffers' pages and unmapping. So the threshold and the trim
+     * threshold are set where glibc's own adjustment would take them. */
+    if (mallopt(M_MMAP_THRESHOLD, RTBENCH_MMAP_THRESHOLD) != 1 ||
+        mallopt(M_TRIM_THRESHOLD, 2 * RTBENCH_MMAP_THRESHOLD) != 1)
+        fprintf(stderr, "rtbench: warning: the allocator refused its thresholds; a run's "
+                        "first rounds may build slower than its later ones\n");
     struct cli c;
     struct err e = {0};
     enum err_status st = cli_parse(argc, argv, &c, &e);

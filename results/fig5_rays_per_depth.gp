@@ -1,6 +1,6 @@
-# commit eb52dfb; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-13T23:01:14Z
-# gnuplot -e "set terminal pngcairo; set output 'x.png'" fig5_rays_per_depth.gp
-datafile = 'results/fig5_rays_per_depth.csv'
+# commit a076b50; gcc 12.2.0; flags -std=c11 -O3 -g -march=x86-64-v2 -ffp-contract=off -pthread -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wdouble-promotion; simd sse4.1; cpu AMD EPYC (2 cores); 2026-12-20T01:12:23Z
+# run in this folder: gnuplot -e "set terminal pngcairo; set output 'x.png'" fig5_rays_per_depth.gp
+datafile = 'fig5_rays_per_depth.csv'
 set termoption noenhanced
 set datafile separator ','
 set datafile columnheaders
@@ -15,12 +15,12 @@ set boxwidth 0.9
 set key top right
 set grid ytics
 set yrange [0:100]
-plot datafile using ($5*100):xtic(1) title 'spherebox' lc rgb '#1f77b4', '' using ($6*100) title 'eye' lc rgb '#2ca02c', '' using ($7*100) title 'forest (FairyForest analogue)' lc rgb '#d62728'
+plot datafile using (100*column('spherebox_share')):xtic(1) title 'spherebox' lc rgb '#d62728', datafile using (100*column('eye_share')) title 'eye' lc rgb '#17becf', datafile using (100*column('forest_share')) title 'forest' lc rgb '#8c564b'
 set title 'coherence: active lanes of BIH (4x4 packets)'
 set style data linespoints
 set ylabel 'active lanes per packet (%)'
 set xrange [-0.3:8.3]
 set xtics 1
-plot datafile using 1:($8*100) title 'spherebox' lw 2 pt 7 lc rgb '#1f77b4', '' using 1:($9*100) title 'eye' lw 2 pt 5 lc rgb '#2ca02c', '' using 1:($10*100) title 'forest' lw 2 pt 9 lc rgb '#d62728'
+plot datafile using 'depth':(100*column('spherebox_bih_lanes')) title 'spherebox' lw 2 pt 5 lc rgb '#d62728', datafile using 'depth':(100*column('eye_bih_lanes')) title 'eye' lw 2 pt 7 lc rgb '#17becf', datafile using 'depth':(100*column('forest_bih_lanes')) title 'forest' lw 2 pt 9 lc rgb '#8c564b'
 unset multiplot
 

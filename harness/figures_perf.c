@@ -316,8 +316,9 @@ enum err_status figures_fig2(struct figures_ctx *f, struct err *e)
         for (unsigned k = 0; k < per_tracer; k++) {
             struct fig2_row *w = &s.rows[t * per_tracer + k];
             *w = (struct fig2_row){.tracer = runtime_tracers[t], .k = k + 1,
-                                   .measured = k < s.nw, .modelled_ms = NAN,
-                                   .modelled_speedup = NAN, .cpu_util = NAN, .point = -1};
+                                   .measured = k < s.nw, .modelled_ms = (double)NAN,
+                                   .modelled_speedup = (double)NAN,
+                                   .cpu_util = (double)NAN, .point = -1};
             if (k >= s.nw)
                 continue;
             unsigned i = t * s.nw + k;
@@ -1022,9 +1023,9 @@ static const struct ablation_switch {
     {OPT_NO_MICROCACHE, "micro-cache (3.5)", "microcache_hits", 20},
     {OPT_NO_UNROLL, "loop unrolling (3.6)", "packet_tests", 10},
     {OPT_NO_DIRECT_SECONDARY, "direct secondary intersection (3.7)", "direct_secondary_hits", 4},
-    {OPT_BLOCK_SKIP, "empty-block skipping (ours)", "block_jumps", NAN},
-    {OPT_NO_CELL_BOXES, "cell boxes (ours)", "box_culls", NAN},
-    {OPT_NO_WALK_ON, "walk-on (ours)", "walk_ons", NAN},
+    {OPT_BLOCK_SKIP, "empty-block skipping (ours)", "block_jumps", (double)NAN},
+    {OPT_NO_CELL_BOXES, "cell boxes (ours)", "box_culls", (double)NAN},
+    {OPT_NO_WALK_ON, "walk-on (ours)", "walk_ons", (double)NAN},
 };
 #define NSWITCH (sizeof switches / sizeof switches[0])
 /* The groups: a tracer on a scene (an index into figures_scenes). The

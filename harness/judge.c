@@ -24,7 +24,7 @@ static struct estimate exact(double x)
 }
 
 /* A test that needs no interval (counts, modelled numbers, image errors). */
-static struct test exact_test(bool b) { return (struct test){tri_of(b), exact(NAN), NAN}; }
+static struct test exact_test(bool b) { return (struct test){tri_of(b), exact((double)NAN), (double)NAN}; }
 
 static struct test at_least(struct estimate e, double t)
 {
@@ -173,7 +173,7 @@ static void unmeasured(struct report_claim *x, const char *why)
 unsigned judge_images(const struct images_row *rows, unsigned n, struct report_claim *c)
 {
     unsigned k = 0;
-    double worst_psnr = INFINITY, worst_share = 0.0;
+    double worst_psnr = (double)INFINITY, worst_share = 0.0;
     const char *where = "";
     for (unsigned i = 0; i < n; i++) {
         if (rows[i].psnr < worst_psnr) {
@@ -220,10 +220,10 @@ unsigned judge_fig2(const struct fig2_row *rows, unsigned n, unsigned nw, struct
         "measured if the workers kept fewer than %.0f %% of their cores busy (other processes "
         "had them)",
         nw, 100 * FIG2_LINEAR, 100 * FIG2_PARTLY, 100 * FIG2_BUSY);
-    struct test linear_all = {TRI_TRUE, exact(INFINITY), FIG2_LINEAR};
-    struct test linear_any = {TRI_FALSE, exact(-INFINITY), FIG2_LINEAR};
-    struct test seventy_all = {TRI_TRUE, exact(INFINITY), FIG2_PARTLY};
-    double least_util = INFINITY;
+    struct test linear_all = {TRI_TRUE, exact((double)INFINITY), FIG2_LINEAR};
+    struct test linear_any = {TRI_FALSE, exact(-(double)INFINITY), FIG2_LINEAR};
+    struct test seventy_all = {TRI_TRUE, exact((double)INFINITY), FIG2_PARTLY};
+    double least_util = (double)INFINITY;
     uint64_t points = 0;
     char meas[400] = "";
     unsigned tracers = 0;
@@ -341,7 +341,7 @@ static void fig3_kind(const struct fig3_row *rows, unsigned n, bool modelled,
         1 + JUDGE_MARGIN, 100 * JUDGE_MARGIN, 1 / (1 + JUDGE_MARGIN));
     if (s8 && s32) {
         struct test slower = at_least(fig3_ratio(s32, s8, modelled), 1 + JUDGE_MARGIN);
-        struct test fastest = {TRI_TRUE, exact(INFINITY), 1 / (1 + JUDGE_MARGIN)};
+        struct test fastest = {TRI_TRUE, exact((double)INFINITY), 1 / (1 + JUDGE_MARGIN)};
         uint64_t points = bit(s8->point) | bit(s32->point);
         for (unsigned i = 0; i < n; i++)
             if (rows[i].w == rows[i].h && &rows[i] != s32) {
@@ -378,7 +378,7 @@ static void fig3_kind(const struct fig3_row *rows, unsigned n, bool modelled,
               "b = 40x32, the squarest",
               1 + JUDGE_MARGIN);
     if (b2) {
-        struct test best = {TRI_TRUE, exact(-INFINITY), 1 + JUDGE_MARGIN};
+        struct test best = {TRI_TRUE, exact(-(double)INFINITY), 1 + JUDGE_MARGIN};
         uint64_t points = bit(b2->point);
         const struct fig3_row *fastest = b2;
         for (unsigned i = 0; i < n; i++)
@@ -390,7 +390,7 @@ static void fig3_kind(const struct fig3_row *rows, unsigned n, bool modelled,
                     fastest = &rows[i];
             }
         struct test beats40 = b40 ? at_most(fig3_ratio(b40, b2, modelled), 1 + JUDGE_MARGIN)
-                                  : (struct test){TRI_FALSE, exact(NAN), 1 + JUDGE_MARGIN};
+                                  : (struct test){TRI_FALSE, exact((double)NAN), 1 + JUDGE_MARGIN};
         say(x->measured, sizeof x->measured, "640x2 %.1f ms; fastest block %ux%u %.1f ms",
             fig3_ms(b2, modelled), fastest->w, fastest->h, fig3_ms(fastest, modelled));
         decide(x, best, beats40, !modelled, modelled ? 0 : points);
@@ -587,7 +587,7 @@ static void fig6_render_claims(const struct fig6_row *rows, unsigned n, bool mod
               "lies within 0.67..1.5",
               FIG6_EYE_APART);
     const struct fig6_row *three[3] = {eg, eh, eb};
-    struct test close = {TRI_TRUE, exact(-INFINITY), FIG6_EYE_APART};
+    struct test close = {TRI_TRUE, exact(-(double)INFINITY), FIG6_EYE_APART};
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             if (i != j)
@@ -668,7 +668,7 @@ unsigned judge_fig6(const struct fig6_row *rows, unsigned n, struct report_claim
         c, &k, "build: both grids build faster than BIH",
         "t(bih build)/t(grid build) >= 1 and the same for hgrid, a round each, on all 3 scenes: "
         "holds if all 6 hold; partly if some do");
-    struct test all = {TRI_TRUE, exact(INFINITY), 1.0}, any = {TRI_FALSE, exact(-INFINITY), 1.0};
+    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0}, any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
     char meas[400] = "";
     bool have = true;
     uint64_t builds = 0;
@@ -746,7 +746,7 @@ unsigned judge_fig6(const struct fig6_row *rows, unsigned n, struct report_claim
     x = claim(c, &k, "time to image, spherebox and eye: the same order as the render times",
               "holds if grid against bih orders the same by tti as by render time on both "
               "scenes, each order decided by its interval");
-    struct test same = {TRI_TRUE, exact(INFINITY), 1.0};
+    struct test same = {TRI_TRUE, exact((double)INFINITY), 1.0};
     uint64_t points = 0;
     for (int s = 0; s < 2; s++) {
         const struct fig6_row *g = fig6_find(rows, n, scenes[s], "grid"),
@@ -992,7 +992,7 @@ unsigned judge_table1(const struct table1_load_row r[T1_METHODS], struct report_
         m = others[i]->n < m ? others[i]->n : m;
     double *q = malloc((m ? m : 1) * sizeof *q);
     for (unsigned i = 0; q && i < m; i++) {
-        double least = INFINITY;
+        double least = (double)INFINITY;
         for (int j = 0; j < 4; j++)
             least = fmin(least, others[j]->v[i]);
         q[i] = aa->v[i] / least;
@@ -1057,8 +1057,8 @@ static void ablation_kind(const struct ablation_row *rows, unsigned n, bool mode
         ds[s] = ablation_find(rows, n, scenes[s], "grid", "no-direct-secondary");
         if (!mc[s] || !un[s] || !ds[s]) {
             static const char *const what[3] = {
-                "the micro-cache gains about 20 % on coherent scenes, loses nothing on "
-                "incoherent ones",
+                ("the micro-cache gains about 20 % on coherent scenes, loses nothing on "
+                 "incoherent ones"),
                 "unrolling the packet loop gains about 10 %",
                 "direct intersection of secondary rays gains 1-7 %"};
             for (int i = 0; i < 3; i++) {
@@ -1125,7 +1125,7 @@ static void ablation_kind(const struct ablation_row *rows, unsigned n, bool mode
              "a scene on which it resolves under %.0f %% of the rays counts for the worst only "
              "with a clear loss; partly if the best gains >= 0.5 %%",
              100 * AB_DIRECT_ACTS);
-    x = claim(c, k, text, rule);
+    x = claim(c, k, text, "%s", rule);
     struct estimate best = est_max(est_max(gain(ds[0], modelled), gain(ds[1], modelled)),
                                    gain(ds[2], modelled));
     /* A scene where direct intersection resolves almost no ray (forest's
@@ -1225,8 +1225,8 @@ static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const cha
                           struct report_claim *x)
 {
     static const char *const scenes[3] = {"spherebox", "eye", "forest"};
-    struct test all = {TRI_TRUE, exact(at_least_t ? INFINITY : -INFINITY), t};
-    struct test part = {TRI_TRUE, exact(at_least_t ? INFINITY : -INFINITY), partly_t};
+    struct test all = {TRI_TRUE, exact(at_least_t ? (double)INFINITY : -(double)INFINITY), t};
+    struct test part = {TRI_TRUE, exact(at_least_t ? (double)INFINITY : -(double)INFINITY), partly_t};
     uint64_t points = 0;
     unsigned have = 0, kept = 0;
     char text[300] = "";

@@ -240,7 +240,7 @@ static double setup_share(const struct figures_point *p)
 {
     const struct render_opts *o = &p->opts;
     if (p->modelled_cell_ms < 0 || !o->tile_w || !o->tile_h)
-        return NAN;
+        return (double)NAN;
     struct spe_counters c;
     memset(&c, 0, sizeof c);
     c.atomic_adds = p->ctr.atomic_adds;
@@ -706,7 +706,7 @@ static void why_small(const struct sweep *sw, const struct report_claim *c,
 static void why_blocks(const struct sweep *sw, const struct report_claim *c,
                        struct figures_text *why)
 {
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = (double)INFINITY, hi = -(double)INFINITY;
     for (unsigned i = 0; i < sw->n; i++)
         if (sw->shapes[i].w * sw->shapes[i].h == 1280 && isfinite(sw->rows[i].modelled_ms)) {
             lo = fmin(lo, sw->rows[i].modelled_ms);

@@ -2119,6 +2119,8 @@ Test(judge_ablations, a_scene_where_direct_intersection_acts_on_few_rays_is_left
     ablations_judge(r, c);
     TIMED(&c[2], REPORT_HOLDS);
     SAYS(&c[2], "it resolves few rays on: forest 2.0 %");
+    cr_assert(strstr(c[2].rule, "resolves under 5 % of the rays counts for the worst"),
+              "the rule names its share: \"%s\"", c[2].rule);
     EXACT(&c[5], REPORT_HOLDS);
     /* a clear loss there still counts */
     ab_set(r, DS, 2, -9, -8, -7);

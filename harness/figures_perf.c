@@ -59,15 +59,18 @@ static void report_data_files(struct report_section *r, const char *stem)
     report_files(r, files, 5);
 }
 
-/* "12.3 [12.1, 12.6]": a per-round median and its interval. */
-static const char *est_text(const struct samples *s, const char *fmt, char *out, size_t size)
+/* "12.3 [12.1, 12.6]": a per-round median and its interval, with
+ * `decimals` digits, and a + on positive numbers if signed_. */
+static const char *est_text(const struct samples *s, int decimals, bool signed_, char *out,
+                            size_t size)
 {
     struct estimate x = paired_estimate(s->v, s->n);
-    char a[24], b[24], c[24];
-    snprintf(a, sizeof a, fmt, x.median);
-    snprintf(b, sizeof b, fmt, x.lo);
-    snprintf(c, sizeof c, fmt, x.hi);
-    snprintf(out, size, "%.23s [%.23s, %.23s]", a, b, c);
+    if (signed_)
+        snprintf(out, size, "%+.*f [%+.*f, %+.*f]", decimals, x.median, decimals, x.lo, decimals,
+                 x.hi);
+    else
+        snprintf(out, size, "%.*f [%.*f, %.*f]", decimals, x.median, decimals, x.lo, decimals,
+                 x.hi);
     return out;
 }
 
@@ -249,8 +252,8 @@ static void fig2_table(struct report_section *r, const struct fig2 *s)
         const struct fig2_row *w = &s->rows[i];
         fprintf(r->f, "| %s | %u | ", figures_label(w->tracer), w->k);
         if (w->measured)
-            fprintf(r->f, "%s | %s | %.2f | %u | ", est_text(&w->ms, "%.1f", a, sizeof a),
-                    est_text(&w->speedup, "%.2f", b, sizeof b), w->cpu_util, w->ms.n);
+            fprintf(r->f, "%s | %s | %.2f | %u | ", est_text(&w->ms, 1, false, a, sizeof a),
+                    est_text(&w->speedup, 2, false, b, sizeof b), w->cpu_util, w->ms.n);
         else
             fprintf(r->f, "- | - | - | - | ");
         if (isfinite(w->modelled_ms))
@@ -498,8 +501,9 @@ static void fig6_table(struct report_section *r, const struct fig6 *s)
     for (unsigned i = 0; i < FIG6_ROWS; i++) {
         const struct fig6_row *w = &s->rows[i];
         fprintf(r->f, "| %s | %s | %s | %s | %s | %u | ", w->scene, figures_label(w->tracer),
-                est_text(&w->build, "%.1f", a, sizeof a), est_text(&w->render, "%.1f", b, sizeof b),
-                est_text(&w->tti, "%.1f", c, sizeof c), w->render.n);
+                est_text(&w->build, 1, false, a, sizeof a),
+                est_text(&w->render, 1, false, b, sizeof b),
+                est_text(&w->tti, 1, false, c, sizeof c), w->render.n);
         if (isfinite(w->modelled_ms))
             fprintf(r->f, "%.1f |\n", w->modelled_ms);
         else
@@ -728,7 +732,7 @@ static void fig8_table(struct report_section *r, const struct fig8 *s)
     for (unsigned d = 0; d < FIG8_DEPTHS; d++) {
         fprintf(r->f, "| %u | %llu |", d, (unsigned long long)fig8_at(s, 0, d)->rays);
         for (unsigned t = 0; t < FIG8_NTRACERS; t++)
-            fprintf(r->f, " %s |", est_text(&fig8_at(s, t, d)->ms, "%.1f", a, sizeof a));
+            fprintf(r->f, " %s |", est_text(&fig8_at(s, t, d)->ms, 1, false, a, sizeof a));
         for (unsigned t = 0; t < 3; t++)
             fprintf(r->f, " %.1f |", fig8_at(s, t, d)->modelled_ms);
         fprintf(r->f, " %.1f %% |\n", 100 * fig8_at(s, 2, d)->lane_share);
@@ -937,7 +941,7 @@ static enum err_status table1_report(struct figures_ctx *f, const struct table1_
     char a[96];
     for (unsigned p = 0; p < TABLE1_NPATTERNS; p++)
         fprintf(r.f, "| %s | %.0f | %.1f | %s |\n", l[p].column, l[p].modelled_cycles,
-                l[p].modelled_ns, est_text(&l[p].ns, "%.1f", a, sizeof a));
+                l[p].modelled_ns, est_text(&l[p].ns, 1, false, a, sizeof a));
     fputs("\n", r.f);
     char why[512];
     snprintf(why, sizeof why,
@@ -1251,7 +1255,7 @@ static void ablations_table(struct report_section *r, const struct ablations *s)
         const struct ablation_row *w = &s->rows[i];
         fprintf(r->f, "| %s | %s | %s (`--%s`) | %.1f | %.1f | %s | %u | %+.1f | %s %llu / %llu |\n",
                 figures_label(w->tracer), w->scene, w->title, w->option, median_of(&w->on),
-                median_of(&w->off), est_text(&w->gain_pct, "%+.1f", a, sizeof a), w->gain_pct.n,
+                median_of(&w->off), est_text(&w->gain_pct, 1, true, a, sizeof a), w->gain_pct.n,
                 w->modelled_gain_pct, w->counter, (unsigned long long)w->counter_on,
                 (unsigned long long)w->counter_off);
     }

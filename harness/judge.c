@@ -111,6 +111,14 @@ struct estimate judge_ratio(const struct samples *den, const struct samples *num
     return e;
 }
 
+/* t(b) / t(a): per round from the samples, or exact from modelled times
+ * (the figures that judge the cost model with the same rules). */
+static struct estimate time_ratio(const struct samples *a, double modelled_a,
+                                  const struct samples *b, double modelled_b, bool modelled)
+{
+    return modelled ? exact(modelled_b / modelled_a) : judge_ratio(a, b);
+}
+
 /* The estimate of one row's own per-round values. */
 static struct estimate est_of(const struct samples *s) { return paired_estimate(s->v, s->n); }
 
@@ -316,7 +324,7 @@ static const struct fig3_row *fig3_find(const struct fig3_row *r, unsigned n, ui
 static struct estimate fig3_ratio(const struct fig3_row *a, const struct fig3_row *b,
                                   bool modelled)
 {
-    return modelled ? exact(b->modelled_ms / a->modelled_ms) : judge_ratio(&a->ms, &b->ms);
+    return time_ratio(&a->ms, a->modelled_ms, &b->ms, b->modelled_ms, modelled);
 }
 
 static double fig3_ms(const struct fig3_row *r, bool modelled)
@@ -525,7 +533,7 @@ static const struct fig6_row *fig6_find(const struct fig6_row *r, unsigned n, co
 static struct estimate fig6_render(const struct fig6_row *a, const struct fig6_row *b,
                                    bool modelled)
 {
-    return modelled ? exact(b->modelled_ms / a->modelled_ms) : judge_ratio(&a->render, &b->render);
+    return time_ratio(&a->render, a->modelled_ms, &b->render, b->modelled_ms, modelled);
 }
 
 static double fig6_ms(const struct fig6_row *r, bool modelled)
@@ -836,7 +844,7 @@ static const struct fig8_row *fig8_find(const struct fig8_row *r, unsigned n, co
 static struct estimate fig8_ratio(const struct fig8_row *a, const struct fig8_row *b,
                                   bool modelled)
 {
-    return modelled ? exact(b->modelled_ms / a->modelled_ms) : judge_ratio(&a->ms, &b->ms);
+    return time_ratio(&a->ms, a->modelled_ms, &b->ms, b->modelled_ms, modelled);
 }
 
 /* Per round: t9/t4 of tracer b minus t9/t4 of tracer a. */

@@ -162,9 +162,10 @@ asan:
 
 # ThreadSanitizer. Criterion cannot start under gcc's TSan (its arena
 # collides with TSan's reservations, Criterion issue #274), so TSan runs a
-# plain multi-worker stress program over the runtime, and rtbench renders
+# plain multi-worker stress program over the runtime, rtbench renders
 # with several workers for every tracer that runs on the runtime (Embree's
-# TBB is not instrumented, so the host reference stays out of it).
+# TBB is not instrumented, so the host reference stays out of it), and the
+# ablations with pairs at once (two renders in one process at a time).
 TSAN_TRACERS ?= grid hgrid bih
 tsan:
 	$(MAKE) BUILD=build/tsan SAN=thread OPT=-O1 build/tsan/rtbench build/tsan/stress_runtime
@@ -173,7 +174,11 @@ tsan:
 	  echo "== tsan: rtbench render --tracer $$t"; \
 	  TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench render --tracer $$t --scene spherebox:tris=5000 \
 	    --width 96 --height 64 --depth 4 --workers 4 --tile 8x8 || exit 1; \
-	done; echo "tsan: clean"
+	done
+	@echo "== tsan: rtbench figures --only ablations --pairs at-once (two renders at once)"; \
+	d=$$(mktemp -d); TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench figures --quick --only ablations \
+	  --pairs at-once --width 32 --height 24 --max-rounds 6 --out $$d/out 2>$$d/log; rc=$$?; \
+	[ $$rc = 0 ] || grep -v '^figures:' $$d/log; rm -rf $$d; [ $$rc = 0 ] || exit 1; echo "tsan: clean"
 
 $(BUILD)/stress_runtime: $(BUILD)/tests/tsan/stress_runtime.o $(BUILD)/libcellrt.a
 	$(CXX) $(COMMON) -o $@ $^ $(LDLIBS)

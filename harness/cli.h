@@ -24,6 +24,10 @@ enum cli_command {
     CMD_SCENES = 1u << 6,
 };
 
+/* How figures times the two configurations of an ablation claim: back to
+ * back (the default), or at once, one per core (ours). */
+enum pairs_mode { PAIRS_DEFAULT, PAIRS_AT_ONCE, PAIRS_BACK_TO_BACK };
+
 /* Everything the command line can set. */
 struct cli {
     enum cli_command command;
@@ -42,6 +46,7 @@ struct cli {
     unsigned repeats;         /* --repeats (bench, figures) */
     unsigned warmup;          /* --warmup */
     unsigned max_rounds;      /* --max-rounds (figures) */
+    enum pairs_mode pairs;    /* --pairs (figures) */
     bool json;                /* --json */
     bool quick;               /* --quick */
     bool help;                /* --help */

@@ -13,6 +13,8 @@
 #include "harness/figures.h"
 
 #include <math.h>
+#include <pthread.h>
+#include <sched.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -220,6 +222,12 @@ cJSON *figures_json(const struct figures_ctx *f, const char *figure, const char 
     cJSON_AddNumberToObject(o, "warmup", f->warmup);
     cJSON_AddNumberToObject(o, "rounds", f->rounds);
     cJSON_AddNumberToObject(o, "max_rounds", f->max_rounds);
+    cJSON_AddStringToObject(o, "pairs", f->at_once ? "at-once" : "back-to-back");
+    if (f->at_once) {
+        cJSON *cpus = cJSON_AddArrayToObject(o, "pair_cpus");
+        for (unsigned k = 0; k < 2; k++)
+            cJSON_AddItemToArray(cpus, cJSON_CreateNumber(f->pair_cpu[k]));
+    }
     cJSON_AddNumberToObject(o, "interval_level", PAIRED_LEVEL);
     cJSON_AddNumberToObject(o, "modelled_spes", f->spes);
     cJSON_AddBoolToObject(o, "quick", f->quick);
@@ -380,47 +388,247 @@ static double machine_busy_ms(void)
     return hz > 0 ? (double)busy * 1e3 / (double)hz : -1.0;
 }
 
-/* Runs point p once (a render, or a fresh build); timed runs add a round
- * to its samples. */
+/* One run of a point: a render, or a fresh build. */
+struct one_run {
+    struct run_render r;
+    struct run_setup fresh;
+};
+
+static enum err_status run_point(const struct figures_ctx *f, struct figures_point *p,
+                                 struct one_run *o, struct err *e)
+{
+    memset(o, 0, sizeof *o);
+    return p->build_tracer
+               ? run_setup_same_scene(p->setup, p->build_tracer, p->build_desc, &o->fresh, e)
+               : run_render(p->setup, &p->opts, f->spes, &o->r, e);
+}
+
+/* Adds a round to p: its time ms, the process's CPU over wall time (util)
+ * and other processes' cores (other) while it ran; the first timed round
+ * also keeps run o's counts, build phases and image. */
+static enum err_status keep_round(struct figures_point *p, const struct one_run *o, double ms,
+                                  double util, double other, struct err *e)
+{
+    enum err_status st = ERR_OK;
+    if (p->ms.n == 0) {
+        if (p->build_tracer) {
+            p->build = o->fresh.build;
+        } else {
+            p->ctr = o->r.res.spe.sum;
+            p->modelled_cell_ms = o->r.modelled_cell_ms;
+            p->ntiles = o->r.res.ntiles;
+            if (p->keep_image)
+                st = figures_image_of(&o->r, &p->image, e);
+        }
+    }
+    if (st == ERR_OK && (!samples_add(&p->ms, ms) || !samples_add(&p->util, util) ||
+                         !samples_add(&p->load, other > 0 ? other : 0.0)))
+        st = err_set(e, ERR_NOMEM, "out of memory");
+    return st;
+}
+
+static double run_ms(const struct figures_point *p, const struct one_run *o)
+{
+    return p->build_tracer ? o->fresh.build.build_ms : o->r.render_ms;
+}
+
+static void run_free(const struct figures_point *p, struct one_run *o)
+{
+    if (p->build_tracer)
+        run_teardown(&o->fresh);
+    else
+        run_render_free(&o->r);
+}
+
+/* What the machine did while one unit of a round ran. */
+struct meter {
+    double busy_ms, cpu_ms, wall_ms;
+};
+
+static struct meter meter_now(void)
+{
+    return (struct meter){machine_busy_ms(), cpu_ms(), run_now_ms()};
+}
+
+/* Other processes' cores between a and b: the machine's CPU, this
+ * process's taken out (/proc/stat counts in ticks: a short run reads as
+ * noise). */
+static double meter_other(struct meter a, struct meter b)
+{
+    if (a.busy_ms < 0 || b.busy_ms < 0 || b.wall_ms <= a.wall_ms)
+        return 0.0;
+    return ((b.busy_ms - a.busy_ms) - (b.cpu_ms - a.cpu_ms)) / (b.wall_ms - a.wall_ms);
+}
+
+/* Runs point p once; a timed run adds a round to its samples. */
 static enum err_status time_one(struct figures_ctx *f, struct figures_point *p, bool timed,
                                 struct err *e)
 {
-    struct run_render r;
-    struct run_setup fresh;
-    memset(&r, 0, sizeof r);
-    memset(&fresh, 0, sizeof fresh);
-    double b0 = machine_busy_ms(), c0 = cpu_ms(), w0 = run_now_ms();
-    enum err_status st = p->build_tracer
-                             ? run_setup_same_scene(p->setup, p->build_tracer, p->build_desc,
-                                                    &fresh, e)
-                             : run_render(p->setup, &p->opts, f->spes, &r, e);
-    double c1 = cpu_ms(), w1 = run_now_ms(), b1 = machine_busy_ms();
-    if (st == ERR_OK && timed) {
-        if (p->ms.n == 0) {
-            if (p->build_tracer) {
-                p->build = fresh.build;
-            } else {
-                p->ctr = r.res.spe.sum;
-                p->modelled_cell_ms = r.modelled_cell_ms;
-                p->ntiles = r.res.ntiles;
-                if (p->keep_image)
-                    st = figures_image_of(&r, &p->image, e);
-            }
-        }
-        /* Other processes' CPU: the machine's, this process's taken out
-         * (/proc/stat counts in ticks: a short run reads as noise). */
-        double other = b0 >= 0 && b1 >= 0 ? ((b1 - b0) - (c1 - c0)) / (w1 - w0) : 0.0;
-        double ms = p->build_tracer ? fresh.build.build_ms : r.render_ms;
-        if (!samples_add(&p->ms, ms) || !samples_add(&p->util, figures_ratio(c1 - c0, w1 - w0)) ||
-            !samples_add(&p->load, other > 0 ? other : 0.0))
-            st = err_set(e, ERR_NOMEM, "out of memory");
-    }
-    if (p->build_tracer)
-        run_teardown(&fresh);
-    else
-        run_render_free(&r);
+    struct one_run o;
+    struct meter m0 = meter_now();
+    enum err_status st = run_point(f, p, &o, e);
+    struct meter m1 = meter_now();
+    if (st == ERR_OK && timed)
+        st = keep_round(p, &o, run_ms(p, &o),
+                        figures_ratio(m1.cpu_ms - m0.cpu_ms, m1.wall_ms - m0.wall_ms),
+                        meter_other(m0, m1), e);
+    run_free(p, &o);
     if (st != ERR_OK)
         err_prefix(e, "%s: ", p->label);
+    return st;
+}
+
+/* The start of a pair: both sides wait until it opens (go) or is called
+ * off (a side could not be started). */
+struct gate {
+    pthread_mutex_t m;
+    pthread_cond_t c;
+    enum { GATE_SHUT, GATE_GO, GATE_OFF } state;
+};
+
+static void gate_set(struct gate *g, int state)
+{
+    pthread_mutex_lock(&g->m);
+    g->state = state;
+    pthread_cond_broadcast(&g->c);
+    pthread_mutex_unlock(&g->m);
+}
+
+/* One side of a pair rendered at once: a thread pinned to its CPU, which
+ * the render's one worker inherits (spe_run pins to the caller's CPUs). */
+struct pair_side {
+    const struct figures_ctx *f;
+    struct figures_point *p;
+    struct gate *gate;
+    bool ran;
+    struct one_run o;
+    enum err_status st;
+    struct err e;
+};
+
+static void *pair_side_main(void *arg)
+{
+    struct pair_side *s = arg;
+    pthread_mutex_lock(&s->gate->m);
+    while (s->gate->state == GATE_SHUT)
+        pthread_cond_wait(&s->gate->c, &s->gate->m);
+    bool go = s->gate->state == GATE_GO;
+    pthread_mutex_unlock(&s->gate->m);
+    if (go) {
+        s->st = run_point(s->f, s->p, &s->o, &s->e);
+        s->ran = true;
+    }
+    return NULL;
+}
+
+/* Runs points p[0] and p[1] at the same moment, p[0] on CPU cpu[0] and
+ * p[1] on cpu[1], into side[0] and [1] (side[k].ran: a result to free). */
+static enum err_status run_pair(const struct figures_ctx *f, struct figures_point *p,
+                                const int cpu[2], struct pair_side side[2], struct err *e)
+{
+    struct gate gate = {PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, GATE_SHUT};
+    pthread_t th[2];
+    unsigned started = 0;
+    int rc = 0;
+    for (; started < 2; started++) {
+        side[started] = (struct pair_side){.f = f, .p = &p[started], .gate = &gate};
+        pthread_attr_t attr;
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(cpu[started], &one);
+        if ((rc = pthread_attr_init(&attr)) != 0)
+            break;
+        rc = pthread_attr_setaffinity_np(&attr, sizeof one, &one);
+        if (rc == 0)
+            rc = pthread_create(&th[started], &attr, pair_side_main, &side[started]);
+        pthread_attr_destroy(&attr);
+        if (rc != 0)
+            break;
+    }
+    gate_set(&gate, started == 2 ? GATE_GO : GATE_OFF);
+    for (unsigned k = 0; k < started; k++)
+        pthread_join(th[k], NULL);
+    if (started < 2)
+        return err_set(e, ERR_EXTERNAL, "%s: could not start a thread pinned to CPU %d: %s",
+                       p[started].label, cpu[started], strerror(rc));
+    for (unsigned k = 0; k < 2; k++)
+        if (side[k].st != ERR_OK) {
+            *e = side[k].e;
+            err_prefix(e, "%s: ", p[k].label);
+            return side[k].st;
+        }
+    return ERR_OK;
+}
+
+/* A round of a pair at once: p[0] and p[1] render at the same moment on
+ * the two CPUs, then again with the CPUs swapped, and each keeps the
+ * geometric mean of its two times. The two CPUs of a virtual machine can
+ * differ by tens of percent while both are busy; over the swap each
+ * configuration meets both, so t(p[1]) / t(p[0]) is the square root of the
+ * two runs' ratios, in which the CPUs' speeds cancel. */
+static enum err_status time_pair(struct figures_ctx *f, struct figures_point *p, bool timed,
+                                 struct err *e)
+{
+    struct pair_side side[2][2];
+    memset(side, 0, sizeof side);
+    struct meter m0 = meter_now();
+    enum err_status st = ERR_OK;
+    for (unsigned run = 0; st == ERR_OK && run < 2; run++) {
+        const int cpu[2] = {f->pair_cpu[run], f->pair_cpu[1 - run]};
+        st = run_pair(f, p, cpu, side[run], e);
+    }
+    struct meter m1 = meter_now();
+    const double util = figures_ratio(m1.cpu_ms - m0.cpu_ms, m1.wall_ms - m0.wall_ms),
+                 other = meter_other(m0, m1);
+    for (unsigned k = 0; st == ERR_OK && timed && k < 2; k++) {
+        double ms = sqrt(run_ms(&p[k], &side[0][k].o) * run_ms(&p[k], &side[1][k].o));
+        if ((st = keep_round(&p[k], &side[0][k].o, ms, util, other, e)) != ERR_OK)
+            err_prefix(e, "%s: ", p[k].label);
+    }
+    for (unsigned run = 0; run < 2; run++)
+        for (unsigned k = 0; k < 2; k++)
+            if (side[run][k].ran)
+                run_free(&p[k], &side[run][k].o);
+    return st;
+}
+
+/* Whether point i starts a pair that renders at once. */
+static bool pair_at(const struct figures_ctx *f, const struct figures_point *p, unsigned np,
+                    unsigned i)
+{
+    return f->at_once && p[i].at_once_with_next && i + 1 < np;
+}
+
+/* mask with both points of every pair one of whose points it has. */
+static uint64_t pairs_closed(const struct figures_point *p, unsigned np, uint64_t mask)
+{
+    for (unsigned i = 0; i + 1 < np && i + 1 < 64; i++)
+        if (p[i].at_once_with_next && (mask >> i & 3))
+            mask |= (uint64_t)3 << i;
+    return mask;
+}
+
+/* Runs one round of the points in mask: units (a point, or a pair at once)
+ * in the order A B C for even rounds and C B A for odd ones. */
+static enum err_status time_round(struct figures_ctx *f, struct figures_point *p, unsigned np,
+                                  uint64_t mask, unsigned round, bool timed, const char *tag,
+                                  struct err *e)
+{
+    unsigned unit[64], nu = 0;
+    for (unsigned i = 0; i < np && i < 64; i += pair_at(f, p, np, i) ? 2 : 1)
+        if (mask >> i & 1 || (pair_at(f, p, np, i) && mask >> (i + 1) & 1))
+            unit[nu++] = i;
+    char what[160];
+    enum err_status st = ERR_OK;
+    for (unsigned k = 0; st == ERR_OK && k < nu; k++) {
+        unsigned i = unit[round % 2 ? nu - 1 - k : k];
+        bool pair = pair_at(f, p, np, i);
+        st = pair ? time_pair(f, &p[i], timed, e) : time_one(f, &p[i], timed, e);
+        for (unsigned j = i; j <= i + pair; j++) {
+            snprintf(what, sizeof what, "%s (%s%s)", p[j].label, tag, pair ? ", at once" : "");
+            figures_step(f, what);
+        }
+    }
     return st;
 }
 
@@ -436,29 +644,18 @@ static void summarise(struct figures_point *p, unsigned np)
 enum err_status figures_time_more(struct figures_ctx *f, struct figures_point *p, unsigned np,
                                   uint64_t mask, unsigned rounds, struct err *e)
 {
-    char what[160];
+    mask = pairs_closed(p, np, mask);
+    unsigned first = 0;
+    while (first < np && first < 64 && !(mask >> first & 1))
+        first++;
     enum err_status st = ERR_OK;
-    for (unsigned r = 0; st == ERR_OK && r < rounds; r++) {
-        /* A B C, then C B A: the round's parity follows the points' own
-         * count of rounds, so added rounds keep the order balanced. */
-        unsigned first = np, n = 0;
-        for (unsigned i = 0; i < np && i < 64; i++)
-            if (mask >> i & 1) {
-                n++;
-                if (first == np)
-                    first = i;
-            }
-        if (!n)
-            break;
+    for (unsigned r = 0; st == ERR_OK && first < np && first < 64 && r < rounds; r++) {
+        /* The round's parity follows the points' own count of rounds, so
+         * added rounds keep the order (and a pair's cores) balanced. */
         const unsigned round = p[first].ms.n;
-        for (unsigned k = 0; st == ERR_OK && k < np && k < 64; k++) {
-            unsigned i = round % 2 ? np - 1 - k : k;
-            if (!(mask >> i & 1))
-                continue;
-            st = time_one(f, &p[i], true, e);
-            snprintf(what, sizeof what, "%s (round %u)", p[i].label, p[i].ms.n);
-            figures_step(f, what);
-        }
+        char tag[32];
+        snprintf(tag, sizeof tag, "round %u", round + 1);
+        st = time_round(f, p, np, mask, round, true, tag, e);
     }
     summarise(p, np);
     return st;
@@ -501,25 +698,24 @@ enum err_status figures_time(struct figures_ctx *f, struct figures_point *p, uns
         p[i].modelled_cell_ms = -1.0;
         memset(&p[i].image, 0, sizeof p[i].image);
     }
-    char what[160];
+    uint64_t warm = 0, all = 0;
+    for (unsigned i = 0; i < np && i < 64; i++) {
+        all |= (uint64_t)1 << i;
+        if (warms_up(p, np, i))
+            warm |= (uint64_t)1 << i;
+    }
+    warm = pairs_closed(p, np, warm);
+    for (unsigned i = 0; i < np && i < 64; i++)
+        if (!(warm >> i & 1))
+            f->prog.total -= f->warmup;
     enum err_status st = ERR_OK;
     for (unsigned w = 0; st == ERR_OK && w < f->warmup; w++)
-        for (unsigned i = 0; st == ERR_OK && i < np; i++) {
-            if (!warms_up(p, np, i)) {
-                f->prog.total--;
-                continue;
-            }
-            st = time_one(f, &p[i], false, e);
-            snprintf(what, sizeof what, "%s (warm-up)", p[i].label);
-            figures_step(f, what);
-        }
-    for (unsigned r = 0; st == ERR_OK && r < f->rounds; r++)
-        for (unsigned k = 0; st == ERR_OK && k < np; k++) {
-            unsigned i = r % 2 ? np - 1 - k : k; /* A B C, then C B A */
-            st = time_one(f, &p[i], true, e);
-            snprintf(what, sizeof what, "%s (round %u/%u)", p[i].label, r + 1, f->rounds);
-            figures_step(f, what);
-        }
+        st = time_round(f, p, np, warm, w, false, "warm-up", e);
+    for (unsigned r = 0; st == ERR_OK && r < f->rounds; r++) {
+        char tag[32];
+        snprintf(tag, sizeof tag, "round %u/%u", r + 1, f->rounds);
+        st = time_round(f, p, np, all, r, true, tag, e);
+    }
     summarise(p, np);
     return st;
 }
@@ -545,6 +741,7 @@ enum err_status figures_decide(struct figures_ctx *f, struct figures_point *p, u
                 if (c[k].points & need)
                     need |= c[k].points;
         }
+        need = pairs_closed(p, np, need);
         for (unsigned i = 0; i < np && i < 64; i++)
             if (p[i].ms.n + 2 > f->max_rounds)
                 need &= ~((uint64_t)1 << i);
@@ -789,10 +986,33 @@ void figures_ctx_init(struct figures_ctx *f, const struct cli *c)
                                   : FIGURES_MAX_ROUNDS;
     if (f->max_rounds < f->rounds)
         f->max_rounds = f->rounds;
+    /* Pairs at once need two CPUs this process may use; on fewer the run
+     * falls back to back to back and says so. Not the default: a round of
+     * a pair at once costs about 2.4 back-to-back rounds (two runs, each
+     * as long as the slower CPU's one-worker render), which the full run's
+     * 15 minutes cannot hold at 1280x1024 (results/notes/measurements.md). */
+    cpu_set_t allowed;
+    unsigned ncpu = 0;
+    if (c->pairs == PAIRS_AT_ONCE && sched_getaffinity(0, sizeof allowed, &allowed) == 0)
+        for (int k = 0; k < CPU_SETSIZE && ncpu < 2; k++)
+            if (CPU_ISSET(k, &allowed))
+                f->pair_cpu[ncpu++] = k;
+    f->at_once = ncpu == 2;
     read_line("/sys/devices/system/cpu/cpu0/cpufreq/scaling_governor", f->governor,
               sizeof f->governor);
     read_loadavg(f->loadavg_start, sizeof f->loadavg_start);
     f->prog.t0_ms = run_now_ms();
+}
+
+const char *figures_pairs_text(const struct figures_ctx *f)
+{
+    if (f->at_once)
+        return "at once (ours): the two configurations render at the same moment, one per "
+               "core with one worker each, then again with the cores swapped, and each keeps "
+               "the geometric mean of its two times";
+    return f->cli->pairs == PAIRS_AT_ONCE
+               ? "back to back: --pairs at-once needs two CPUs this process may use"
+               : "back to back, one after the other in each round";
 }
 
 /* The head of REPORT.md: where and how the numbers were made. */
@@ -823,6 +1043,7 @@ static void report_header(const struct figures_ctx *f, double total_s, struct fi
                 "reading it is undecided; points compared in one figure are measured in the "
                 "same rounds, in alternating order |\n",
                 f->warmup, f->rounds, f->max_rounds);
+    figures_cat(t, "| ablation pairs | %s |\n", figures_pairs_text(f));
     figures_cat(t, "| workers pinned | %s |\n",
                 f->cli->render.spe.no_pin ? "no" : "one CPU each where each gets its own");
     figures_cat(t, "| CPU frequency governor | %s |\n",

@@ -16,7 +16,12 @@
  * the next C B A ..., so drift of the machine falls on all of them alike
  * and a claim reads one ratio per round (harness/paired.h). Every point
  * starts with ctx->rounds rounds; an undecided claim's points get two more
- * at a time up to ctx->max_rounds. Modelled numbers are exact counts turned
+ * at a time up to ctx->max_rounds. A figure whose claims each compare two
+ * configurations can mark them as pairs (at_once_with_next): with
+ * ctx->at_once a round of a pair renders both at the same moment, one per
+ * core with one worker each, then again with the cores swapped, and keeps
+ * each one's geometric mean: both see the same load, and each core's speed
+ * cancels out of their ratio (ours; a pair is one unit of the round order). Modelled numbers are exact counts turned
  * into cycles: no rounds, no interval. */
 #ifndef CELLRT_FIGURES_H
 #define CELLRT_FIGURES_H
@@ -68,6 +73,9 @@ struct figures_ctx {
     unsigned rounds;        /* timed rounds every point starts with */
     unsigned max_rounds;    /* most rounds a point gets while a claim reading it is undecided */
     bool quick;
+    bool at_once;           /* pairs of points (figures_point.at_once_with_next) render at
+                               once, on pair_cpu[0] and [1], then swapped (ours) */
+    int pair_cpu[2];
     char governor[32];      /* the CPU frequency governor ("" where Linux shows none) */
     char loadavg_start[64]; /* the load average when the run began */
     struct figures_progress prog;
@@ -82,6 +90,8 @@ struct figures_point {
     bool keep_image;               /* keep the first timed render's image */
     const char *build_tracer;      /* time builds of this tracer instead of renders */
     const struct tracer_desc *build_desc;
+    bool at_once_with_next;        /* with ctx->at_once: this point and the next render at the
+                                      same time, one per core (both must render with 1 worker) */
     /* filled by figures_time */
     struct samples ms;             /* render (or build) ms, one a round */
     struct samples util;           /* process CPU time / wall time of each round's render:
@@ -121,6 +131,9 @@ enum err_status figures_emit(const struct figures_ctx *f, const char *stem,
 
 /* The options of a figure render: the run's size and workers, at depth. */
 struct render_opts figures_opts(const struct figures_ctx *f, unsigned depth);
+
+/* How the run times pairs, for report lines ("at once, one per core ..."). */
+const char *figures_pairs_text(const struct figures_ctx *f);
 
 /* Times np points: warm-up runs of each, then ctx->rounds interleaved
  * rounds (see the top of this file). Counts each run as one step of the

@@ -1050,6 +1050,12 @@ static const struct {
 /* Per group: the defaults, then each switch flipped alone. */
 #define NVARIANT (NSWITCH + 1)
 enum { AB_GROUPS = sizeof ab_groups / sizeof ab_groups[0], AB_ROWS = AB_GROUPS * NSWITCH };
+/* Points: a row whose switch carries a claim (the paper's three on the
+ * uniform grid) is a pair of its own, the defaults then the switch
+ * flipped, rendered at once where the run can (figures.h); the others of a
+ * group are timed back to back at the run's workers, against one point of
+ * the defaults they share. At most two points a row. */
+enum { AB_MAX_POINTS = 2 * AB_ROWS };
 
 static bool switch_disables(const struct ablation_switch *w)
 {
@@ -1073,8 +1079,9 @@ static uint64_t counter_named(const struct spe_counters *c, const char *name)
 }
 
 struct ablations {
-    struct point_set ps; /* group g's variant v: point g * NVARIANT + v */
-    struct tracer_desc desc[AB_GROUPS * NVARIANT];
+    struct point_set ps;
+    int point_defaults[AB_ROWS], point_flipped[AB_ROWS]; /* of each row */
+    struct tracer_desc desc[AB_GROUPS * NVARIANT]; /* group g's variant v: g * NVARIANT + v */
     struct run_setup su[AB_GROUPS * NVARIANT];
     struct scene *scenes[FIGURES_NSCENES];
     struct ablation_row rows[AB_ROWS]; /* group by group, switch by switch */
@@ -1092,17 +1099,38 @@ static unsigned ablations_judge(void *arg, struct report_claim *c)
     return judge_ablations(s->rows, AB_ROWS, c);
 }
 
-/* The builds of every group's variants and their points. */
+/* Whether switch w of group g is timed as a pair at once. */
+static bool ab_at_once(const struct figures_ctx *f, unsigned g, unsigned w)
+{
+    return f->at_once && strcmp(ab_groups[g].tracer, "grid") == 0 && !isnan(switches[w].paper_pct);
+}
+
+/* Sets up point i of s as variant v of group g (0: the defaults). */
+static void ab_point(struct figures_ctx *f, struct ablations *s, unsigned i, unsigned g,
+                     unsigned v, const char *what, bool at_once)
+{
+    struct figures_point *p = &s->ps.p[i];
+    snprintf(s->ps.label[i], sizeof s->ps.label[i], "%.8s on %.12s, %.60s", ab_groups[g].tracer,
+             figures_scenes[ab_groups[g].scene], what);
+    p->setup = &s->su[g * NVARIANT + v];
+    p->opts = figures_opts(f, PERF_DEPTH);
+    if (at_once) {
+        p->at_once_with_next = v == 0;
+        p->opts.spe.workers = 1;
+    }
+}
+
+/* The builds of every group's variants, and the points of its rows. */
 static enum err_status ablations_points(struct figures_ctx *f, struct ablations *s,
                                         struct err *e)
 {
-    enum err_status st = points_alloc(&s->ps, AB_GROUPS * NVARIANT, e);
+    enum err_status st = points_alloc(&s->ps, AB_MAX_POINTS, e);
     for (unsigned sc = 0; st == ERR_OK && sc < FIGURES_NSCENES; sc++)
         st = scene_load(figures_scenes[sc], NULL, &s->scenes[sc], e);
+    unsigned n = 0;
+    char what[64];
     for (unsigned g = 0; st == ERR_OK && g < AB_GROUPS; g++) {
-        const unsigned sc = ab_groups[g].scene;
-        const char *tracer = ab_groups[g].tracer;
-        struct run_setup host = {.scene = s->scenes[sc]};
+        struct run_setup host = {.scene = s->scenes[ab_groups[g].scene]};
         for (unsigned v = 0; st == ERR_OK && v < NVARIANT; v++) {
             unsigned i = g * NVARIANT + v;
             s->desc[i] = f->cli->desc;
@@ -1110,15 +1138,30 @@ static enum err_status ablations_points(struct figures_ctx *f, struct ablations 
                 bool *flag = options_desc_flag(&s->desc[i], switches[v - 1].option);
                 *flag = !*flag;
             }
-            st = run_setup_same_scene(&host, tracer, &s->desc[i], &s->su[i], e);
+            st = run_setup_same_scene(&host, ab_groups[g].tracer, &s->desc[i], &s->su[i], e);
             figures_step(f, "build");
-            snprintf(s->ps.label[i], sizeof s->ps.label[i], "%s on %s, %s%s", tracer,
-                     figures_scenes[sc], v ? "flipped " : "defaults",
-                     v ? options_name(switches[v - 1].option) : "");
-            s->ps.p[i].setup = &s->su[i];
-            s->ps.p[i].opts = figures_opts(f, PERF_DEPTH);
+        }
+        int shared = -1;
+        for (unsigned w = 0; st == ERR_OK && w < NSWITCH; w++) {
+            const unsigned row = g * NSWITCH + w;
+            const char *name = options_name(switches[w].option);
+            if (ab_at_once(f, g, w)) {
+                snprintf(what, sizeof what, "defaults against %s", name);
+                ab_point(f, s, n, g, 0, what, true);
+                s->point_defaults[row] = (int)n++;
+            } else {
+                if (shared < 0) {
+                    ab_point(f, s, n, g, 0, "defaults", false);
+                    shared = (int)n++;
+                }
+                s->point_defaults[row] = shared;
+            }
+            snprintf(what, sizeof what, "flipped %s", name);
+            ab_point(f, s, n, g, 1 + w, what, ab_at_once(f, g, w));
+            s->point_flipped[row] = (int)n++;
         }
     }
+    s->ps.n = n;
     return st;
 }
 
@@ -1128,8 +1171,8 @@ static void ablations_rows(struct ablations *s)
     for (unsigned g = 0; g < AB_GROUPS; g++)
         for (unsigned w = 0; w < NSWITCH; w++) {
             const struct ablation_switch *sw = &switches[w];
-            int base = (int)(g * NVARIANT), flipped = base + 1 + (int)w;
-            bool on_by_default = optimisation_on(sw, &s->desc[base]);
+            int base = s->point_defaults[g * NSWITCH + w], flipped = s->point_flipped[g * NSWITCH + w];
+            bool on_by_default = optimisation_on(sw, &s->desc[g * NVARIANT]);
             int on = on_by_default ? base : flipped, off = on_by_default ? flipped : base;
             const struct figures_point *pon = &s->ps.p[on], *poff = &s->ps.p[off];
             s->rows[g * NSWITCH + w] = (struct ablation_row){
@@ -1147,6 +1190,9 @@ static void ablations_rows(struct ablations *s)
                 .counter_off = counter_named(&poff->ctr, sw->counter),
                 .rays = pon->ctr.rays,
                 .counter = sw->counter,
+                .workers = pon->opts.spe.workers,
+                .timing = pon->at_once_with_next || poff->at_once_with_next ? "at once"
+                                                                             : "back to back",
                 .point_on = on,
                 .point_off = off,
             };
@@ -1162,6 +1208,8 @@ static const struct col ablation_cols[] = {
     TABLE_COL("group", COL_UNSIGNED, struct ablation_row, group),
     TABLE_COL("switch_index", COL_UNSIGNED, struct ablation_row, switch_index),
     TABLE_COL("paper_pct", COL_NUM, struct ablation_row, paper_pct),
+    TABLE_COL("timing", COL_TEXT, struct ablation_row, timing),
+    TABLE_COL("workers", COL_UNSIGNED, struct ablation_row, workers),
     TABLE_COL("on_ms", COL_SAMPLES, struct ablation_row, on),
     TABLE_COL("off_ms", COL_SAMPLES, struct ablation_row, off),
     TABLE_COL("gain_pct", COL_SAMPLES, struct ablation_row, gain_pct),
@@ -1247,14 +1295,16 @@ static enum err_status ablations_plot(struct figures_ctx *f, struct err *e)
 
 static void ablations_table(struct report_section *r, const struct ablations *s)
 {
-    fprintf(r->f, "| tracer | scene | switch | on ms | off ms | gain %% [interval] | rounds | "
-                  "modelled gain %% | count it changes: on / off |\n"
-                  "|---|---|---|---|---|---|---|---|---|\n");
+    fprintf(r->f, "| tracer | scene | switch | timed | on ms | off ms | gain %% [interval] | "
+                  "rounds | modelled gain %% | count it changes: on / off |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|\n");
     char a[96];
     for (unsigned i = 0; i < AB_ROWS; i++) {
         const struct ablation_row *w = &s->rows[i];
-        fprintf(r->f, "| %s | %s | %s (`--%s`) | %.1f | %.1f | %s | %u | %+.1f | %s %llu / %llu |\n",
-                figures_label(w->tracer), w->scene, w->title, w->option, median_of(&w->on),
+        fprintf(r->f, "| %s | %s | %s (`--%s`) | %s, %u worker%s | %.1f | %.1f | %s | %u | %+.1f | "
+                      "%s %llu / %llu |\n",
+                figures_label(w->tracer), w->scene, w->title, w->option, w->timing, w->workers,
+                w->workers == 1 ? "" : "s", median_of(&w->on),
                 median_of(&w->off), est_text(&w->gain_pct, 1, true, a, sizeof a), w->gain_pct.n,
                 w->modelled_gain_pct, w->counter, (unsigned long long)w->counter_on,
                 (unsigned long long)w->counter_off);
@@ -1281,13 +1331,16 @@ static enum err_status ablations_report(struct figures_ctx *f, const struct abla
     report_quote(&r, "§3.7", "This optimization resulted in a speed-up of 1 to 7%.");
     fprintf(r.f, "Each switch is flipped alone against the defaults (the paper's three "
                  "optimisations, our cell boxes and our walk-on on, our empty-block skipping "
-                 "off); the %u variants of a scene and tracer are rendered in the same rounds, "
-                 "in alternating order, and a gain is the median over rounds of "
-                 "100 (t(off) / t(on) - 1), with its %.0f %% interval. The switches marked "
-                 "(ours) are beyond the paper and carry no claim. The Hierarchical Grid is "
-                 "ablated where it has sub-grids, on eye and forest: on spherebox it has "
-                 "none and is the Uniform Grid cell for cell.\n\n",
-            (unsigned)NVARIANT, 100 * PAIRED_LEVEL);
+                 "off), and a gain is the median over rounds of 100 (t(off) / t(on) - 1), "
+                 "with its %.0f %% interval. The rows the claims read (the paper's three "
+                 "switches on the Uniform Grid) are pairs timed %s; their times in the table "
+                 "are of one worker (column `workers`). The other rows of a scene and tracer "
+                 "are timed back to back at %u workers, in the same rounds, in alternating "
+                 "order, against one render of the defaults. The switches marked (ours) are "
+                 "beyond the paper and carry no claim. The Hierarchical Grid is ablated where "
+                 "it has sub-grids, on eye and forest: on spherebox it has none and is the "
+                 "Uniform Grid cell for cell.\n\n",
+            100 * PAIRED_LEVEL, figures_pairs_text(f), f->workers);
     report_image(&r, "ablations.png", "Ablations");
     ablations_table(&r, s);
     struct figures_text why = {0};
@@ -1315,10 +1368,12 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e)
     struct ablations *s = calloc(1, sizeof *s);
     if (!s)
         return set_fail(e);
-    figures_begin(f, AB_GROUPS * NVARIANT + figures_time_steps(f, AB_GROUPS * NVARIANT));
+    figures_begin(f, AB_GROUPS * NVARIANT);
     enum err_status st = ablations_points(f, s, e);
-    if (st == ERR_OK)
+    if (st == ERR_OK) {
+        f->prog.total += figures_time_steps(f, s->ps.n);
         st = figures_time(f, s->ps.p, s->ps.n, e);
+    }
     struct report_claim c[JUDGE_MAX_CLAIMS];
     unsigned n = 0;
     if (st == ERR_OK) {

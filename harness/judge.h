@@ -167,6 +167,8 @@ struct ablation_row {
     uint64_t counter_on, counter_off; /* the switch's own count with it and without */
     uint64_t rays;            /* rays of the render with it */
     const char *counter;      /* its name */
+    unsigned workers;         /* of its renders */
+    const char *timing;       /* "at once" (a pair, cores swapped) or "back to back" */
     int point_on, point_off;
 };
 /* rows: scene x tracer x switch; the paper's claims read the uniform grid's

@@ -208,6 +208,14 @@ static enum err_status apply_custom(struct cli *c, enum opt_id id, const char *v
                            v);
         c->desc.embree_max_isa = v;
         return ERR_OK;
+    case OPT_PAIRS:
+        if (strcmp(v, "at-once") == 0)
+            c->pairs = PAIRS_AT_ONCE;
+        else if (strcmp(v, "back-to-back") == 0)
+            c->pairs = PAIRS_BACK_TO_BACK;
+        else
+            return err_set(e, ERR_USAGE, "--pairs: unknown mode '%s' (at-once, back-to-back)", v);
+        return ERR_OK;
     case OPT_IMPORT_TIMEOUT:
         if (parse_double(opts[id].name, v, 0.1, 86400.0, &x, e) != ERR_OK)
             return e->status;

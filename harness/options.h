@@ -86,6 +86,9 @@
     X(MAX_ROUNDS, "max-rounds", "N", CMD_FIGURES, UINT, max_rounds, 2, 1000, 0, 0,               \
       "most timed rounds a point gets while a claim reading it is undecided (default 10, 8 "    \
       "with --quick)")                                                                           \
+    X(PAIRS, "pairs", "MODE", CMD_FIGURES, CUSTOM, pairs, 0, 0, 0, 0,                            \
+      "ablations: back-to-back (default) or at-once (ours: a claim's two configurations "      \
+      "render together, one per core with 1 worker each, then with the cores swapped)")        \
     X(REPEATS, "repeats", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES | CMD_TABLE1, UINT, repeats,   \
       1, 1000, 0, 0, "timed repeats (medians are reported); figures: rounds every point starts "\
       "with (default 6)")                                     \

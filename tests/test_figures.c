@@ -3,11 +3,14 @@
  * read back: the CSV's provenance line, columns and rows, the PNG (magic
  * bytes) and SVG, the JSON with its provenance, and the Fig. 5 section of
  * REPORT.md with its verdict. A bad --only name is a usage error (exit 2)
- * that names it and writes nothing. make test sets RTBENCH to the binary. */
+ * that names it and writes nothing. The ablations' pairs are timed as the
+ * run's --pairs says. make test sets RTBENCH to the binary. */
 #include <criterion/criterion.h>
 
 #include <cjson/cJSON.h>
 #include <math.h>
+#include <sched.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -230,4 +233,92 @@ Test(tiles, bad_tile_lists_exit_2_naming_the_value, .timeout = 30)
                      sizeof err);
     cr_assert_eq(rc, 2, "exit %d (stderr: %s)", rc, err);
     cr_assert(strstr(err, "no shape fits"), "says why: %s", err);
+}
+
+/* The ablations with pairs at once: the rows the claims read (the paper's
+ * three switches on the uniform grid) are pairs timed at once with one
+ * worker each, the others back to back at the run's workers, every row
+ * with a gain for each round both its points have; the run records its
+ * mode. On fewer than
+ * two CPUs the run falls back to back to back and says so. */
+static void ablations_pairs_check(const char *mode, bool want_at_once)
+{
+    char dir[] = "/tmp/rtbench-figures-XXXXXX";
+    cr_assert_not_null(mkdtemp(dir));
+    static char out[1 << 16], err[1 << 18];
+    char args[300];
+    snprintf(args, sizeof args,
+             "figures --quick --only ablations --width 48 --height 40 --workers 2 --pairs %s "
+             "--out %s",
+             mode, dir);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 0, "rtbench %s: exit %d (stderr: %.2000s)", args, rc, err);
+    char *text = slurp(dir, "ablations.json", NULL);
+    cJSON *j = cJSON_Parse(text);
+    cr_assert_not_null(j, "the JSON parses");
+    const cJSON *pairs = cJSON_GetObjectItem(cJSON_GetObjectItem(j, "run"), "pairs");
+    cr_assert(cJSON_IsString(pairs), "the run records how pairs were timed");
+    cr_assert_str_eq(pairs->valuestring, want_at_once ? "at-once" : "back-to-back");
+    unsigned at_once = 0, rows = 0;
+    const cJSON *row;
+    cJSON_ArrayForEach(row, cJSON_GetObjectItem(j, "rows"))
+    {
+        const char *timing = cJSON_GetObjectItem(row, "timing")->valuestring;
+        const char *tracer = cJSON_GetObjectItem(row, "tracer")->valuestring;
+        bool ours = cJSON_IsTrue(cJSON_GetObjectItem(row, "ours"));
+        unsigned workers = (unsigned)cJSON_GetObjectItem(row, "workers")->valuedouble;
+        bool claim_row = strcmp(tracer, "grid") == 0 && !ours;
+        rows++;
+        if (strcmp(timing, "at once") == 0) {
+            at_once++;
+            cr_assert(claim_row, "only the rows the claims read are timed at once");
+            cr_assert_eq(workers, 1u, "a pair at once renders with one worker each");
+        } else {
+            cr_assert_str_eq(timing, "back to back");
+            cr_assert(!(want_at_once && claim_row), "a claim's row is at once when the run is");
+            cr_assert_eq(workers, 2u, "back to back at the run's workers");
+        }
+        /* A shared point of the defaults may have more rounds than a flip no
+         * claim reads; the gains pair the rounds both have. */
+        double n_on = cJSON_GetObjectItem(cJSON_GetObjectItem(row, "on_ms"), "n")->valuedouble;
+        double n_off = cJSON_GetObjectItem(cJSON_GetObjectItem(row, "off_ms"), "n")->valuedouble;
+        double n_gain =
+            cJSON_GetObjectItem(cJSON_GetObjectItem(row, "gain_pct"), "n")->valuedouble;
+        cr_assert(n_on >= 6 && n_off >= 6, "every point has its rounds: %g on, %g off", n_on,
+                  n_off);
+        cr_assert(n_gain == fmin(n_on, n_off), "a gain a round both have: %g", n_gain);
+        if (strcmp(timing, "at once") == 0)
+            cr_assert(n_on == n_off, "a pair at once has its rounds together");
+    }
+    cr_assert_eq(rows, 30u, "5 groups of 6 switches");
+    cr_assert_eq(at_once, want_at_once ? 9u : 0u, "3 switches on 3 scenes at once");
+    cJSON_Delete(j);
+    free(text);
+    char *report = slurp(dir, "REPORT.md", NULL);
+    cr_assert(strstr(report, want_at_once ? "at once (ours)" : "back to back"),
+              "the report says how the pairs were timed");
+    free(report);
+    remove_tree(dir);
+}
+
+Test(figures, ablation_claims_are_timed_as_pairs_at_once_where_two_cpus_are_free, .timeout = 240)
+{
+    cpu_set_t allowed;
+    cr_assert_eq(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+    ablations_pairs_check("at-once", CPU_COUNT(&allowed) >= 2);
+}
+
+Test(figures, pairs_back_to_back_times_every_ablation_row_in_turn, .timeout = 240)
+{
+    ablations_pairs_check("back-to-back", false);
+}
+
+Test(figures, unknown_pairs_mode_is_a_usage_error_that_names_it, .timeout = 30)
+{
+    static char out[1 << 12], err[1 << 12];
+    int rc = rtbench_run("figures --pairs sideways --only ablations --out /nonexistent/x", out,
+                         sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 2, "exit %d (stderr: %s)", rc, err);
+    cr_assert(strstr(err, "sideways") && strstr(err, "at-once"), "names it and the modes: %s",
+              err);
 }

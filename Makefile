@@ -3,6 +3,8 @@
 #   make            build build/rtbench (installs missing Debian packages first)
 #   make test       unit, oracle and hard-case tests (Criterion), header check
 #   make figures    regenerate results/ (the paper's figures and our studies)
+#   make perf-check the baseline suite against results/baseline/ (counts exact)
+#   make rebaseline rewrite results/baseline/ (when a change of counts is intended)
 #   make deps       install the Debian packages the project needs
 #   make asan       the tests under AddressSanitizer + UBSan (build/asan)
 #   make tsan       the runtime's tests under ThreadSanitizer (build/tsan)
@@ -70,7 +72,8 @@ HEADERS  := $(wildcard $(addsuffix /*.h,$(SRC_DIRS)))
 
 RTBENCH  := $(BUILD)/rtbench
 
-.PHONY: FORCE all deps test test-run headers figures figures-quick asan tsan scalar fuzz \
+.PHONY: FORCE all deps test test-run headers figures figures-quick perf-check rebaseline \
+        asan tsan scalar fuzz \
         fuzz-build clean
 
 all: $(RTBENCH)
@@ -146,6 +149,16 @@ test: headers $(RTBENCH) $(TEST_BIN)
 
 figures: $(RTBENCH)
 	$(RTBENCH) figures --out results
+
+# The perf gate (.ci/run): the baseline suite now, against results/baseline/,
+# counts exact, timings reported. make rebaseline rewrites results/baseline/
+# when a change of the counts is intended; the commit says why.
+perf-check: $(RTBENCH)
+	@d=$$(mktemp -d); $(RTBENCH) baseline --out $$d/now >/dev/null && \
+	  $(RTBENCH) compare results/baseline $$d/now; rc=$$?; rm -rf $$d; exit $$rc
+
+rebaseline: $(RTBENCH)
+	$(RTBENCH) baseline --out results/baseline
 
 figures-quick: $(RTBENCH)
 	$(RTBENCH) figures --quick --out $(BUILD)/results-quick

@@ -16,7 +16,8 @@
     X(NOMEM, "out of memory")                                       \
     X(LIMIT, "limit exceeded")                                      \
     X(RUNTIME, "Cell runtime rule broken")                          \
-    X(EXTERNAL, "library failure")
+    X(EXTERNAL, "library failure")                                  \
+    X(REGRESSION, "a result regressed against its baseline")
 
 enum err_status {
 #define ERR_ENUM_ITEM(name, text) ERR_##name,

@@ -173,13 +173,13 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddNumberToObject(j, "rays", (double)rays);
             cJSON_AddNumberToObject(j, "trace_rays", n);
             cJSON_AddNumberToObject(j, "tracer_ms", a.render.median);
-            cJSON_AddNumberToObject(j, "embree_ms", b.render.median);
+            cJSON_AddNumberToObject(j, "vs_ms", b.render.median);
             cJSON_AddNumberToObject(j, "ratio", r_render);
             cJSON_AddNumberToObject(j, "trace_tracer_ms", a.trace.median);
-            cJSON_AddNumberToObject(j, "trace_embree_ms", b.trace.median);
+            cJSON_AddNumberToObject(j, "trace_vs_ms", b.trace.median);
             cJSON_AddNumberToObject(j, "trace_ratio", r_trace);
             cJSON_AddNumberToObject(j, "build_tracer_ms", a.build.median);
-            cJSON_AddNumberToObject(j, "build_embree_ms", b.build.median);
+            cJSON_AddNumberToObject(j, "build_vs_ms", b.build.median);
             cJSON_AddNumberToObject(j, "build_ratio", r_build);
             cJSON_AddNumberToObject(j, "tti_ratio", ratio(tti_b, tti_a));
             cJSON_AddItemToObject(j, "tracer_detail", side_json(&a));

@@ -20,6 +20,11 @@ static const struct {
     {"tiles", CMD_TILES, "render time over tile sizes and shapes (Fig. 3)"},
     {"table1", CMD_TABLE1, "the paper's Table 1: modelled and measured load costs"},
     {"scenes", CMD_SCENES, "list the built-in scenes"},
+    {"compare", CMD_COMPARE,
+     "BASE NEW: result files or folders against each other; exit 1 on a regression"},
+    {"baseline", CMD_BASELINE, "the fixed suite CI compares against (--out DIR)"},
+    {"track", CMD_TRACK, "RESULT...: add results to a per-commit history (--history FILE)"},
+    {"trend", CMD_TREND, "plot a history over its commits (--history FILE --out DIR)"},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
 
@@ -38,6 +43,10 @@ enum err_status cli_parse(int argc, char **argv, struct cli *c, struct err *e)
         c->help = true;
         return ERR_OK;
     }
+    if (strcmp(cmd, "--version") == 0) {
+        c->version = true;
+        return ERR_OK;
+    }
     for (size_t i = 0; i < NCOMMANDS; i++)
         if (strcmp(cmd, commands[i].name) == 0) {
             c->command = commands[i].cmd;
@@ -46,12 +55,22 @@ enum err_status cli_parse(int argc, char **argv, struct cli *c, struct err *e)
     if (!c->command)
         return err_set(e, ERR_USAGE,
                        "unknown command '%s' (render, verify, bench, figures, tiles, table1, "
-                       "scenes)",
+                       "scenes, compare, baseline, track, trend)",
                        cmd);
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
-        if (strncmp(a, "--", 2) != 0)
+        if (strcmp(a, "-h") == 0) {
+            c->help = true;
+            continue;
+        }
+        if (strncmp(a, "--", 2) != 0) {
+            unsigned most = c->command == CMD_COMPARE ? 2 : c->command == CMD_TRACK ? CLI_MAX_ARGS : 0;
+            if (c->nargs < most) {
+                c->args[c->nargs++] = a;
+                continue;
+            }
             return err_set(e, ERR_USAGE, "%s: unexpected argument '%s'", cmd, a);
+        }
         const char *name = a + 2, *eq = strchr(name, '=');
         size_t len = eq ? (size_t)(eq - name) : strlen(name);
         const enum opt_id o = options_find(name, len, c->command);

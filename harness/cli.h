@@ -22,7 +22,15 @@ enum cli_command {
     CMD_TILES = 1u << 4,
     CMD_TABLE1 = 1u << 5,
     CMD_SCENES = 1u << 6,
+    CMD_COMPARE = 1u << 7,
+    CMD_BASELINE = 1u << 8,
+    CMD_TRACK = 1u << 9,
+    CMD_TREND = 1u << 10,
 };
+
+/* The most arguments that are not options a command takes (compare: 2,
+ * track: its result files). */
+#define CLI_MAX_ARGS 64
 
 /* How figures times the two configurations of an ablation claim: back to
  * back (the default), or at once, one per core (ours). */
@@ -47,9 +55,18 @@ struct cli {
     unsigned warmup;          /* --warmup */
     unsigned max_rounds;      /* --max-rounds (figures) */
     enum pairs_mode pairs;    /* --pairs (figures) */
+    float tolerance_pct;      /* --tolerance (compare; 0: the default 5) */
+    float counter_tolerance_pct; /* --counter-tolerance (compare; 0: exact) */
+    bool gate_timing;         /* --gate-timing (compare) */
+    float min_agreement;      /* --min-agreement (verify; 0: none) */
+    const char *history;      /* --history (track, trend) */
+    const char *cpu_like;     /* --cpu-like (trend) */
+    const char *args[CLI_MAX_ARGS]; /* compare's BASE and NEW, track's results */
+    unsigned nargs;
     bool json;                /* --json */
     bool quick;               /* --quick */
-    bool help;                /* --help */
+    bool help;                /* --help, -h */
+    bool version;             /* rtbench --version */
 };
 
 /* Parses argv (argv[1] is the command). */

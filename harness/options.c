@@ -164,8 +164,12 @@ static enum err_status apply_custom(struct cli *c, enum opt_id id, const char *v
     struct render_opts *r = &c->render;
     double x = 0.0;
     switch (id) {
-    case OPT_TRACER:
     case OPT_VS:
+        if (strcmp(v, "embree") != 0 && strcmp(v, "embree16") != 0)
+            return err_set(e, ERR_USAGE, "--vs: '%s' is not an opponent (embree, embree16)", v);
+        c->vs = v;
+        return ERR_OK;
+    case OPT_TRACER:
         if (!registry_find(v)) {
             char names[128];
             registry_names(names, sizeof names);

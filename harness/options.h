@@ -23,7 +23,10 @@
 #include "harness/cli.h"
 
 #define CMD_TRACING (CMD_RENDER | CMD_VERIFY | CMD_BENCH | CMD_TILES)
-#define CMD_ALL 0x7fu
+/* The tracers' switches: also for the baseline suite, whose scenes, sizes and
+ * workers are fixed. */
+#define CMD_SWITCHES (CMD_TRACING | CMD_BASELINE)
+#define CMD_ALL 0x7ffu
 
 #define OPTIONS_LIST(X)                                                                          \
     X(SCENE, "scene", "NAME|FILE", CMD_TRACING, TEXT, scene, 0, 0, 0, 0,                          \
@@ -40,11 +43,12 @@
       spe_default_workers(), 1, "worker threads (\"SPEs\"); default: the machine's cores")       \
     X(TILE, "tile", "WxH", CMD_TRACING, CUSTOM, render.tile_w, 0, 0, 0, 1,                        \
       "tile size (default 32x32)")                                                               \
-    X(OUT, "out", "FILE", CMD_RENDER | CMD_VERIFY | CMD_FIGURES | CMD_TILES, TEXT, out, 0, 0, 0,  \
-      0, "image to write (.png, .exr, ...); for figures the results folder")                     \
+    X(OUT, "out", "FILE", CMD_RENDER | CMD_VERIFY | CMD_FIGURES | CMD_TILES | CMD_BASELINE |      \
+      CMD_TREND, TEXT, out, 0, 0, 0, 0,                                                          \
+      "image to write (.png, .exr, ...); for figures, tiles, baseline and trend a folder")      \
     X(JSON, "json", NULL, CMD_ALL & ~CMD_FIGURES, FLAG, json, 0, 0, 0, 0,                        \
       "print one JSON object")                                                                   \
-    X(DMA, "dma", "MODE", CMD_TRACING | CMD_TABLE1, CUSTOM, render.spe.dma, 0, 0, 0, 1,           \
+    X(DMA, "dma", "MODE", CMD_SWITCHES | CMD_TABLE1, CUSTOM, render.spe.dma, 0, 0, 0, 1,           \
       "DMA completion: prefetch (default), checking, eager")                                     \
     X(SPES, "spes", "N", CMD_TRACING, UINT, spes, 1, 64, 0, 1,                                   \
       "SPEs of the modelled Cell (default 6, as a PS3)")                                         \
@@ -56,30 +60,30 @@
       "do not spawn rays weaker than W (default 1/512; 0 spawns every ray)")                     \
     X(DISABLE, "disable", "EFFECTS", CMD_TRACING, CUSTOM, render.shade.effects_off, 0, 0, 0, 1,   \
       "switch effects off: reflection,refraction,texture,shadows")                               \
-    X(NO_MICROCACHE, "no-microcache", NULL, CMD_TRACING, FLAG, desc.no_microcache, 0, 0, 0, 1,   \
+    X(NO_MICROCACHE, "no-microcache", NULL, CMD_SWITCHES, FLAG, desc.no_microcache, 0, 0, 0, 1,   \
       "grid: no micro-cache (paper 3.5)")                                                        \
-    X(NO_UNROLL, "no-unroll", NULL, CMD_TRACING, FLAG, desc.no_unroll, 0, 0, 0, 1,                \
+    X(NO_UNROLL, "no-unroll", NULL, CMD_SWITCHES, FLAG, desc.no_unroll, 0, 0, 0, 1,                \
       "grid: one triangle packet per loop iteration (paper 3.6)")                                \
-    X(NO_DIRECT_SECONDARY, "no-direct-secondary", NULL, CMD_TRACING, FLAG,                       \
+    X(NO_DIRECT_SECONDARY, "no-direct-secondary", NULL, CMD_SWITCHES, FLAG,                       \
       desc.no_direct_secondary, 0, 0, 0, 1,                                                      \
       "grid: no direct intersection of secondary rays (paper 3.7)")                              \
-    X(NO_CELL_BOXES, "no-cell-boxes", NULL, CMD_TRACING, FLAG, desc.no_cell_boxes, 0, 0, 0, 1,   \
+    X(NO_CELL_BOXES, "no-cell-boxes", NULL, CMD_SWITCHES, FLAG, desc.no_cell_boxes, 0, 0, 0, 1,   \
       "grid: no cell boxes (ours, on by default): test every non-empty cell's triangles")        \
-    X(NO_WALK_ON, "no-walk-on", NULL, CMD_TRACING, FLAG, desc.no_walk_on, 0, 0, 0, 1,             \
+    X(NO_WALK_ON, "no-walk-on", NULL, CMD_SWITCHES, FLAG, desc.no_walk_on, 0, 0, 0, 1,             \
       "grid: no walk-on (ours, on by default): a ray with nothing to test in its cell waits a "  \
       "pipeline iteration")                                                                      \
-    X(BLOCK_SKIP, "block-skip", NULL, CMD_TRACING, FLAG, desc.block_skip, 0, 0, 0, 1,             \
+    X(BLOCK_SKIP, "block-skip", NULL, CMD_SWITCHES, FLAG, desc.block_skip, 0, 0, 0, 1,             \
       "grid: jump across empty 8x8x8 blocks of cells (ours, off by default)")                    \
-    X(WATERTIGHT, "watertight", NULL, CMD_TRACING, FLAG, desc.watertight, 0, 0, 0, 1,             \
+    X(WATERTIGHT, "watertight", NULL, CMD_SWITCHES, FLAG, desc.watertight, 0, 0, 0, 1,             \
       "watertight ray-triangle test instead of Moller-Trumbore")                                 \
-    X(GRID_LAMBDA, "grid-lambda", "L", CMD_TRACING, FLOAT, desc.grid_lambda, 0.01, 1000.0,        \
+    X(GRID_LAMBDA, "grid-lambda", "L", CMD_SWITCHES, FLOAT, desc.grid_lambda, 0.01, 1000.0,        \
       GRID_DEFAULT_LAMBDA, 1, "grid cells per triangle")                                         \
-    X(GRID_MAX_CELLS, "grid-max-cells", "N", CMD_TRACING, UINT, desc.grid_max_cells, 1,           \
+    X(GRID_MAX_CELLS, "grid-max-cells", "N", CMD_SWITCHES, UINT, desc.grid_max_cells, 1,           \
       100000000, GRID_DEFAULT_MAX_CELLS, 1,                                                      \
       "grid cell limit of the local-store bit array (paper: 800000)")                            \
-    X(HGRID_THRESHOLD, "hgrid-threshold", "N", CMD_TRACING, UINT, desc.hgrid_threshold, 1,        \
+    X(HGRID_THRESHOLD, "hgrid-threshold", "N", CMD_SWITCHES, UINT, desc.hgrid_threshold, 1,        \
       1000000, HGRID_DEFAULT_THRESHOLD, 1, "hgrid: triangles above which a cell holds a sub-grid") \
-    X(BIH_LEAF, "bih-leaf", "N", CMD_TRACING, UINT, desc.bih_leaf_size, 1, 1024,                  \
+    X(BIH_LEAF, "bih-leaf", "N", CMD_SWITCHES, UINT, desc.bih_leaf_size, 1, 1024,                  \
       BIH_DEFAULT_LEAF_SIZE, 1, "bih: triangles per leaf")                                       \
     X(NO_PIN, "no-pin", NULL, CMD_TRACING | CMD_FIGURES, FLAG, render.spe.no_pin, 0, 0, 0, 1,     \
       "do not pin worker threads to CPUs (pinned when each worker gets its own)")               \
@@ -89,7 +93,8 @@
     X(PAIRS, "pairs", "MODE", CMD_FIGURES, CUSTOM, pairs, 0, 0, 0, 0,                            \
       "ablations: back-to-back (default) or at-once (ours: a claim's two configurations "      \
       "render together, one per core with 1 worker each, then with the cores swapped)")        \
-    X(REPEATS, "repeats", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES | CMD_TABLE1, UINT, repeats,   \
+    X(REPEATS, "repeats", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES | CMD_TABLE1 | CMD_BASELINE,   \
+      UINT, repeats,                                                                             \
       1, 1000, 0, 0, "timed repeats (medians are reported); figures: rounds every point starts "\
       "with (default 6)")                                     \
     X(WARMUP, "warmup", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES, UINT, warmup, 0, 1000, 0, 0,    \
@@ -102,10 +107,12 @@
       "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)")            \
     X(VS, "vs", "NAME", CMD_BENCH, CUSTOM, vs, 0, 0, 0, 0,                                        \
       "the opponent: embree (default) or embree16")                                              \
-    X(EMBREE_MAX_ISA, "embree-max-isa", "ISA", CMD_TRACING, CUSTOM, desc.embree_max_isa, 0, 0, 0, \
+    X(EMBREE_MAX_ISA, "embree-max-isa", "ISA", CMD_SWITCHES, CUSTOM, desc.embree_max_isa, 0, 0, 0, \
       1, "Embree references: widest instruction set, one of" EMBREE_ISA_LIST " (grid: sse4.2)")  \
     X(WORST, "worst", "FILE", CMD_VERIFY, TEXT, worst, 0, 0, 0, 0,                                \
-      "where to write the worst disagreeing rays (default verify-worst.json)")                   \
+      "where to write the worst disagreeing rays (default: not written)")                        \
+    X(MIN_AGREEMENT, "min-agreement", "F", CMD_VERIFY, FLOAT, min_agreement, 0.0, 1.0, 0, 0,      \
+      "exit 1 when the share of rays that agree with Embree is below F (e.g. 0.9999)")          \
     X(IMPORT_TIMEOUT, "import-timeout", "S", CMD_TRACING, CUSTOM, load.import_timeout_s, 0, 0, 0, \
       0, "mesh files: seconds the importer (a child process) may take (default 30, plus 1 per "  \
          "MB)")                                                                                  \
@@ -118,6 +125,17 @@
     X(IMPORT_IN_PROCESS, "import-in-process", NULL, CMD_TRACING, FLAG, load.in_process, 0, 0, 0,  \
       0, "mesh files: import in rtbench itself, to measure what the sandbox costs (a crash or "  \
          "hang of the importer then stops rtbench)")                                             \
+    X(TOLERANCE, "tolerance", "P", CMD_COMPARE, FLOAT, tolerance_pct, 0.0, 1000.0, 5, 0,          \
+      "timings: the change of a median, in percent, that counts (default 5) when the U test "  \
+      "also says it is not noise")                                                               \
+    X(COUNTER_TOLERANCE, "counter-tolerance", "P", CMD_COMPARE, FLOAT, counter_tolerance_pct,    \
+      0.0, 1000.0, 0, 0, "counters: the change, in percent, tolerated (default 0: exact)")       \
+    X(GATE_TIMING, "gate-timing", NULL, CMD_COMPARE, FLAG, gate_timing, 0, 0, 0, 0,               \
+      "a timing regression fails the comparison too (for a dedicated machine)")                 \
+    X(HISTORY, "history", "FILE", CMD_TRACK | CMD_TREND, TEXT, history, 0, 0, 0, 0,               \
+      "the history: JSON Lines, one run of one commit on one CPU a line")                       \
+    X(CPU_LIKE, "cpu-like", "TEXT", CMD_TREND, TEXT, cpu_like, 0, 0, 0, 0,                        \
+      "plot the CPU whose name holds TEXT (default: the CPU with the most lines)")              \
     X(HELP, "help", NULL, CMD_ALL, FLAG, help, 0, 0, 0, 0, "this help")
 
 /* The options, by id: OPT_SCENE, OPT_NO_MICROCACHE, ... */

@@ -1,7 +1,7 @@
 /* rtbench: the harness's command-line tool (docs/cli-contract.md).
  * Each command is a function here; shared steps live in run.c, options in
  * cli.c. Exit status: 0 success, 2 bad usage or bad input (a limit the
- * input or the options pass included), 1 otherwise. */
+ * input or the options pass included), 1 otherwise (compare: a regression). */
 #include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +10,9 @@
 #include "harness/cli.h"
 #include "harness/commands.h"
 #include "harness/img.h"
+#include "harness/embree_scene.h"
 #include "harness/outpath.h"
+#include "harness/provenance.h"
 #include "harness/run.h"
 #include "harness/table1.h"
 #include "scenes/scene.h"
@@ -171,12 +173,21 @@ static enum err_status check_outputs(const struct cli *c, struct err *e)
         if (st == ERR_OK)
             st = img_check_format(c->out, e);
     }
-    if (st == ERR_OK && c->command == CMD_VERIFY)
+    if (st == ERR_OK && c->command == CMD_VERIFY && verify_worst_path(c))
         st = outpath_check_file("--worst", verify_worst_path(c), e);
     if (st == ERR_OK && c->command == CMD_TILES && c->out)
         st = outpath_check_folder("--out", c->out, e);
     if (st == ERR_OK && c->command == CMD_FIGURES)
         st = outpath_check_folder("--out", figures_out_folder(c), e);
+    if (st == ERR_OK && c->command == CMD_TREND && c->out)
+        st = outpath_check_folder("--out", c->out, e);
+    if (st == ERR_OK && c->command == CMD_TRACK && c->history)
+        st = outpath_check_file("--history", c->history, e);
+    if (st == ERR_OK && c->command == CMD_BASELINE) {
+        if (!c->out)
+            return err_set(e, ERR_USAGE, "baseline: --out DIR is needed (the suite's folder)");
+        st = outpath_check_folder("--out", c->out, e);
+    }
     return st;
 }
 
@@ -206,6 +217,13 @@ int main(int argc, char **argv)
         cli_usage(c.command, stdout);
         return 0;
     }
+    if (c.version) {
+        struct provenance p;
+        provenance_get(&p);
+        printf("rtbench %s (%s, %s, SIMD %s), Embree %s\n", p.commit, p.compiler, p.flags,
+               p.simd, embree_version());
+        return 0;
+    }
     st = check_outputs(&c, &e);
     if (st != ERR_OK) {
         fprintf(stderr, "rtbench %s: %s\n", c.command_name, e.msg);
@@ -219,6 +237,10 @@ int main(int argc, char **argv)
     case CMD_VERIFY: st = cmd_verify(&c, &e); break;
     case CMD_BENCH: st = cmd_bench(&c, &e); break;
     case CMD_TILES: st = cmd_tiles(&c, &e); break;
+    case CMD_COMPARE: st = cmd_compare(&c, &e); break;
+    case CMD_BASELINE: st = cmd_baseline(&c, &e); break;
+    case CMD_TRACK: st = cmd_track(&c, &e); break;
+    case CMD_TREND: st = cmd_trend(&c, &e); break;
     default:
         st = err_set(&e, ERR_USAGE, "%s: not available yet in this version", c.command_name);
         break;

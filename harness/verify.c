@@ -205,7 +205,7 @@ cJSON *verify_worst_json(const struct verify_report *rep)
 
 const char *verify_worst_path(const struct cli *c)
 {
-    return c->worst ? c->worst : "verify-worst.json";
+    return c->worst;
 }
 
 enum err_status cmd_verify(const struct cli *c, struct err *e)
@@ -229,7 +229,7 @@ enum err_status cmd_verify(const struct cli *c, struct err *e)
     if (st == ERR_OK)
         st = verify_rays(&oracle, &r.res.log, &o, &rep, e);
     const char *worst_path = verify_worst_path(c);
-    if (st == ERR_OK && rep.nworst) {
+    if (st == ERR_OK && rep.nworst && worst_path) {
         cJSON *w = cJSON_CreateObject();
         cJSON_AddStringToObject(w, "scene", s.scene->name);
         cJSON_AddStringToObject(w, "tracer", s.ops->name);
@@ -266,7 +266,7 @@ enum err_status cmd_verify(const struct cli *c, struct err *e)
                 cJSON_AddNumberToObject(x, "agree", (double)rep.agree_per_depth[d]);
                 cJSON_AddItemToArray(pd, x);
             }
-            if (rep.nworst)
+            if (rep.nworst && worst_path)
                 cJSON_AddStringToObject(j, "worst_file", worst_path);
             run_print_json(j, stdout);
             cJSON_Delete(j);
@@ -284,9 +284,19 @@ enum err_status cmd_verify(const struct cli *c, struct err *e)
                 printf(" %u:%llu/%llu", d, (unsigned long long)rep.agree_per_depth[d],
                        (unsigned long long)rep.rays_per_depth[d]);
             printf("\n");
-            if (rep.nworst)
+            if (rep.nworst && worst_path)
                 printf("  the %u worst disagreeing rays: %s\n", rep.nworst, worst_path);
+            else if (rep.nworst)
+                printf("  %u disagreeing rays (--worst FILE writes the worst of them)\n",
+                       rep.nworst);
         }
+        if (c->min_agreement > 0.0f && agreement < (double)c->min_agreement)
+            st = err_set(e, ERR_REGRESSION,
+                         "agreement %.6f %% is below --min-agreement %g (%llu of %llu rays "
+                         "disagree)",
+                         100.0 * agreement, (double)c->min_agreement,
+                         (unsigned long long)(rep.rays - rep.agree),
+                         (unsigned long long)rep.rays);
     }
     verify_report_free(&rep);
     run_render_free(&r);

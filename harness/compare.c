@@ -1,0 +1,283 @@
+/* rtbench compare: the pure part (compare.h). */
+#include "harness/compare.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct compare_opts compare_defaults(void)
+{
+    return (struct compare_opts){.counter_tolerance = 0.0, .tolerance = 0.05, .alpha = 0.05};
+}
+
+static const char *text_of(const cJSON *j, const char *key)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(j, key);
+    return cJSON_IsString(v) ? v->valuestring : NULL;
+}
+
+static double number_of(const cJSON *j, const char *key)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(j, key);
+    return cJSON_IsNumber(v) ? v->valuedouble : (double)NAN;
+}
+
+/* A render record has a scene, a tracer and its counters. */
+static bool is_run(const cJSON *j)
+{
+    return cJSON_IsObject(j) && text_of(j, "scene") && text_of(j, "tracer") &&
+           cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(j, "counters"));
+}
+
+unsigned compare_collect(const cJSON *root, const cJSON **out, unsigned max)
+{
+    if (is_run(root)) {
+        if (max)
+            out[0] = root;
+        return 1;
+    }
+    const cJSON *runs = cJSON_GetObjectItemCaseSensitive(root, "runs");
+    if (!cJSON_IsArray(runs))
+        return 0;
+    unsigned n = 0;
+    const cJSON *r;
+    cJSON_ArrayForEach(r, runs)
+    {
+        if (!is_run(r))
+            return 0;
+        if (n < max)
+            out[n] = r;
+        n++;
+    }
+    return n;
+}
+
+static double workers_of(const cJSON *run)
+{
+    double w = number_of(run, "workers");
+    return isnan(w) ? number_of(cJSON_GetObjectItemCaseSensitive(run, "options"), "workers") : w;
+}
+
+const char *compare_mismatch(const cJSON *base, const cJSON *now)
+{
+    if (strcmp(text_of(base, "scene"), text_of(now, "scene")) != 0)
+        return "another scene";
+    if (strcmp(text_of(base, "tracer"), text_of(now, "tracer")) != 0)
+        return "another tracer";
+    if (workers_of(base) != workers_of(now))
+        return "another worker count (counters depend on it)";
+    const cJSON *ob = cJSON_GetObjectItemCaseSensitive(base, "options"),
+                *on = cJSON_GetObjectItemCaseSensitive(now, "options");
+    const cJSON *o;
+    cJSON_ArrayForEach(o, ob)
+    {
+        const cJSON *other = cJSON_GetObjectItemCaseSensitive(on, o->string);
+        if (other && !cJSON_Compare(o, other, true))
+            return "another value of a recorded option";
+    }
+    return NULL;
+}
+
+/* ---- the U test ---- */
+
+struct ranked {
+    double v;
+    int side;
+};
+
+static int cmp_ranked(const void *a, const void *b)
+{
+    double x = ((const struct ranked *)a)->v, y = ((const struct ranked *)b)->v;
+    return (x > y) - (x < y);
+}
+
+double compare_mann_whitney(const double *a, unsigned na, const double *b, unsigned nb)
+{
+    if (na < 3 || nb < 3)
+        return (double)NAN;
+    unsigned n = na + nb;
+    struct ranked *r = malloc(n * sizeof *r);
+    if (!r)
+        return (double)NAN;
+    for (unsigned i = 0; i < na; i++)
+        r[i] = (struct ranked){a[i], 0};
+    for (unsigned i = 0; i < nb; i++)
+        r[na + i] = (struct ranked){b[i], 1};
+    qsort(r, n, sizeof *r, cmp_ranked);
+    /* Rank sum of a, ties given their mean rank; ties also shrink the variance. */
+    double ra = 0.0, ties = 0.0;
+    for (unsigned i = 0; i < n;) {
+        unsigned j = i;
+        while (j < n && r[j].v == r[i].v)
+            j++;
+        double rank = 0.5 * (double)(i + 1 + j), t = (double)(j - i);
+        for (unsigned k = i; k < j; k++)
+            if (r[k].side == 0)
+                ra += rank;
+        ties += t * t * t - t;
+        i = j;
+    }
+    free(r);
+    double u = ra - 0.5 * (double)na * (double)(na + 1), mean = 0.5 * (double)na * (double)nb;
+    double var = (double)na * (double)nb / 12.0 *
+                 ((double)(n + 1) - ties / ((double)n * (double)(n - 1)));
+    if (var <= 0.0)
+        return 1.0; /* every sample equal */
+    double z = (fabs(u - mean) - 0.5) / sqrt(var);
+    if (z < 0.0)
+        z = 0.0;
+    return erfc(z / sqrt(2.0));
+}
+
+/* ---- one pair ---- */
+
+static void add_change(struct compare_pair *out, const char *metric, double base, double now,
+                       double p, bool timing, bool regression)
+{
+    if (out->nchanges >= COMPARE_MAX_CHANGES)
+        return;
+    struct compare_change *c = &out->change[out->nchanges++];
+    snprintf(c->metric, sizeof c->metric, "%s", metric);
+    c->base = base;
+    c->now = now;
+    c->p = p;
+    c->timing = timing;
+    c->regression = regression;
+}
+
+static bool moved(double base, double now, double tol)
+{
+    if (base == now)
+        return false;
+    return fabs(now - base) > tol * fabs(base);
+}
+
+/* A count (a number or an array of them, element by element). */
+static void compare_count(const char *name, const cJSON *b, const cJSON *n,
+                          const struct compare_opts *o, struct compare_pair *out)
+{
+    char metric[64];
+    if (cJSON_IsArray(b) || cJSON_IsArray(n)) {
+        int nb = cJSON_GetArraySize(b), nn = cJSON_GetArraySize(n);
+        int len = nb > nn ? nb : nn;
+        for (int i = 0; i < len; i++) {
+            const cJSON *x = cJSON_GetArrayItem(b, i), *y = cJSON_GetArrayItem(n, i);
+            double vb = cJSON_IsNumber(x) ? x->valuedouble : 0.0,
+                   vn = cJSON_IsNumber(y) ? y->valuedouble : 0.0;
+            snprintf(metric, sizeof metric, "%.50s[%d]", name, i);
+            if (moved(vb, vn, o->counter_tolerance)) {
+                out->counters_moved++;
+                add_change(out, metric, vb, vn, (double)NAN, false, true);
+            } else {
+                out->counters_same++;
+            }
+        }
+        return;
+    }
+    double vb = cJSON_IsNumber(b) ? b->valuedouble : (double)NAN,
+           vn = cJSON_IsNumber(n) ? n->valuedouble : (double)NAN;
+    if (isnan(vb) && isnan(vn))
+        return;
+    if (isnan(vb) || isnan(vn) || moved(vb, vn, o->counter_tolerance)) {
+        out->counters_moved++;
+        add_change(out, name, vb, vn, (double)NAN, false, true);
+    } else {
+        out->counters_same++;
+    }
+}
+
+/* The per-repeat samples of a timing (KEY_samples), or its one value. */
+static unsigned samples_of(const cJSON *run, const char *key, double *v, unsigned max)
+{
+    char name[64];
+    snprintf(name, sizeof name, "%s_samples", key);
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(run, name), *x;
+    unsigned n = 0;
+    if (cJSON_IsArray(a)) {
+        cJSON_ArrayForEach(x, a) if (cJSON_IsNumber(x) && n < max) v[n++] = x->valuedouble;
+        return n;
+    }
+    double one = number_of(run, key);
+    if (!isnan(one) && max)
+        v[n++] = one;
+    return n;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, unsigned n)
+{
+    qsort(v, n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+#define MAX_SAMPLES 256
+
+/* A timing: moved when the medians differ by more than the tolerance and
+ * the U test, where both sides have samples enough, says it is not noise. */
+static void compare_timing(const char *key, const cJSON *b, const cJSON *n,
+                           const struct compare_opts *o, struct compare_pair *out)
+{
+    double sb[MAX_SAMPLES], sn[MAX_SAMPLES];
+    unsigned nb = samples_of(b, key, sb, MAX_SAMPLES), nn = samples_of(n, key, sn, MAX_SAMPLES);
+    if (!nb || !nn)
+        return;
+    double p = compare_mann_whitney(sb, nb, sn, nn);
+    double mb = median(sb, nb), mn = median(sn, nn);
+    if (!(mb > 0.0) || !moved(mb, mn, o->tolerance))
+        return;
+    if (!isnan(p) && p >= o->alpha)
+        return; /* within the noise of the samples */
+    if (isnan(p)) { /* too few samples to tell from noise: shown, never counted */
+        add_change(out, key, mb, mn, p, true, false);
+        return;
+    }
+    bool slower = mn > mb;
+    if (slower)
+        out->timing_regressions++;
+    else
+        out->timing_improvements++;
+    add_change(out, key, mb, mn, p, true, slower && o->gate_timing);
+}
+
+/* Beside every counter (rays per depth among them). */
+static const char *const deterministic[] = {"rays", "shadow_rays", "modelled_cycles"};
+static const char *const timings[] = {"render_ms", "build_ms", "tti_ms", "ratio_vs_embree"};
+
+void compare_pair(const cJSON *base, const cJSON *now, const struct compare_opts *o,
+                  struct compare_pair *out)
+{
+    memset(out, 0, sizeof *out);
+    snprintf(out->key, sizeof out->key, "%s %s depth %g %gx%g %g worker%s",
+             text_of(base, "scene"), text_of(base, "tracer"), number_of(base, "depth"),
+             number_of(base, "width"), number_of(base, "height"), workers_of(base),
+             workers_of(base) == 1 ? "" : "s");
+    for (size_t i = 0; i < sizeof deterministic / sizeof deterministic[0]; i++)
+        compare_count(deterministic[i], cJSON_GetObjectItemCaseSensitive(base, deterministic[i]),
+                      cJSON_GetObjectItemCaseSensitive(now, deterministic[i]), o, out);
+    const cJSON *cb = cJSON_GetObjectItemCaseSensitive(base, "counters"),
+                *cn = cJSON_GetObjectItemCaseSensitive(now, "counters"), *x;
+    cJSON_ArrayForEach(x, cb)
+        compare_count(x->string, x, cJSON_GetObjectItemCaseSensitive(cn, x->string), o, out);
+    cJSON_ArrayForEach(x, cn) if (!cJSON_GetObjectItemCaseSensitive(cb, x->string))
+        compare_count(x->string, NULL, x, o, out);
+    for (size_t i = 0; i < sizeof timings / sizeof timings[0]; i++)
+        compare_timing(timings[i], base, now, o, out);
+    /* Options one side records and the other does not. */
+    const cJSON *ob = cJSON_GetObjectItemCaseSensitive(base, "options"),
+                *on = cJSON_GetObjectItemCaseSensitive(now, "options");
+    size_t m = 0;
+    cJSON_ArrayForEach(x, on) if (!cJSON_GetObjectItemCaseSensitive(ob, x->string) &&
+                                  m + 64 < sizeof out->notes)
+        m += (size_t)snprintf(out->notes + m, sizeof out->notes - m, "%snew option %s",
+                              m ? "; " : "", x->string);
+    cJSON_ArrayForEach(x, ob) if (!cJSON_GetObjectItemCaseSensitive(on, x->string) &&
+                                  m + 64 < sizeof out->notes)
+        m += (size_t)snprintf(out->notes + m, sizeof out->notes - m, "%soption %s gone",
+                              m ? "; " : "", x->string);
+}

@@ -1,0 +1,389 @@
+/* rtbench track and rtbench trend: a per-commit history of the baseline
+ * suite, and its plots.
+ *
+ * track --history FILE RESULT... appends one JSON line per run of the
+ * results (baseline.json files or render --json objects) to FILE, keyed by
+ * the commit, date and CPU of the binary that made them (their
+ * provenance), so several machines can share one history. Render records
+ * of one commit, CPU and run key given together are one line with their
+ * render times as samples (a suite run by turns with an older binary that
+ * has no baseline command). The file is rewritten whole through a
+ * temporary, so an interrupted track loses nothing already in it.
+ *
+ * trend --history FILE --out DIR plots, for the CPU with the most lines
+ * (or --cpu-like TEXT), the modelled cycles of each tracer and scene over
+ * the commits, and the render time's ratio against Embree with the 95 %
+ * interval of its median over rounds (harness/paired.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness/cli.h"
+#include "harness/commands.h"
+#include "harness/compare.h"
+#include "harness/figures.h"
+#include "harness/paired.h"
+#include "harness/results.h"
+#include "harness/run.h"
+
+#define MAX_RUNS 512
+#define MAX_SAMPLES 64
+
+static const char *text_or(const cJSON *j, const char *key, const char *dflt)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(j, key);
+    return cJSON_IsString(v) ? v->valuestring : dflt;
+}
+
+static double num(const cJSON *j, const char *key)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(j, key);
+    return cJSON_IsNumber(v) ? v->valuedouble : (double)NAN;
+}
+
+static enum err_status slurp(const char *path, char **out, bool missing_ok, struct err *e)
+{
+    *out = NULL;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        if (missing_ok)
+            return ERR_OK;
+        return err_set(e, ERR_INPUT, "%s: cannot read it", path);
+    }
+    size_t n = 0, cap = 65536;
+    char *buf = malloc(cap);
+    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0;) {
+        n += got;
+        if (n + 1 == cap) {
+            char *b = realloc(buf, cap *= 2);
+            if (!b)
+                free(buf);
+            buf = b;
+        }
+    }
+    fclose(f);
+    if (!buf)
+        return err_set(e, ERR_NOMEM, "%s: out of memory reading it", path);
+    buf[n] = '\0';
+    *out = buf;
+    return ERR_OK;
+}
+
+/* ---- track ---- */
+
+/* A line being made: the run's key and its samples. */
+struct line {
+    const cJSON *run;
+    const char *commit, *date, *cpu;
+    double ms[MAX_SAMPLES], ratio[MAX_SAMPLES];
+    unsigned nms, nratio;
+};
+
+static void add_samples(const cJSON *run, const char *key, double *v, unsigned *n)
+{
+    char name[64];
+    snprintf(name, sizeof name, "%s_samples", key);
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(run, name), *x;
+    if (cJSON_IsArray(a)) {
+        cJSON_ArrayForEach(x, a) if (cJSON_IsNumber(x) && *n < MAX_SAMPLES) v[(*n)++] =
+            x->valuedouble;
+    } else if (!isnan(num(run, key)) && *n < MAX_SAMPLES) {
+        v[(*n)++] = num(run, key);
+    }
+}
+
+static bool same_line(const struct line *l, const cJSON *run, const char *commit, const char *cpu)
+{
+    return strcmp(l->commit, commit) == 0 && strcmp(l->cpu, cpu) == 0 &&
+           compare_mismatch(l->run, run) == NULL;
+}
+
+static cJSON *line_json(const struct line *l)
+{
+    cJSON *j = cJSON_CreateObject();
+    cJSON_AddStringToObject(j, "commit", l->commit);
+    cJSON_AddStringToObject(j, "date", l->date);
+    cJSON_AddStringToObject(j, "cpu", l->cpu);
+    static const char *const keys[] = {"scene", "tracer"};
+    for (unsigned i = 0; i < 2; i++)
+        cJSON_AddStringToObject(j, keys[i], text_or(l->run, keys[i], "?"));
+    static const char *const nums[] = {"width", "height", "depth", "workers", "rays",
+                                       "modelled_cycles"};
+    for (unsigned i = 0; i < sizeof nums / sizeof nums[0]; i++) {
+        double v = num(l->run, nums[i]);
+        if (isnan(v))
+            cJSON_AddNullToObject(j, nums[i]);
+        else
+            cJSON_AddNumberToObject(j, nums[i], v);
+    }
+    cJSON_AddItemToObject(j, "render_ms", cJSON_CreateDoubleArray(l->ms, (int)l->nms));
+    cJSON_AddItemToObject(j, "ratio_vs_embree",
+                          cJSON_CreateDoubleArray(l->ratio, (int)l->nratio));
+    return j;
+}
+
+enum err_status cmd_track(const struct cli *c, struct err *e)
+{
+    if (!c->history)
+        return err_set(e, ERR_USAGE, "track: --history FILE is needed");
+    if (c->nargs == 0)
+        return err_set(e, ERR_USAGE, "track: give the result files to add");
+    static struct line lines[MAX_RUNS];
+    unsigned nlines = 0;
+    cJSON *roots[CLI_MAX_ARGS] = {0};
+    enum err_status st = ERR_OK;
+    for (unsigned a = 0; st == ERR_OK && a < c->nargs; a++) {
+        char *text = NULL;
+        st = slurp(c->args[a], &text, false, e);
+        if (st != ERR_OK)
+            break;
+        roots[a] = cJSON_Parse(text);
+        free(text);
+        const cJSON *runs[MAX_RUNS];
+        unsigned n = roots[a] ? compare_collect(roots[a], runs, MAX_RUNS) : 0;
+        if (n == 0) {
+            st = err_set(e, ERR_INPUT,
+                         "%s: not a result rtbench track reads (baseline.json or the JSON of "
+                         "render --json)",
+                         c->args[a]);
+            break;
+        }
+        /* The commit and CPU of the binary that made it: the record's own
+         * provenance, else the file's. */
+        const cJSON *fprov = cJSON_GetObjectItemCaseSensitive(roots[a], "provenance");
+        for (unsigned i = 0; st == ERR_OK && i < n && i < MAX_RUNS; i++) {
+            const cJSON *prov = cJSON_GetObjectItemCaseSensitive(runs[i], "provenance");
+            if (!prov)
+                prov = fprov;
+            const char *commit = text_or(prov, "commit", NULL), *cpu = text_or(prov, "cpu", NULL);
+            if (!commit || !cpu) {
+                st = err_set(e, ERR_INPUT, "%s: a run without the commit and CPU that made it",
+                             c->args[a]);
+                break;
+            }
+            struct line *l = NULL;
+            for (unsigned k = 0; k < nlines && !l; k++)
+                if (same_line(&lines[k], runs[i], commit, cpu))
+                    l = &lines[k];
+            if (!l) {
+                if (nlines == MAX_RUNS) {
+                    st = err_set(e, ERR_LIMIT, "track: more than %d runs at once", MAX_RUNS);
+                    break;
+                }
+                l = &lines[nlines++];
+                *l = (struct line){.run = runs[i], .commit = commit, .cpu = cpu,
+                                   .date = text_or(prov, "date", "")};
+            }
+            add_samples(runs[i], "render_ms", l->ms, &l->nms);
+            add_samples(runs[i], "ratio_vs_embree", l->ratio, &l->nratio);
+        }
+    }
+    /* Render records by turns carry no ratio: pair their rounds with the
+     * Embree line of the same commit, CPU and scene, round by round. */
+    for (unsigned i = 0; st == ERR_OK && i < nlines; i++) {
+        struct line *l = &lines[i];
+        if (l->nratio)
+            continue;
+        for (unsigned k = 0; k < nlines; k++) {
+            const struct line *v = &lines[k];
+            if (strcmp(text_or(v->run, "tracer", ""), "embree") != 0 ||
+                strcmp(v->commit, l->commit) != 0 || strcmp(v->cpu, l->cpu) != 0 ||
+                strcmp(text_or(v->run, "scene", ""), text_or(l->run, "scene", "")) != 0)
+                continue;
+            for (unsigned r = 0; r < l->nms && r < v->nms; r++)
+                l->ratio[l->nratio++] = l->ms[r] / v->ms[r];
+            break;
+        }
+    }
+    char *old = NULL;
+    if (st == ERR_OK)
+        st = slurp(c->history, &old, true, e);
+    if (st == ERR_OK) {
+        char dir[1024], name[256];
+        const char *slash = strrchr(c->history, '/');
+        snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - c->history) : 1,
+                 slash ? c->history : ".");
+        snprintf(name, sizeof name, "%s", slash ? slash + 1 : c->history);
+        struct results_file rf;
+        st = results_open(&rf, dir, name, e);
+        if (st == ERR_OK) {
+            if (old)
+                fputs(old, rf.f);
+            if (old && *old && old[strlen(old) - 1] != '\n')
+                fputc('\n', rf.f);
+            for (unsigned i = 0; i < nlines; i++) {
+                cJSON *j = line_json(&lines[i]);
+                char *s = cJSON_PrintUnformatted(j);
+                if (s)
+                    fprintf(rf.f, "%s\n", s);
+                free(s);
+                cJSON_Delete(j);
+            }
+            st = results_close(&rf, e);
+        }
+    }
+    if (st == ERR_OK)
+        printf("track: %u lines added to %s\n", nlines, c->history);
+    free(old);
+    for (unsigned a = 0; a < c->nargs; a++)
+        cJSON_Delete(roots[a]);
+    return st;
+}
+
+/* ---- trend ---- */
+
+#define MAX_LINES 8192
+#define MAX_COMMITS 256
+
+enum err_status cmd_trend(const struct cli *c, struct err *e)
+{
+    if (!c->history || !c->out)
+        return err_set(e, ERR_USAGE, "trend: --history FILE and --out DIR are needed");
+    char *text = NULL;
+    enum err_status st = slurp(c->history, &text, false, e);
+    if (st != ERR_OK)
+        return st;
+    static cJSON *line[MAX_LINES];
+    unsigned n = 0, lineno = 0;
+    for (char *save = NULL, *s = strtok_r(text, "\n", &save); s && st == ERR_OK;
+         s = strtok_r(NULL, "\n", &save)) {
+        lineno++;
+        if (n == MAX_LINES) {
+            st = err_set(e, ERR_LIMIT, "%s: more than %d lines", c->history, MAX_LINES);
+            break;
+        }
+        cJSON *j = cJSON_Parse(s);
+        if (!j || !text_or(j, "commit", NULL) || !text_or(j, "cpu", NULL) ||
+            !text_or(j, "scene", NULL) || !text_or(j, "tracer", NULL)) {
+            cJSON_Delete(j);
+            st = err_set(e, ERR_INPUT, "%s:%u: not a line rtbench track writes", c->history,
+                         lineno);
+            break;
+        }
+        line[n++] = j;
+    }
+    free(text);
+    if (st == ERR_OK && n == 0)
+        st = err_set(e, ERR_INPUT, "%s: no lines", c->history);
+    /* The CPU: --cpu-like's, else the one with the most lines. */
+    const char *cpu = NULL;
+    unsigned best = 0;
+    for (unsigned i = 0; st == ERR_OK && i < n; i++) {
+        const char *ci = text_or(line[i], "cpu", "");
+        if (c->cpu_like && !strstr(ci, c->cpu_like))
+            continue;
+        unsigned count = 0;
+        for (unsigned k = 0; k < n; k++)
+            count += strcmp(text_or(line[k], "cpu", ""), ci) == 0;
+        if (count > best)
+            best = count, cpu = ci;
+    }
+    if (st == ERR_OK && !cpu)
+        st = err_set(e, ERR_INPUT, "%s: no line of a CPU like '%s'", c->history, c->cpu_like);
+    /* Commits in the order the history first names them. */
+    const char *commit[MAX_COMMITS];
+    unsigned ncommit = 0;
+    for (unsigned i = 0; st == ERR_OK && i < n; i++) {
+        if (strcmp(text_or(line[i], "cpu", ""), cpu) != 0)
+            continue;
+        const char *ci = text_or(line[i], "commit", "");
+        unsigned k = 0;
+        while (k < ncommit && strcmp(commit[k], ci) != 0)
+            k++;
+        if (k == ncommit && ncommit < MAX_COMMITS)
+            commit[ncommit++] = ci;
+    }
+    struct results_file rf;
+    if (st == ERR_OK)
+        st = results_mkdir(c->out, e);
+    if (st == ERR_OK)
+        st = results_csv_open(&rf, c->out, "trend.csv",
+                              "commit_index,commit,scene,tracer,series,modelled_cycles,"
+                              "render_ms_median,ratio_median,ratio_lo,ratio_hi,rounds",
+                              e);
+    for (unsigned k = 0; st == ERR_OK && k < ncommit; k++)
+        for (unsigned i = 0; i < n; i++) {
+            const cJSON *j = line[i];
+            if (strcmp(text_or(j, "cpu", ""), cpu) != 0 ||
+                strcmp(text_or(j, "commit", ""), commit[k]) != 0)
+                continue;
+            double ms[MAX_SAMPLES], ratio[MAX_SAMPLES];
+            unsigned nms = 0, nr = 0;
+            const cJSON *x;
+            cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(j, "render_ms")) if (
+                cJSON_IsNumber(x) && nms < MAX_SAMPLES) ms[nms++] = x->valuedouble;
+            cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(j, "ratio_vs_embree")) if (
+                cJSON_IsNumber(x) && nr < MAX_SAMPLES) ratio[nr++] = x->valuedouble;
+            struct estimate em = paired_estimate(ms, nms), er = paired_estimate(ratio, nr);
+            double cyc = num(j, "modelled_cycles");
+            fprintf(rf.f, "%u,%s,%s,%s,%s %s,", k, commit[k], text_or(j, "scene", ""),
+                    text_or(j, "tracer", ""), text_or(j, "scene", ""), text_or(j, "tracer", ""));
+            if (isnan(cyc) || cyc < 0)
+                fprintf(rf.f, ",");
+            else
+                fprintf(rf.f, "%.0f,", cyc);
+            fprintf(rf.f, "%.4f,%.5f,%.5f,%.5f,%u\n", em.median, er.median, er.lo, er.hi, nr);
+        }
+    if (st == ERR_OK)
+        st = results_close(&rf, e);
+    /* Two plots: modelled cycles (our three tracers, one line per scene and
+     * tracer), and the ratio against Embree with its interval. */
+    struct figures_text gp = {0};
+    static const char *const ours[] = {"grid", "hgrid", "bih"};
+    char cpu_title[128]; /* the CPU's name as gnuplot text: no quotes */
+    snprintf(cpu_title, sizeof cpu_title, "%s", cpu ? cpu : "");
+    for (char *q = cpu_title; *q; q++)
+        if (*q == '\'' || *q == '\\')
+            *q = ' ';
+    for (unsigned plot = 0; st == ERR_OK && plot < 2; plot++) {
+        gp.n = 0;
+        if (gp.s)
+            gp.s[0] = '\0';
+        figures_cat(&gp, FIGURES_GP_CSV "set multiplot layout 1,3 title '%s, %s' font ',12'\n",
+                    plot ? "render time / Embree single rays (95 % interval over rounds)"
+                         : "modelled Cell cycles (cost model, exact counts)",
+                    cpu_title);
+        figures_cat(&gp, "set xtics rotate by -45 font ',8' (");
+        for (unsigned k = 0; k < ncommit; k++)
+            figures_cat(&gp, "%s'%.8s' %u", k ? ", " : "", commit[k], k);
+        figures_cat(&gp, ")\nset xrange [-0.5:%u.5]\nset grid ytics\nset key top left font ',9'\n",
+                    ncommit ? ncommit - 1 : 0);
+        for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
+            figures_cat(&gp, "set title '%s'\nset ylabel '%s'\nplot ", figures_scenes[s],
+                        plot ? "ratio" : "modelled cycles");
+            for (unsigned t = 0; t < 3; t++) {
+                char series[64];
+                snprintf(series, sizeof series, "%s %s", figures_scenes[s], ours[t]);
+                if (plot)
+                    figures_cat(&gp,
+                                "%sdatafile using (strcol('series') eq '%s' ? column("
+                                "'commit_index') : NaN):'ratio_median':'ratio_lo':'ratio_hi' "
+                                "with yerrorlines lc rgb '%s' title '%s'",
+                                t ? ", " : "", series, figures_colour(ours[t]),
+                                figures_label(ours[t]));
+                else
+                    figures_cat(&gp,
+                                "%sdatafile using (strcol('series') eq '%s' ? column("
+                                "'commit_index') : NaN):'modelled_cycles' with linespoints lc "
+                                "rgb '%s' title '%s'",
+                                t ? ", " : "", series, figures_colour(ours[t]),
+                                figures_label(ours[t]));
+            }
+            figures_cat(&gp, "\n");
+        }
+        figures_cat(&gp, "unset multiplot\n");
+        if (gp.failed)
+            st = err_set(e, ERR_NOMEM, "out of memory");
+        else
+            st = results_plot(c->out, plot ? "trend_ratio" : "trend_modelled", "trend.csv",
+                              figures_str(&gp), e);
+    }
+    figures_text_free(&gp);
+    if (st == ERR_OK)
+        printf("trend: %u commits of %s -> %s/trend_modelled.png, trend_ratio.png, trend.csv\n",
+               ncommit, cpu, c->out);
+    for (unsigned i = 0; i < n; i++)
+        cJSON_Delete(line[i]);
+    return st;
+}

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cell/counters.h"
+
 struct compare_opts compare_defaults(void)
 {
     return (struct compare_opts){.counter_tolerance = 0.0, .tolerance = 0.05, .alpha = 0.05};
@@ -30,8 +32,48 @@ static bool is_run(const cJSON *j)
            cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(j, "counters"));
 }
 
-unsigned compare_collect(const cJSON *root, const cJSON **out, unsigned max)
+/* A row of a figure's or tiles' JSON as a run of its own: the row's
+ * fields, with the file's figure, scene, tracer, workers and options where
+ * the row lacks them, and "row": true (kept in root, freed with it). */
+static cJSON *row_run(cJSON *root, const cJSON *row)
 {
+    cJSON *r = cJSON_Duplicate(row, true);
+    if (!r)
+        return NULL;
+    cJSON_AddBoolToObject(r, "row", true);
+    static const char *const from_file[] = {"figure", "scene", "tracer", "options"};
+    for (size_t i = 0; i < sizeof from_file / sizeof from_file[0]; i++) {
+        const cJSON *v = cJSON_GetObjectItemCaseSensitive(root, from_file[i]);
+        if (v && !cJSON_GetObjectItemCaseSensitive(r, from_file[i]))
+            cJSON_AddItemToObject(r, from_file[i], cJSON_Duplicate(v, true));
+    }
+    double w = number_of(cJSON_GetObjectItemCaseSensitive(root, "run"), "workers");
+    if (isnan(w))
+        w = number_of(cJSON_GetObjectItemCaseSensitive(root, "options"), "workers");
+    if (!cJSON_GetObjectItemCaseSensitive(r, "workers") && !isnan(w))
+        cJSON_AddNumberToObject(r, "workers", w);
+    return r;
+}
+
+unsigned compare_collect(cJSON *root, const cJSON **out, unsigned max)
+{
+    const cJSON *rows = cJSON_GetObjectItemCaseSensitive(root, "rows");
+    if (text_of(root, "figure") && cJSON_IsArray(rows)) {
+        cJSON *kept = cJSON_AddArrayToObject(root, "compare_rows");
+        unsigned n = 0;
+        const cJSON *row;
+        cJSON_ArrayForEach(row, rows)
+        {
+            cJSON *r = row_run(root, row);
+            if (!r || !kept)
+                return 0;
+            cJSON_AddItemToArray(kept, r);
+            if (n < max)
+                out[n] = r;
+            n++;
+        }
+        return n;
+    }
     if (is_run(root)) {
         if (max)
             out[0] = root;
@@ -59,12 +101,42 @@ static double workers_of(const cJSON *run)
     return isnan(w) ? number_of(cJSON_GetObjectItemCaseSensitive(run, "options"), "workers") : w;
 }
 
+/* Whether a row's text field names the row (a tile shape, a variant)
+ * rather than describes what was measured (a build's detail and phases,
+ * which carry times). */
+static bool names_row(const cJSON *x)
+{
+    if (!cJSON_IsString(x))
+        return false;
+    size_t n = strlen(x->string);
+    return !(n >= 7 && strcmp(x->string + n - 7, "_detail") == 0) &&
+           !(n >= 7 && strcmp(x->string + n - 7, "_phases") == 0);
+}
+
+static bool same_text(const cJSON *a, const cJSON *b, const char *key)
+{
+    const char *x = text_of(a, key), *y = text_of(b, key);
+    return (!x && !y) || (x && y && strcmp(x, y) == 0);
+}
+
 const char *compare_mismatch(const cJSON *base, const cJSON *now)
 {
-    if (strcmp(text_of(base, "scene"), text_of(now, "scene")) != 0)
+    if (cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(base, "row")) !=
+        cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(now, "row")))
+        return "a figure's row against a render";
+    if (!same_text(base, now, "figure"))
+        return "another figure";
+    if (!same_text(base, now, "scene"))
         return "another scene";
-    if (strcmp(text_of(base, "tracer"), text_of(now, "tracer")) != 0)
+    if (!same_text(base, now, "tracer"))
         return "another tracer";
+    /* A row is named by its text fields (a tile shape, a variant, ...). */
+    const cJSON *x;
+    if (cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(base, "row")))
+        cJSON_ArrayForEach(x, base) if (names_row(x) &&
+                                        cJSON_GetObjectItemCaseSensitive(now, x->string) &&
+                                        !same_text(base, now, x->string))
+            return "another row"; /* a field one side lacks (added since) is no key */
     if (workers_of(base) != workers_of(now))
         return "another worker count (counters depend on it)";
     const cJSON *ob = cJSON_GetObjectItemCaseSensitive(base, "options"),
@@ -249,10 +321,73 @@ static void compare_timing(const char *key, const cJSON *b, const cJSON *n,
 static const char *const deterministic[] = {"rays", "shadow_rays", "modelled_cycles"};
 static const char *const timings[] = {"render_ms", "build_ms", "tti_ms", "ratio_vs_embree"};
 
+/* Whether a row's number is a count: a runtime counter, rays, a build's
+ * bytes, a modelled number or a counter's value (counter_on, ...). Other
+ * numbers (CPU use, hit rates, image errors) are measured or derived. */
+static bool is_count(const char *name)
+{
+    static const char *const counts[] = {"rays", "shadow_rays", "build_bytes", "tiles"};
+    for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++)
+        if (strcmp(name, counts[i]) == 0)
+            return true;
+    if (strncmp(name, "modelled_", 9) == 0 || strncmp(name, "counter_", 8) == 0)
+        return true;
+    for (unsigned i = 0; i < counters_count(); i++)
+        if (strcmp(name, counters_name(i)) == 0)
+            return true;
+    return false;
+}
+
+/* A row: each samples object is a timing; each count (is_count) is
+ * compared only when one worker made it (with more, which worker gets
+ * which tile, and so the caches' hits, follows the timing). */
+static void compare_row(const cJSON *base, const cJSON *now, const struct compare_opts *o,
+                        struct compare_pair *out)
+{
+    size_t m = 0;
+    m += (size_t)snprintf(out->key, sizeof out->key, "%s", text_of(base, "figure"));
+    const cJSON *x;
+    cJSON_ArrayForEach(x, base) if (names_row(x) && strcmp(x->string, "figure") != 0 &&
+                                    m + 2 < sizeof out->key)
+        m += (size_t)snprintf(out->key + m, sizeof out->key - m, " %s", x->valuestring);
+    const bool one_worker = workers_of(base) == 1;
+    unsigned skipped = 0;
+    cJSON_ArrayForEach(x, base)
+    {
+        const cJSON *y = cJSON_GetObjectItemCaseSensitive(now, x->string);
+        const cJSON *sx = cJSON_GetObjectItemCaseSensitive(x, "samples");
+        if (cJSON_IsObject(x) && cJSON_IsArray(sx)) {
+            cJSON *a = cJSON_CreateObject(), *b = cJSON_CreateObject();
+            char key[80];
+            snprintf(key, sizeof key, "%s_samples", x->string);
+            cJSON_AddItemToObject(a, key, cJSON_Duplicate(sx, true));
+            const cJSON *sy = cJSON_GetObjectItemCaseSensitive(y, "samples");
+            if (cJSON_IsArray(sy))
+                cJSON_AddItemToObject(b, key, cJSON_Duplicate(sy, true));
+            compare_timing(x->string, a, b, o, out);
+            cJSON_Delete(a);
+            cJSON_Delete(b);
+        } else if (cJSON_IsNumber(x) && is_count(x->string)) {
+            if (one_worker)
+                compare_count(x->string, x, y, o, out);
+            else
+                skipped++;
+        }
+    }
+    if (skipped)
+        snprintf(out->notes, sizeof out->notes,
+                 "%u numbers not compared: %g workers make them vary with the schedule",
+                 skipped, workers_of(base));
+}
+
 void compare_pair(const cJSON *base, const cJSON *now, const struct compare_opts *o,
                   struct compare_pair *out)
 {
     memset(out, 0, sizeof *out);
+    if (cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(base, "row"))) {
+        compare_row(base, now, o, out);
+        return;
+    }
     snprintf(out->key, sizeof out->key, "%s %s depth %g %gx%g %g worker%s",
              text_of(base, "scene"), text_of(base, "tracer"), number_of(base, "depth"),
              number_of(base, "width"), number_of(base, "height"), workers_of(base),

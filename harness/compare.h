@@ -1,7 +1,9 @@
 /* rtbench compare: a run against a baseline (harness/compare.c).
  *
  * A run is one render record: the JSON of `render --json`, or one of the
- * "runs" of `rtbench baseline`. Runs are matched by scene, tracer and every
+ * "runs" of `rtbench baseline`; or one row of a figure's or `tiles`' JSON,
+ * whose samples are timings and whose numbers are counts (compared only
+ * when one worker made them). Runs are matched by scene, tracer and every
  * recorded option both sides have; a side's option the other lacks (an
  * option added since) is named but does not stop the match, and a
  * different worker count refuses it (counters depend on it).
@@ -74,8 +76,10 @@ void compare_pair(const cJSON *base, const cJSON *now, const struct compare_opts
 double compare_mann_whitney(const double *a, unsigned na, const double *b, unsigned nb);
 
 /* The runs in a result file's JSON into out (at most max): the object
- * itself when it is a render record, its "runs" when it is a baseline.
- * Returns their number; 0 when root is neither. */
-unsigned compare_collect(const cJSON *root, const cJSON **out, unsigned max);
+ * itself when it is a render record, its "runs" when it is a baseline,
+ * and each of its rows when it is a figure's or tiles' JSON (made into
+ * runs kept in root: see compare_row). Returns their number; 0 when root
+ * is none of these. */
+unsigned compare_collect(cJSON *root, const cJSON **out, unsigned max);
 
 #endif

@@ -69,7 +69,9 @@ static enum err_status read_text(const char *path, char **out, struct err *e)
     return ERR_OK;
 }
 
-static enum err_status add_file(struct side *s, const char *path, struct err *e)
+/* Adds the runs of one file; in_folder: a JSON that is no result (a
+ * figures folder's verdicts.json, say) is skipped and named, not an error. */
+static enum err_status add_file(struct side *s, const char *path, bool in_folder, struct err *e)
 {
     if (s->nroots >= MAX_FILES)
         return err_set(e, ERR_LIMIT, "%s: more than %d result files on one side", path,
@@ -85,10 +87,14 @@ static enum err_status add_file(struct side *s, const char *path, struct err *e)
     s->root[s->nroots++] = root;
     const cJSON *runs[MAX_RUNS];
     unsigned n = compare_collect(root, runs, MAX_RUNS);
+    if (n == 0 && in_folder) {
+        fprintf(stderr, "compare: %s: not a result, skipped\n", path);
+        return ERR_OK;
+    }
     if (n == 0)
         return err_set(e, ERR_INPUT,
-                       "%s: not a result rtbench compare reads (the JSON of render --json, or "
-                       "rtbench baseline's baseline.json)",
+                       "%s: not a result rtbench compare reads (the JSON of render --json, "
+                       "rtbench baseline's baseline.json, or a figure's or tiles' JSON)",
                        path);
     if (n > MAX_RUNS - s->n)
         return err_set(e, ERR_LIMIT, "%s: more than %d runs on one side", path, MAX_RUNS);
@@ -112,7 +118,7 @@ static enum err_status side_load(struct side *s, const char *path, struct err *e
     if (stat(path, &st_buf) != 0)
         return err_set(e, ERR_INPUT, "%s: no such file or folder", path);
     if (!S_ISDIR(st_buf.st_mode))
-        return add_file(s, path, e);
+        return add_file(s, path, false, e);
     DIR *d = opendir(path);
     if (!d)
         return err_set(e, ERR_INPUT, "%s: cannot open the folder", path);
@@ -134,7 +140,7 @@ static enum err_status side_load(struct side *s, const char *path, struct err *e
         char full[1024];
         snprintf(full, sizeof full, "%s/%s", path, names[i]);
         if (st == ERR_OK)
-            st = add_file(s, full, e);
+            st = add_file(s, full, true, e);
         free(names[i]);
     }
     if (st == ERR_OK && s->n == 0)

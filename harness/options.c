@@ -248,15 +248,40 @@ enum err_status options_apply(struct cli *c, enum opt_id id, const char *v, stru
     return err_set(e, ERR_USAGE, "internal: option --%s has no kind", o->name);
 }
 
+/* Where an option means something else under one command, its own text. */
+static const struct {
+    enum opt_id id;
+    enum cli_command command;
+    const char *arg, *help;
+} help_for[] = {
+    {OPT_OUT, CMD_FIGURES, "DIR", "the results folder (default results)"},
+    {OPT_OUT, CMD_TILES, "DIR", "a folder for the sweep's CSV, JSON and plot (default: none)"},
+    {OPT_OUT, CMD_BASELINE, "DIR", "the suite's folder: DIR/baseline.json (needed)"},
+    {OPT_OUT, CMD_TREND, "DIR", "the plots' folder: trend.csv, trend_*.png and .svg (needed)"},
+    {OPT_OUT, CMD_RENDER, "FILE", "image to write (.png, .exr, ...; default: none)"},
+    {OPT_OUT, CMD_VERIFY, "FILE", "the render's image (.png, .exr, ...; default: none)"},
+    {OPT_QUICK, CMD_TABLE1, NULL, "a 4 MiB buffer, 4096 loads and 3 repeats a pattern"},
+    {OPT_REPEATS, CMD_BASELINE, "N", "rounds of the suite (default 5)"},
+    {OPT_REPEATS, CMD_BENCH, "N", "timed repeats of each side (default 5; medians reported)"},
+    {OPT_REPEATS, CMD_TABLE1, "N", "timed repeats of each load pattern (default 5)"},
+    {OPT_REPEATS, CMD_TILES, "N", "timed rounds of each tile shape (default 6)"},
+};
+
 void options_usage(enum cli_command command, FILE *f)
 {
+    char tracers[128];
+    registry_names(tracers, sizeof tracers);
     for (unsigned k = 0; k < OPT_COUNT; k++) {
         if (!(opts[k].commands & command))
             continue;
+        const char *arg = opts[k].arg, *help = opts[k].help;
+        for (size_t i = 0; i < sizeof help_for / sizeof help_for[0]; i++)
+            if (help_for[i].id == (enum opt_id)k && help_for[i].command == command)
+                arg = help_for[i].arg, help = help_for[i].help;
         char head[48];
-        snprintf(head, sizeof head, "--%s%s%s", opts[k].name, opts[k].arg ? " " : "",
-                 opts[k].arg ? opts[k].arg : "");
-        fprintf(f, "  %-26s %s\n", head, opts[k].help);
+        snprintf(head, sizeof head, "--%s%s%s", opts[k].name, arg ? " " : "", arg ? arg : "");
+        fprintf(f, "  %-26s %s%s%s\n", head, help, k == OPT_TRACER ? " " : "",
+                k == OPT_TRACER ? tracers : "");
     }
 }
 

@@ -30,15 +30,15 @@
 
 #define OPTIONS_LIST(X)                                                                          \
     X(SCENE, "scene", "NAME|FILE", CMD_TRACING, TEXT, scene, 0, 0, 0, 0,                          \
-      "spherebox, eye, forest (with :tris=N,shadows=0|1), or a mesh file")                      \
+      "spherebox (default), eye, forest (with :tris=N,shadows=0|1), or a mesh file")            \
     X(TRACER, "tracer", "NAME", CMD_TRACING, CUSTOM, tracer, 0, 0, 0, 0,                          \
-      "the tracer (see rtbench --help)")                                                         \
+      "the tracer (default grid):")                                                              \
     X(WIDTH, "width", "W", CMD_TRACING | CMD_FIGURES, UINT, render.width, 1, 16384,              \
       FRAME_DEFAULT_W, 1, "image width (default 1280)")                                          \
     X(HEIGHT, "height", "H", CMD_TRACING | CMD_FIGURES, UINT, render.height, 1, 16384,           \
       FRAME_DEFAULT_H, 1, "image height (default 1024)")                                         \
     X(DEPTH, "depth", "D", CMD_TRACING, UINT, render.shade.max_depth, 0, DEPTH_MAX, 0, 1,        \
-      "maximum recursion depth, 0 = ray casting")                                                \
+      "maximum recursion depth (default 0: ray casting)")                                        \
     X(WORKERS, "workers", "N", CMD_TRACING | CMD_FIGURES, UINT, render.spe.workers, 1, 256,      \
       spe_default_workers(), 1, "worker threads (\"SPEs\"); default: the machine's cores")       \
     X(TILE, "tile", "WxH", CMD_TRACING, CUSTOM, render.tile_w, 0, 0, 0, 1,                        \
@@ -98,11 +98,11 @@
       1, 1000, 0, 0, "timed repeats (medians are reported); figures: rounds every point starts "\
       "with (default 6)")                                     \
     X(WARMUP, "warmup", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES, UINT, warmup, 0, 1000, 0, 0,    \
-      "untimed warm-up runs")                                                                    \
+      "untimed warm-up runs (default 1)")                                                        \
     X(QUICK, "quick", NULL, CMD_FIGURES | CMD_TABLE1, FLAG, quick, 0, 0, 0, 0,                    \
       "smaller images and fewer repeats")                                                        \
     X(ONLY, "only", "LIST", CMD_FIGURES, TEXT, only, 0, 0, 0, 0,                                  \
-      "figures to run, e.g. fig3,fig8")                                                          \
+      "figures to run, e.g. fig3,fig8 (default: all)")                                           \
     X(TILES, "tiles", "LIST", CMD_TILES, TEXT, tiles, 0, 0, 0, 0,                                 \
       "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)")            \
     X(VS, "vs", "NAME", CMD_BENCH, CUSTOM, vs, 0, 0, 0, 0,                                        \

@@ -52,7 +52,7 @@ static enum err_status cmd_scenes(const struct cli *c, struct err *e)
             cJSON *o = cJSON_CreateObject();
             cJSON_AddStringToObject(o, "scene", b[i].name);
             cJSON_AddNumberToObject(o, "triangles", s->ntris);
-            cJSON_AddStringToObject(o, "effects", fx);
+            cJSON_AddItemToObject(o, "effects", run_effects_json(s->effects));
             cJSON_AddStringToObject(o, "summary", b[i].summary);
             cJSON_AddItemToArray(list, o);
         } else {

@@ -206,6 +206,16 @@ cJSON *run_import_json(const struct scene *s)
     return j;
 }
 
+cJSON *run_effects_json(unsigned effects)
+{
+    cJSON *fx = cJSON_CreateArray();
+    static const char *const names[] = {"reflection", "refraction", "texture", "shadows"};
+    for (unsigned i = 0; i < 4; i++)
+        if (effects & (1u << i))
+            cJSON_AddItemToArray(fx, cJSON_CreateString(names[i]));
+    return fx;
+}
+
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r)
 {
@@ -225,12 +235,7 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
     snprintf(tile, sizeof tile, "%ux%u", o.tile_w, o.tile_h);
     cJSON_AddStringToObject(j, "tile", tile);
     cJSON_AddNumberToObject(j, "triangles", s->scene->ntris);
-    cJSON *fx = cJSON_AddArrayToObject(j, "effects");
-    static const char *const names[] = {"reflection", "refraction", "texture", "shadows"};
-    unsigned effects = s->scene->effects & ~opts->shade.effects_off;
-    for (unsigned i = 0; i < 4; i++)
-        if (effects & (1u << i))
-            cJSON_AddItemToArray(fx, cJSON_CreateString(names[i]));
+    cJSON_AddItemToObject(j, "effects", run_effects_json(s->scene->effects & ~opts->shade.effects_off));
     cJSON_AddItemToObject(j, "import", run_import_json(s->scene));
     cJSON_AddNumberToObject(j, "build_ms", s->build.build_ms);
     cJSON_AddNumberToObject(j, "render_ms", r->render_ms);

@@ -64,6 +64,10 @@ enum err_status run_write_image(const struct run_render *r, const char *path, st
  * built-in scene. */
 cJSON *run_import_json(const struct scene *s);
 
+/* A scene's effects (EFFECT_* bits) as the JSON every result uses: an
+ * array of their names ("reflection", "refraction", "texture", "shadows"). */
+cJSON *run_effects_json(unsigned effects);
+
 /* The render as its JSON object (docs/ARCHITECTURE.md, "Result JSON"). */
 cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts,
                        const struct run_render *r);

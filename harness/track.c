@@ -117,6 +117,12 @@ static cJSON *line_json(const struct line *l)
         else
             cJSON_AddNumberToObject(j, nums[i], v);
     }
+    /* What the ratio is against: Embree held to an instruction set, or at
+     * its widest (null: an older binary, or no limit asked for). */
+    const char *isa = text_or(l->run, "embree_max_isa", NULL);
+    if (!isa)
+        isa = text_or(cJSON_GetObjectItemCaseSensitive(l->run, "options"), "embree_max_isa", NULL);
+    cJSON_AddStringToObject(j, "embree_max_isa", isa ? isa : "widest");
     cJSON_AddItemToObject(j, "render_ms", cJSON_CreateDoubleArray(l->ms, (int)l->nms));
     cJSON_AddItemToObject(j, "ratio_vs_embree",
                           cJSON_CreateDoubleArray(l->ratio, (int)l->nratio));
@@ -152,6 +158,13 @@ enum err_status cmd_track(const struct cli *c, struct err *e)
         /* The commit and CPU of the binary that made it: the record's own
          * provenance, else the file's. */
         const cJSON *fprov = cJSON_GetObjectItemCaseSensitive(roots[a], "provenance");
+        if (cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(runs[0], "row"))) {
+            st = err_set(e, ERR_INPUT,
+                         "%s: a figure's rows are not tracked (track reads baseline.json or "
+                         "the JSON of render --json)",
+                         c->args[a]);
+            break;
+        }
         for (unsigned i = 0; st == ERR_OK && i < n && i < MAX_RUNS; i++) {
             const cJSON *prov = cJSON_GetObjectItemCaseSensitive(runs[i], "provenance");
             if (!prov)
@@ -294,13 +307,20 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
         if (k == ncommit && ncommit < MAX_COMMITS)
             commit[ncommit++] = ci;
     }
+    /* The ratios plotted: against the Embree of the history's last line
+     * of this CPU. */
+    const char *isa = "widest";
+    for (unsigned i = 0; st == ERR_OK && i < n; i++)
+        if (strcmp(text_or(line[i], "cpu", ""), cpu) == 0)
+            isa = text_or(line[i], "embree_max_isa", "widest");
     struct results_file rf;
     if (st == ERR_OK)
         st = results_mkdir(c->out, e);
     if (st == ERR_OK)
         st = results_csv_open(&rf, c->out, "trend.csv",
                               "commit_index,commit,scene,tracer,series,modelled_cycles,"
-                              "render_ms_median,ratio_median,ratio_lo,ratio_hi,rounds",
+                              "render_ms_median,embree_max_isa,ratio_median,ratio_lo,ratio_hi,"
+                              "rounds",
                               e);
     for (unsigned k = 0; st == ERR_OK && k < ncommit; k++)
         for (unsigned i = 0; i < n; i++) {
@@ -323,7 +343,14 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
                 fprintf(rf.f, ",");
             else
                 fprintf(rf.f, "%.0f,", cyc);
-            fprintf(rf.f, "%.4f,%.5f,%.5f,%.5f,%u\n", em.median, er.median, er.lo, er.hi, nr);
+            /* A ratio against another Embree is not on the same scale: its
+             * columns stay empty, and the CSV says which Embree it was. */
+            const char *li = text_or(j, "embree_max_isa", "widest");
+            if (strcmp(li, isa) == 0)
+                fprintf(rf.f, "%.4f,%s,%.5f,%.5f,%.5f,%u\n", em.median, li, er.median, er.lo,
+                        er.hi, nr);
+            else
+                fprintf(rf.f, "%.4f,%s,,,,%u\n", em.median, li, nr);
         }
     if (st == ERR_OK)
         st = results_close(&rf, e);
@@ -340,10 +367,16 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
         gp.n = 0;
         if (gp.s)
             gp.s[0] = '\0';
-        figures_cat(&gp, FIGURES_GP_CSV "set multiplot layout 1,3 title '%s, %s' font ',12'\n",
-                    plot ? "render time / Embree single rays (95 % interval over rounds)"
-                         : "modelled Cell cycles (cost model, exact counts)",
-                    cpu_title);
+        char title[300];
+        if (plot)
+            snprintf(title, sizeof title,
+                     "render time / Embree single rays held to %s (95 %% interval over rounds; "
+                     "commits against another Embree left out), %s",
+                     isa, cpu_title);
+        else
+            snprintf(title, sizeof title, "modelled Cell cycles (cost model, exact counts), %s",
+                     cpu_title);
+        figures_cat(&gp, FIGURES_GP_CSV "set multiplot layout 1,3 title '%s' font ',11'\n", title);
         figures_cat(&gp, "set xtics rotate by -45 font ',8' (");
         for (unsigned k = 0; k < ncommit; k++)
             figures_cat(&gp, "%s'%.8s' %u", k ? ", " : "", commit[k], k);

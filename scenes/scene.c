@@ -3,6 +3,7 @@
 #include "scenes/scene.h"
 
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -508,6 +509,23 @@ enum err_status scene_load(const char *spec, const struct scene_load_desc *desc,
     if (stat(spec, &st) == 0) {
         struct scene_params p = {.tris = 0, .shadows = -1};
         return scene_load_mesh(spec, &p, desc, out, e);
+    }
+    /* "FILE:params": a mesh with the parameters that make sense for one. */
+    const char *last = strrchr(spec, ':');
+    if (last && (size_t)(last - spec) < PATH_MAX) {
+        char path[PATH_MAX];
+        snprintf(path, sizeof path, "%.*s", (int)(last - spec), spec);
+        if (stat(path, &st) == 0) {
+            struct scene_params p;
+            if (scene_parse_params(last + 1, &p, e) != ERR_OK)
+                return e->status;
+            if (p.tris)
+                return err_set(e, ERR_USAGE,
+                               "scene parameter tris=%u: a mesh file has the triangles it has "
+                               "(tris applies to the built-in scenes)",
+                               p.tris);
+            return scene_load_mesh(path, &p, desc, out, e);
+        }
     }
     char name[64];
     const char *colon = strchr(spec, ':');

@@ -406,3 +406,54 @@ Test(track, appends_a_line_per_run_and_commit_and_trend_plots_them, .init = suit
     cr_assert_eq(rc, 2, "exit %d: %s", rc, err);
     cr_assert(strstr(err, ":31:"), "names the line: %s", err);
 }
+
+/* A figure's JSON: run.workers, two rows (a samples object, a count, a
+ * measured share, a text naming the row and a detail that does not). */
+static cJSON *figure_json(double workers, double hits)
+{
+    cJSON *j = cJSON_CreateObject();
+    cJSON_AddStringToObject(j, "figure", "fig3");
+    cJSON_AddStringToObject(j, "scene", "eye");
+    cJSON_AddNumberToObject(cJSON_AddObjectToObject(j, "run"), "workers", workers);
+    cJSON *rows = cJSON_AddArrayToObject(j, "rows");
+    static const char *const tiles[] = {"8x8", "32x32"};
+    for (int i = 0; i < 2; i++) {
+        cJSON *r = cJSON_CreateObject();
+        cJSON_AddStringToObject(r, "tile", tiles[i]);
+        cJSON_AddStringToObject(r, "build_detail", i ? "12 ms" : "13 ms");
+        cJSON *ms = cJSON_AddObjectToObject(r, "render_ms");
+        cJSON_AddItemToObject(ms, "samples", cJSON_CreateDoubleArray(steady, 5));
+        cJSON_AddNumberToObject(r, "microcache_hits", hits + i);
+        cJSON_AddNumberToObject(r, "cpu_util", 1.9 + 0.01 * hits);
+        cJSON_AddItemToArray(rows, r);
+    }
+    return j;
+}
+
+Test(compare, a_figures_rows_match_by_their_names_and_compare_counts_of_one_worker)
+{
+    cJSON *a = figure_json(1, 100), *b = figure_json(1, 100), *c = figure_json(1, 120),
+          *d = figure_json(2, 100), *e = figure_json(2, 120);
+    const cJSON *ra[4], *rb[4], *rc[4], *rd[4], *re[4];
+    cr_assert_eq(compare_collect(a, ra, 4), 2u, "a run a row");
+    compare_collect(b, rb, 4);
+    compare_collect(c, rc, 4);
+    compare_collect(d, rd, 4);
+    compare_collect(e, re, 4);
+    cr_assert_null(compare_mismatch(ra[0], rb[0]), "same tile: the detail is no key");
+    cr_assert(strstr(compare_mismatch(ra[0], rb[1]), "row"), "8x8 is not 32x32");
+    struct compare_pair p;
+    struct compare_opts o = compare_defaults();
+    compare_pair(ra[1], rb[1], &o, &p);
+    cr_assert_eq(p.nchanges, 0u);
+    cr_assert_eq(p.counters_same, 1u, "the hits are a count; CPU use is not");
+    cr_assert(strstr(p.key, "fig3") && strstr(p.key, "32x32"), "%s", p.key);
+    compare_pair(ra[1], rc[1], &o, &p);
+    cr_assert_eq(p.counters_moved, 1u, "one worker: the hits must repeat");
+    compare_pair(rd[1], re[1], &o, &p);
+    cr_assert_eq(p.counters_moved, 0u, "two workers: not compared");
+    cr_assert(strstr(p.notes, "not compared"), "and said so: %s", p.notes);
+    cJSON *all[] = {a, b, c, d, e};
+    for (unsigned i = 0; i < 5; i++)
+        cJSON_Delete(all[i]);
+}

@@ -129,8 +129,44 @@ Test(rtbench, scenes_lists_the_three_scenes, .timeout = 120)
         cJSON *s = cJSON_GetArrayItem(list, i);
         cr_assert_str_eq(cJSON_GetObjectItem(s, "scene")->valuestring, names[i]);
         cr_assert_gt(cJSON_GetObjectItem(s, "triangles")->valuedouble, 1000);
+        cr_assert(cJSON_IsArray(cJSON_GetObjectItem(s, "effects")),
+                  "effects have one shape everywhere: a list, as in render --json");
     }
     cJSON_Delete(j);
+}
+
+/* A mesh file takes the scene parameters that make sense for one:
+ * FILE:shadows=1 gives its light shadows; tris= is refused by name. */
+Test(rtbench, a_mesh_file_takes_shadows_as_a_parameter, .timeout = 60)
+{
+    char path[] = "/tmp/rtbench-mesh-XXXXXX.obj";
+    int fd = mkstemps(path, 4);
+    cr_assert_geq(fd, 0);
+    static const char obj[] = "v -1 -1 -3\nv 1 -1 -3\nv 0 1 -3\nv -5 -2 -6\nv 5 -2 -6\n"
+                              "v 0 -2 4\nf 1 2 3\nf 4 5 6\n";
+    cr_assert_eq(write(fd, obj, sizeof obj - 1), (ssize_t)(sizeof obj - 1));
+    close(fd);
+    static char out[1 << 16], err[1 << 14];
+    char args[256];
+    for (int shadows = 0; shadows < 2; shadows++) {
+        snprintf(args, sizeof args,
+                 "render --scene %s%s --width 32 --height 24 --depth 1 --json", path,
+                 shadows ? ":shadows=1" : "");
+        cr_assert_eq(rtbench_run(args, out, sizeof out, err, sizeof err), 0, "%s", err);
+        cJSON *j = cJSON_Parse(out);
+        cr_assert_not_null(j);
+        double shadow_rays = cJSON_GetObjectItem(j, "shadow_rays")->valuedouble;
+        if (shadows)
+            cr_assert_gt(shadow_rays, 0, "shadows=1 traces shadow rays");
+        else
+            cr_assert_eq(shadow_rays, 0, "a mesh casts no shadows by default");
+        cJSON_Delete(j);
+    }
+    snprintf(args, sizeof args, "render --scene %s:tris=500 --width 32 --height 24", path);
+    expect_usage_error(args, "tris=500");
+    snprintf(args, sizeof args, "render --scene %s:bogus=1 --width 32 --height 24", path);
+    expect_usage_error(args, "bogus");
+    unlink(path);
 }
 
 /* An --out that cannot be written is refused before anything runs: exit 2

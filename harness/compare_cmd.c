@@ -4,6 +4,7 @@
  * (ERR_REGRESSION), 2 on bad input: a file that is not a result, or a run
  * of NEW that matches none of BASE, named by its key and the reason. */
 #include <dirent.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 #include "harness/cli.h"
 #include "harness/commands.h"
 #include "harness/compare.h"
+#include "harness/results.h"
 #include "harness/run.h"
 
 /* The most runs one side may hold. */
@@ -35,40 +37,6 @@ static void side_free(struct side *s)
     s->nroots = s->n = 0;
 }
 
-static enum err_status read_text(const char *path, char **out, struct err *e)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return err_set(e, ERR_INPUT, "%s: cannot read it", path);
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    for (;;) {
-        if (n + 4096 + 1 > cap) {
-            cap = cap ? 2 * cap : 65536;
-            char *b = realloc(buf, cap);
-            if (!b) {
-                free(buf);
-                fclose(f);
-                return err_set(e, ERR_NOMEM, "%s: out of memory reading it", path);
-            }
-            buf = b;
-        }
-        size_t got = fread(buf + n, 1, 4096, f);
-        n += got;
-        if (got < 4096)
-            break;
-    }
-    bool failed = ferror(f);
-    fclose(f);
-    if (failed) {
-        free(buf);
-        return err_set(e, ERR_IO, "%s: read error", path);
-    }
-    buf[n] = '\0';
-    *out = buf;
-    return ERR_OK;
-}
-
 /* Adds the runs of one file; in_folder: a JSON that is no result (a
  * figures folder's verdicts.json, say) is skipped and named, not an error. */
 static enum err_status add_file(struct side *s, const char *path, bool in_folder, struct err *e)
@@ -76,10 +44,10 @@ static enum err_status add_file(struct side *s, const char *path, bool in_folder
     if (s->nroots >= MAX_FILES)
         return err_set(e, ERR_LIMIT, "%s: more than %d result files on one side", path,
                        MAX_FILES);
-    char *text = NULL;
-    enum err_status st = read_text(path, &text, e);
-    if (st != ERR_OK)
-        return st;
+    char *text = results_read_all(path);
+    if (!text)
+        return err_set(e, errno == ENOMEM ? ERR_NOMEM : ERR_INPUT, "%s: cannot read it: %s",
+                       path, strerror(errno));
     cJSON *root = cJSON_Parse(text);
     free(text);
     if (!root)

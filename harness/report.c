@@ -168,33 +168,6 @@ void report_abandon(struct report_section *s)
     s->f = NULL;
 }
 
-/* The whole of a small file, or NULL if it cannot be read. */
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    size_t cap = 1 << 14, n = 0;
-    char *buf = malloc(cap);
-    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0;) {
-        n += got;
-        if (cap - n - 1 == 0) {
-            char *bigger = realloc(buf, cap * 2);
-            if (!bigger) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = bigger;
-            cap *= 2;
-        }
-    }
-    fclose(f);
-    if (buf)
-        buf[n] = '\0';
-    return buf;
-}
-
 enum err_status report_assemble(const char *dir, const char *header_md,
                                 const struct report_entry *entries, unsigned n, struct err *e)
 {
@@ -204,7 +177,7 @@ enum err_status report_assemble(const char *dir, const char *header_md,
     for (unsigned i = 0; i < n; i++) {
         char path[1200];
         snprintf(path, sizeof path, "%s/report/%s.md", dir, entries[i].name);
-        text[i] = slurp(path);
+        text[i] = results_read_all(path);
     }
     struct results_file rf;
     enum err_status st = results_open(&rf, dir, "REPORT.md", e);
@@ -249,7 +222,7 @@ enum err_status report_assemble(const char *dir, const char *header_md,
     for (unsigned i = 0; st == ERR_OK && i < n; i++) {
         char path[1200];
         snprintf(path, sizeof path, "%s/report/%s.json", dir, entries[i].name);
-        char *json = slurp(path);
+        char *json = results_read_all(path);
         cJSON *sec = json ? cJSON_Parse(json) : NULL;
         free(json);
         if (sec) {

@@ -103,6 +103,37 @@ void results_json_number_or_null(cJSON *j, const char *key, double v)
         cJSON_AddNullToObject(j, key);
 }
 
+char *results_read_all(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    size_t cap = 1 << 14, n = 0;
+    char *buf = malloc(cap);
+    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0;) {
+        n += got;
+        if (n + 1 == cap) {
+            char *bigger = realloc(buf, cap * 2);
+            if (!bigger) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = bigger;
+            cap *= 2;
+        }
+    }
+    int failed = !buf ? ENOMEM : ferror(f) ? EIO : 0;
+    fclose(f);
+    if (failed) {
+        free(buf);
+        errno = failed;
+        return NULL;
+    }
+    buf[n] = '\0';
+    return buf;
+}
+
 enum err_status results_json_write(const char *dir, const char *name, cJSON *j, struct err *e)
 {
     struct results_file rf;

@@ -45,6 +45,10 @@ enum err_status results_csv_open(struct results_file *rf, const char *dir, const
  * modelled time of Embree). */
 void results_json_number_or_null(cJSON *j, const char *key, double v);
 
+/* The whole of a file, NUL-terminated (malloc'd), or NULL with errno set
+ * (ENOMEM when it does not fit in memory). */
+char *results_read_all(const char *path);
+
 /* Writes j (pretty) to dir/name, adding a "provenance" member. */
 enum err_status results_json_write(const char *dir, const char *name, cJSON *j, struct err *e);
 

@@ -14,6 +14,7 @@
  * (or --cpu-like TEXT), the modelled cycles of each tracer and scene over
  * the commits, and the render time's ratio against Embree with the 95 %
  * interval of its median over rounds (harness/paired.h). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,32 +43,14 @@ static double num(const cJSON *j, const char *key)
     return cJSON_IsNumber(v) ? v->valuedouble : (double)NAN;
 }
 
+/* The file at path into *out; a missing file is *out = NULL when missing_ok. */
 static enum err_status slurp(const char *path, char **out, bool missing_ok, struct err *e)
 {
-    *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        if (missing_ok)
-            return ERR_OK;
-        return err_set(e, ERR_INPUT, "%s: cannot read it", path);
-    }
-    size_t n = 0, cap = 65536;
-    char *buf = malloc(cap);
-    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0;) {
-        n += got;
-        if (n + 1 == cap) {
-            char *b = realloc(buf, cap *= 2);
-            if (!b)
-                free(buf);
-            buf = b;
-        }
-    }
-    fclose(f);
-    if (!buf)
-        return err_set(e, ERR_NOMEM, "%s: out of memory reading it", path);
-    buf[n] = '\0';
-    *out = buf;
-    return ERR_OK;
+    *out = results_read_all(path);
+    if (*out || (missing_ok && errno == ENOENT))
+        return ERR_OK;
+    return err_set(e, errno == ENOMEM ? ERR_NOMEM : ERR_INPUT, "%s: cannot read it: %s", path,
+                   strerror(errno));
 }
 
 /* ---- track ---- */

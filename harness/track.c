@@ -12,8 +12,9 @@
  *
  * trend --history FILE --out DIR plots, for the CPU with the most lines
  * (or --cpu-like TEXT), the modelled cycles of each tracer and scene over
- * the commits, and the render time's ratio against Embree with the 95 %
- * interval of its median over rounds (harness/paired.h). */
+ * the commits, and the render time's ratio against Embree with the
+ * interval of its median over rounds (harness/paired.h: 95 % from 6
+ * rounds on, [min, max] with fewer). */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -305,36 +306,46 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
                               "render_ms_median,embree_max_isa,ratio_median,ratio_lo,ratio_hi,"
                               "rounds",
                               e);
-    for (unsigned k = 0; st == ERR_OK && k < ncommit; k++)
-        for (unsigned i = 0; i < n; i++) {
-            const cJSON *j = line[i];
-            if (strcmp(text_or(j, "cpu", ""), cpu) != 0 ||
-                strcmp(text_or(j, "commit", ""), commit[k]) != 0)
-                continue;
-            double ms[MAX_SAMPLES], ratio[MAX_SAMPLES];
-            unsigned nms = 0, nr = 0;
-            const cJSON *x;
-            cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(j, "render_ms")) if (
-                cJSON_IsNumber(x) && nms < MAX_SAMPLES) ms[nms++] = x->valuedouble;
-            cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(j, "ratio_vs_embree")) if (
-                cJSON_IsNumber(x) && nr < MAX_SAMPLES) ratio[nr++] = x->valuedouble;
-            struct estimate em = paired_estimate(ms, nms), er = paired_estimate(ratio, nr);
-            double cyc = num(j, "modelled_cycles");
-            fprintf(rf.f, "%u,%s,%s,%s,%s %s,", k, commit[k], text_or(j, "scene", ""),
-                    text_or(j, "tracer", ""), text_or(j, "scene", ""), text_or(j, "tracer", ""));
-            if (isnan(cyc) || cyc < 0)
-                fprintf(rf.f, ",");
-            else
-                fprintf(rf.f, "%.0f,", cyc);
-            /* A ratio against another Embree is not on the same scale: its
-             * columns stay empty, and the CSV says which Embree it was. */
-            const char *li = text_or(j, "embree_max_isa", "widest");
-            if (strcmp(li, isa) == 0)
-                fprintf(rf.f, "%.4f,%s,%.5f,%.5f,%.5f,%u\n", em.median, li, er.median, er.lo,
-                        er.hi, nr);
-            else
-                fprintf(rf.f, "%.4f,%s,,,,%u\n", em.median, li, nr);
-        }
+    /* Series by series, commit by commit, so that each series' points are
+     * consecutive rows and gnuplot joins them (a row of another series
+     * reads as undefined and breaks a line). A commit tracked twice gives
+     * its last line. */
+    for (unsigned sc = 0; st == ERR_OK && sc < FIGURES_NSCENES; sc++)
+        for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
+            for (unsigned k = 0; k < ncommit; k++) {
+                const cJSON *j = NULL;
+                for (unsigned i = 0; i < n; i++)
+                    if (strcmp(text_or(line[i], "cpu", ""), cpu) == 0 &&
+                        strcmp(text_or(line[i], "commit", ""), commit[k]) == 0 &&
+                        strcmp(text_or(line[i], "scene", ""), figures_scenes[sc]) == 0 &&
+                        strcmp(text_or(line[i], "tracer", ""), figures_tracers[t]) == 0)
+                        j = line[i];
+                if (!j)
+                    continue;
+                double ms[MAX_SAMPLES], ratio[MAX_SAMPLES];
+                unsigned nms = 0, nr = 0;
+                const cJSON *x;
+                cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(j, "render_ms")) if (
+                    cJSON_IsNumber(x) && nms < MAX_SAMPLES) ms[nms++] = x->valuedouble;
+                cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(j, "ratio_vs_embree")) if (
+                    cJSON_IsNumber(x) && nr < MAX_SAMPLES) ratio[nr++] = x->valuedouble;
+                struct estimate em = paired_estimate(ms, nms), er = paired_estimate(ratio, nr);
+                double cyc = num(j, "modelled_cycles");
+                fprintf(rf.f, "%u,%s,%s,%s,%s %s,", k, commit[k], text_or(j, "scene", ""),
+                        text_or(j, "tracer", ""), text_or(j, "scene", ""), text_or(j, "tracer", ""));
+                if (isnan(cyc) || cyc < 0)
+                    fprintf(rf.f, ",");
+                else
+                    fprintf(rf.f, "%.0f,", cyc);
+                /* A ratio against another Embree is not on the same scale: its
+                 * columns stay empty, and the CSV says which Embree it was. */
+                const char *li = text_or(j, "embree_max_isa", "widest");
+                if (strcmp(li, isa) == 0)
+                    fprintf(rf.f, "%.4f,%s,%.5f,%.5f,%.5f,%u\n", em.median, li, er.median, er.lo,
+                            er.hi, nr);
+                else
+                    fprintf(rf.f, "%.4f,%s,,,,%u\n", em.median, li, nr);
+            }
     if (st == ERR_OK)
         st = results_close(&rf, e);
     /* Two plots: modelled cycles (our three tracers, one line per scene and
@@ -344,26 +355,29 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
     char cpu_title[128]; /* the CPU's name as gnuplot text: no quotes */
     snprintf(cpu_title, sizeof cpu_title, "%s", cpu ? cpu : "");
     for (char *q = cpu_title; *q; q++)
-        if (*q == '\'' || *q == '\\')
+        if (*q == '\'' || *q == '"' || *q == '\\')
             *q = ' ';
     for (unsigned plot = 0; st == ERR_OK && plot < 2; plot++) {
         gp.n = 0;
         if (gp.s)
             gp.s[0] = '\0';
-        char title[300];
+        char title[512];
         if (plot)
             snprintf(title, sizeof title,
-                     "render time / Embree single rays held to %s (95 %% interval over rounds; "
-                     "commits against another Embree left out), %s",
+                     "render time / Embree single rays held to %s, %s\\nbars: interval of "
+                     "the median over rounds (95 %% from 6 rounds, min-max with fewer); "
+                     "commits against another Embree left out",
                      isa, cpu_title);
         else
             snprintf(title, sizeof title, "modelled Cell cycles (cost model, exact counts), %s",
                      cpu_title);
-        figures_cat(&gp, FIGURES_GP_CSV "set multiplot layout 1,3 title '%s' font ',11'\n", title);
+        /* In double quotes, for the line break; no name holds a double quote. */
+        figures_cat(&gp, FIGURES_GP_CSV "set multiplot layout 1,3 title \"%s\" font ',10'\n",
+                    title);
         figures_cat(&gp, "set xtics rotate by -45 font ',8' (");
         for (unsigned k = 0; k < ncommit; k++)
             figures_cat(&gp, "%s'%.8s' %u", k ? ", " : "", commit[k], k);
-        figures_cat(&gp, ")\nset xrange [-0.5:%u.5]\nset grid ytics\nset key top left font ',9'\n",
+        figures_cat(&gp, ")\nset xrange [-0.5:%u.5]\nset grid ytics\nset key below font ',9'\n",
                     ncommit ? ncommit - 1 : 0);
         for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
             figures_cat(&gp, "set title '%s'\nset ylabel '%s'\nplot ", figures_scenes[s],

@@ -99,8 +99,8 @@ void embree_scene_release(struct embree_scene *es)
 }
 
 enum err_status embree_scene_build(struct embree_scene *es, const struct scene *s,
-                                   unsigned threads, const char *max_isa, const char *what,
-                                   struct build_stats *stats, struct err *e)
+                                   unsigned threads, const char *max_isa, bool robust,
+                                   const char *what, struct build_stats *stats, struct err *e)
 {
     /* Embree itself would take an unknown name for SSE2, silently. */
     if (max_isa && !embree_isa_known(max_isa))
@@ -127,6 +127,8 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
     rtcSetDeviceErrorFunction(es->device, on_error, es);
     rtcSetDeviceMemoryMonitorFunction(es->device, on_memory, es);
     es->scene = rtcNewScene(es->device);
+    if (robust)
+        rtcSetSceneFlags(es->scene, RTC_SCENE_FLAG_ROBUST);
     if (s->ntris) {
         RTCGeometry g = rtcNewGeometry(es->device, RTC_GEOMETRY_TYPE_TRIANGLE);
         float *v = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -151,8 +153,8 @@ enum err_status embree_scene_build(struct embree_scene *es, const struct scene *
         return e->status;
     }
     stats->bytes = (uint64_t)atomic_load(&es->bytes);
-    snprintf(stats->detail, sizeof stats->detail, "Embree %d.%d.%d BVH, %s%s%s", RTC_VERSION_MAJOR,
-             RTC_VERSION_MINOR, RTC_VERSION_PATCH, what, max_isa ? ", at most " : "",
-             max_isa ? max_isa : "");
+    snprintf(stats->detail, sizeof stats->detail, "Embree %d.%d.%d BVH, %s%s%s%s", RTC_VERSION_MAJOR,
+             RTC_VERSION_MINOR, RTC_VERSION_PATCH, what, robust ? ", robust (watertight)" : "",
+             max_isa ? ", at most " : "", max_isa ? max_isa : "");
     return ERR_OK;
 }

@@ -21,11 +21,13 @@ struct embree_scene {
 };
 
 /* Builds the BVH of s (threads: 0 = Embree's choice, every core; max_isa:
- * NULL = Embree's choice, the widest the CPU has) and fills the build's
- * time, bytes and detail ("Embree 3.13.5 BVH, <what>"). */
+ * NULL = Embree's choice, the widest the CPU has; robust: Embree's robust
+ * mode, RTC_SCENE_FLAG_ROBUST, whose triangle test is watertight, for
+ * --watertight) and fills the build's time, bytes and detail ("Embree
+ * 3.13.5 BVH, <what>"). */
 enum err_status embree_scene_build(struct embree_scene *es, const struct scene *s,
-                                   unsigned threads, const char *max_isa, const char *what,
-                                   struct build_stats *stats, struct err *e);
+                                   unsigned threads, const char *max_isa, bool robust,
+                                   const char *what, struct build_stats *stats, struct err *e);
 
 /* X(name): the instruction sets of Embree's max_isa (rtcNewDevice(3)), one
  * list for the check, the help and the messages. */

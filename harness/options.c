@@ -248,6 +248,51 @@ enum err_status options_apply(struct cli *c, enum opt_id id, const char *v, stru
     return err_set(e, ERR_USAGE, "internal: option --%s has no kind", o->name);
 }
 
+/* The tracers that honour each tracer-specific option. --watertight is
+ * the grids' watertight test and Embree's robust mode; the BIH has no
+ * watertight test yet. */
+static const struct {
+    enum opt_id id;
+    const char *tracers; /* space-separated */
+} honoured_by[] = {
+    {OPT_NO_MICROCACHE, "grid hgrid"},   {OPT_NO_UNROLL, "grid hgrid"},
+    {OPT_NO_DIRECT_SECONDARY, "grid hgrid"}, {OPT_NO_CELL_BOXES, "grid hgrid"},
+    {OPT_NO_WALK_ON, "grid hgrid"},      {OPT_BLOCK_SKIP, "grid hgrid"},
+    {OPT_GRID_LAMBDA, "grid hgrid"},     {OPT_GRID_MAX_CELLS, "grid hgrid"},
+    {OPT_HGRID_THRESHOLD, "hgrid"},      {OPT_BIH_LEAF, "bih"},
+    {OPT_WATERTIGHT, "grid hgrid embree embree16"},
+};
+
+/* Whether c gives option id a value other than its default. */
+static bool option_given(const struct cli *c, enum opt_id id)
+{
+    const void *p = cfield_of(c, id);
+    switch (opts[id].kind) {
+    case FLAG: return *(const bool *)p;
+    case UINT: return *(const unsigned *)p != 0;
+    case FLOAT: return *(const float *)p != 0.0f;
+    default: return false;
+    }
+}
+
+enum err_status options_check_tracer(const struct cli *c, struct err *e)
+{
+    for (size_t i = 0; i < sizeof honoured_by / sizeof honoured_by[0]; i++) {
+        if (!option_given(c, honoured_by[i].id))
+            continue;
+        const char *list = honoured_by[i].tracers;
+        size_t n = strlen(c->tracer);
+        bool ok = false;
+        for (const char *p = list; (p = strstr(p, c->tracer)); p += n)
+            if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+                ok = true;
+        if (!ok)
+            return err_set(e, ERR_USAGE, "--%s: the tracer %s does not have it (only: %s)",
+                           opts[honoured_by[i].id].name, c->tracer, list);
+    }
+    return ERR_OK;
+}
+
 /* Where an option means something else under one command, its own text. */
 static const struct {
     enum opt_id id;

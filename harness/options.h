@@ -75,7 +75,8 @@
     X(BLOCK_SKIP, "block-skip", NULL, CMD_SWITCHES, FLAG, desc.block_skip, 0, 0, 0, 1,             \
       "grid: jump across empty 8x8x8 blocks of cells (ours, off by default)")                    \
     X(WATERTIGHT, "watertight", NULL, CMD_SWITCHES, FLAG, desc.watertight, 0, 0, 0, 1,             \
-      "watertight ray-triangle test instead of Moller-Trumbore")                                 \
+      "grid, hgrid: watertight ray-triangle test instead of Moller-Trumbore; Embree: its "     \
+      "robust mode (the BIH has no watertight test yet)")                                        \
     X(GRID_LAMBDA, "grid-lambda", "L", CMD_SWITCHES, FLOAT, desc.grid_lambda, 0.01, 1000.0,        \
       GRID_DEFAULT_LAMBDA, 1, "grid cells per triangle")                                         \
     X(GRID_MAX_CELLS, "grid-max-cells", "N", CMD_SWITCHES, UINT, desc.grid_max_cells, 1,           \
@@ -145,6 +146,11 @@ enum opt_id {
 #undef OPTIONS_ENUM
     OPT_COUNT
 };
+
+/* ERR_USAGE naming the option if c sets one its tracer (c->tracer) cannot
+ * honour: a grid switch for bih or Embree, --bih-leaf for a grid, and so
+ * on. An option is never silently ignored. */
+enum err_status options_check_tracer(const struct cli *c, struct err *e);
 
 /* The option's name as the command line has it ("no-microcache"). */
 const char *options_name(enum opt_id id);

@@ -51,7 +51,7 @@ static enum err_status oracle_build(const struct scene *s, const struct tracer_d
         return err_set(e, ERR_NOMEM, "out of memory");
     enum err_status st =
         embree_scene_build(&t->es, s, desc->build_threads, desc->embree_max_isa,
-                           "default quality", stats, e);
+                           desc->watertight, "default quality", stats, e);
     if (st != ERR_OK) {
         free(t);
         return st;

@@ -69,8 +69,9 @@ static enum err_status e16_build(const struct scene *s, const struct tracer_desc
     struct tracer *t = calloc(1, sizeof *t);
     if (!t)
         return err_set(e, ERR_NOMEM, "out of memory");
-    enum err_status st = embree_scene_build(&t->es, s, desc->build_threads, desc->embree_max_isa,
-                                            "default quality, 16-wide packets", stats, e);
+    enum err_status st =
+        embree_scene_build(&t->es, s, desc->build_threads, desc->embree_max_isa,
+                           desc->watertight, "default quality, 16-wide packets", stats, e);
     if (st != ERR_OK) {
         free(t);
         return st;

@@ -11,6 +11,7 @@
 #include "harness/commands.h"
 #include "harness/img.h"
 #include "harness/embree_scene.h"
+#include "harness/options.h"
 #include "harness/outpath.h"
 #include "harness/provenance.h"
 #include "harness/run.h"
@@ -224,7 +225,10 @@ int main(int argc, char **argv)
                p.simd, embree_version());
         return 0;
     }
-    st = check_outputs(&c, &e);
+    if (c.command & CMD_TRACING)
+        st = options_check_tracer(&c, &e);
+    if (st == ERR_OK)
+        st = check_outputs(&c, &e);
     if (st != ERR_OK) {
         fprintf(stderr, "rtbench %s: %s\n", c.command_name, e.msg);
         return exit_code(st);

@@ -28,6 +28,12 @@ Test(rtbench, bad_options_exit_2_with_a_message)
     expect_usage_error("render --tracer nosuchtracer", "nosuchtracer");
     expect_usage_error("render --width 0", "--width");
     expect_usage_error("render --width abc", "abc");
+    /* An option the tracer cannot honour is refused, never ignored. */
+    expect_usage_error("render --tracer bih --watertight", "--watertight");
+    expect_usage_error("render --tracer bih --no-microcache", "--no-microcache");
+    expect_usage_error("render --tracer embree --grid-lambda 3", "--grid-lambda");
+    expect_usage_error("render --tracer grid --bih-leaf 4", "--bih-leaf");
+    expect_usage_error("bench --tracer grid --hgrid-threshold 50", "--hgrid-threshold");
     expect_usage_error("render --height -3", "--height");
     expect_usage_error("render --depth 99", "--depth");
     expect_usage_error("render --tile 8", "--tile");
@@ -133,6 +139,26 @@ Test(rtbench, scenes_lists_the_three_scenes, .timeout = 120)
                   "effects have one shape everywhere: a list, as in render --json");
     }
     cJSON_Delete(j);
+}
+
+/* --watertight gives the Embree references Embree's robust mode, the
+ * watertight counterpart of the grids' test. */
+Test(rtbench, watertight_embree_builds_in_robust_mode, .timeout = 60)
+{
+    static char out[1 << 16], err[1 << 14];
+    for (int robust = 0; robust < 2; robust++) {
+        char args[200];
+        snprintf(args, sizeof args,
+                 "render --scene spherebox:tris=4000 --tracer embree --width 32 --height 24%s "
+                 "--json",
+                 robust ? " --watertight" : "");
+        cr_assert_eq(rtbench_run(args, out, sizeof out, err, sizeof err), 0, "%s", err);
+        cJSON *j = cJSON_Parse(out);
+        cr_assert_not_null(j);
+        const char *detail = cJSON_GetObjectItem(j, "build_detail")->valuestring;
+        cr_assert_eq(strstr(detail, "robust") != NULL, robust, "%s", detail);
+        cJSON_Delete(j);
+    }
 }
 
 /* A mesh file takes the scene parameters that make sense for one:

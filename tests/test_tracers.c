@@ -142,9 +142,10 @@ Test(tracers, embree_at_a_narrower_isa_agrees_with_embree, .timeout = 120)
         /* The limit reaches Embree: its 8-wide ray kernels go (where the CPU
          * had them). */
         struct embree_scene es = {0}, limited = {0};
-        cr_assert_eq(embree_scene_build(&es, s, 0, NULL, "widest", &bs, &e), ERR_OK, "%s", e.msg);
-        cr_assert_eq(embree_scene_build(&limited, s, 0, isas[k], "limited", &bs, &e), ERR_OK,
-                     "%s", e.msg);
+        cr_assert_eq(embree_scene_build(&es, s, 0, NULL, false, "widest", &bs, &e), ERR_OK, "%s",
+                     e.msg);
+        cr_assert_eq(embree_scene_build(&limited, s, 0, isas[k], false, "limited", &bs, &e),
+                     ERR_OK, "%s", e.msg);
         ssize_t wide = rtcGetDeviceProperty(es.device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED);
         ssize_t narrow =
             rtcGetDeviceProperty(limited.device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED);

@@ -50,6 +50,7 @@
 #include "cell/swcache.h"
 #include "scenes/scene.h"
 #include "tracers/bih_packet/bih.h"
+#include "tracers/isect.h"
 #include "tracers/frame.h"
 
 /* Software caches in local store (bytes of data; 128-byte lines). */
@@ -147,48 +148,25 @@ static inline const struct bih_tri_line *tri_line_read(struct worker *w, uint32_
 
 /* --- intersection ---------------------------------------------------------- */
 
-/* Möller-Trumbore of one triangle against the 4 rays of vector k, updating
- * the lanes in act whose hit is nearer. The tests compare the undivided
- * barycentrics and distance, their signs made det's, against |det| (as
- * Embree does), so the division is paid only when a lane hits. co: the rays
- * share the origin o (per axis, splat), as camera rays do. */
+/* Möller-Trumbore of one triangle against the 4 rays of vector k, by the
+ * arithmetic every tracer shares (tracers/isect.h), updating the lanes in
+ * act whose hit is nearer. co: the rays share the origin o (per axis,
+ * splat), as camera rays do. */
 static inline __attribute__((always_inline)) void
 isect4(struct bih_rays *r, unsigned k, v4b act, const struct bih_tri *tri, const bool co,
        const v4f *o)
 {
-    v4f e1x = v4f_splat(tri->e1[0]), e1y = v4f_splat(tri->e1[1]), e1z = v4f_splat(tri->e1[2]);
-    v4f e2x = v4f_splat(tri->e2[0]), e2y = v4f_splat(tri->e2[1]), e2z = v4f_splat(tri->e2[2]);
-    v4f dx = r->d[0][k], dy = r->d[1][k], dz = r->d[2][k];
-    v4f px = v4f_sub(v4f_mul(dy, e2z), v4f_mul(dz, e2y));
-    v4f py = v4f_sub(v4f_mul(dz, e2x), v4f_mul(dx, e2z));
-    v4f pz = v4f_sub(v4f_mul(dx, e2y), v4f_mul(dy, e2x));
-    v4f det = v4f_add(v4f_add(v4f_mul(e1x, px), v4f_mul(e1y, py)), v4f_mul(e1z, pz));
-    v4f sx = v4f_sub(co ? o[0] : r->o[0][k], v4f_splat(tri->v0[0]));
-    v4f sy = v4f_sub(co ? o[1] : r->o[1][k], v4f_splat(tri->v0[1]));
-    v4f sz = v4f_sub(co ? o[2] : r->o[2][k], v4f_splat(tri->v0[2]));
-    v4f uu = v4f_add(v4f_add(v4f_mul(sx, px), v4f_mul(sy, py)), v4f_mul(sz, pz));
-    v4f qx = v4f_sub(v4f_mul(sy, e1z), v4f_mul(sz, e1y));
-    v4f qy = v4f_sub(v4f_mul(sz, e1x), v4f_mul(sx, e1z));
-    v4f qz = v4f_sub(v4f_mul(sx, e1y), v4f_mul(sy, e1x));
-    v4f vv = v4f_add(v4f_add(v4f_mul(dx, qx), v4f_mul(dy, qy)), v4f_mul(dz, qz));
-    v4f tt = v4f_add(v4f_add(v4f_mul(e2x, qx), v4f_mul(e2y, qy)), v4f_mul(e2z, qz));
-    v4f ad = v4f_abs(det);
-    v4f su = v4f_xorsign(uu, det), sv = v4f_xorsign(vv, det), st = v4f_xorsign(tt, det);
-    v4f zero = v4f_zero();
-    /* det = 0 (a ray in the triangle's plane, or a degenerate triangle):
-     * st < t * 0 is false (and NaN for t = inf), so nothing hits. */
-    v4b hit = v4b_and(act, v4b_and(v4f_ge(su, zero), v4f_ge(sv, zero)));
-    hit = v4b_and(hit, v4f_le(v4f_add(su, sv), ad));
-    hit = v4b_and(hit, v4b_and(v4f_gt(st, v4f_mul(r->tmin[k], ad)),
-                               v4f_lt(st, v4f_mul(r->t[k], ad))));
+    struct v4x3 ro = {co ? o[0] : r->o[0][k], co ? o[1] : r->o[1][k], co ? o[2] : r->o[2][k]};
+    struct v4x3 d = {r->d[0][k], r->d[1][k], r->d[2][k]};
+    struct v4x3 v0 = {v4f_splat(tri->v0[0]), v4f_splat(tri->v0[1]), v4f_splat(tri->v0[2])};
+    struct v4x3 e1 = {v4f_splat(tri->e1[0]), v4f_splat(tri->e1[1]), v4f_splat(tri->e1[2])};
+    struct v4x3 e2 = {v4f_splat(tri->e2[0]), v4f_splat(tri->e2[1]), v4f_splat(tri->e2[2])};
+    struct isect4 x = isect_mt4(ro, d, v0, e1, e2, r->tmin[k], r->t[k]);
+    v4b hit = v4b_and(act, x.ok);
     if (v4b_any(hit)) {
-        v4f inv = v4f_div(v4f_splat(1.0f), det);
-        v4f t = v4f_mul(tt, inv);
-        /* The divided distance decides, so a hit never moves farther. */
-        hit = v4b_and(hit, v4b_and(v4f_gt(t, r->tmin[k]), v4f_lt(t, r->t[k])));
-        r->t[k] = v4f_select(hit, t, r->t[k]);
-        r->u[k] = v4f_select(hit, v4f_mul(uu, inv), r->u[k]);
-        r->v[k] = v4f_select(hit, v4f_mul(vv, inv), r->v[k]);
+        r->t[k] = v4f_select(hit, x.t, r->t[k]);
+        r->u[k] = v4f_select(hit, x.u, r->u[k]);
+        r->v[k] = v4f_select(hit, x.v, r->v[k]);
         r->prim[k] = v4i_select(hit, v4i_splat((int32_t)tri->prim), r->prim[k]);
     }
 }

@@ -249,8 +249,8 @@ enum err_status options_apply(struct cli *c, enum opt_id id, const char *v, stru
 }
 
 /* The tracers that honour each tracer-specific option. --watertight is
- * the grids' watertight test and Embree's robust mode; the BIH has no
- * watertight test yet. */
+ * the shared watertight test (tracers/isect.h) for grid, hgrid and BIH, and
+ * Embree's robust mode for the Embree tracers. */
 static const struct {
     enum opt_id id;
     const char *tracers; /* space-separated */
@@ -260,7 +260,7 @@ static const struct {
     {OPT_NO_WALK_ON, "grid hgrid"},      {OPT_BLOCK_SKIP, "grid hgrid"},
     {OPT_GRID_LAMBDA, "grid hgrid"},     {OPT_GRID_MAX_CELLS, "grid hgrid"},
     {OPT_HGRID_THRESHOLD, "hgrid"},      {OPT_BIH_LEAF, "bih"},
-    {OPT_WATERTIGHT, "grid hgrid embree embree16"},
+    {OPT_WATERTIGHT, "grid hgrid bih embree embree16"},
 };
 
 /* Whether c gives option id a value other than its default. */

@@ -75,8 +75,8 @@
     X(BLOCK_SKIP, "block-skip", NULL, CMD_SWITCHES, FLAG, desc.block_skip, 0, 0, 0, 1,             \
       "grid: jump across empty 8x8x8 blocks of cells (ours, off by default)")                    \
     X(WATERTIGHT, "watertight", NULL, CMD_SWITCHES, FLAG, desc.watertight, 0, 0, 0, 1,             \
-      "grid, hgrid: watertight ray-triangle test instead of Moller-Trumbore; Embree: its "     \
-      "robust mode (the BIH has no watertight test yet)")                                        \
+      "grid, hgrid, bih: the watertight ray-triangle test instead of Moller-Trumbore (bih: "   \
+      "with a robust traversal); Embree: its robust mode")                                       \
     X(GRID_LAMBDA, "grid-lambda", "L", CMD_SWITCHES, FLOAT, desc.grid_lambda, 0.01, 1000.0,        \
       GRID_DEFAULT_LAMBDA, 1, "grid cells per triangle")                                         \
     X(GRID_MAX_CELLS, "grid-max-cells", "N", CMD_SWITCHES, UINT, desc.grid_max_cells, 1,           \

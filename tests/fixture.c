@@ -32,6 +32,20 @@ uint32_t fixture_tri(struct scene *s, const float a[3], const float b[3], const 
     return s->ntris - 1;
 }
 
+void fixture_box(struct scene *s, const float lo[3], const float hi[3])
+{
+    float v[8][3];
+    for (int i = 0; i < 8; i++)
+        for (int k = 0; k < 3; k++)
+            v[i][k] = (i >> k) & 1 ? hi[k] : lo[k];
+    static const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                    {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    for (int f = 0; f < 6; f++) {
+        fixture_tri(s, v[faces[f][0]], v[faces[f][1]], v[faces[f][2]]);
+        fixture_tri(s, v[faces[f][0]], v[faces[f][2]], v[faces[f][3]]);
+    }
+}
+
 void fixture_scene_end(struct scene *s)
 {
     struct err e = {0};

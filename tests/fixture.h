@@ -24,6 +24,10 @@ struct scene *fixture_scene_begin(const char *name);
 /* Adds triangle abc with material 0; returns its index. */
 uint32_t fixture_tri(struct scene *s, const float a[3], const float b[3], const float c[3]);
 
+/* Adds the 12 triangles of the box lo..hi, with its 8 vertices shared
+ * exactly (a closed, watertight mesh). */
+void fixture_box(struct scene *s, const float lo[3], const float hi[3]);
+
 /* Finalizes s (bounds, ready to build). */
 void fixture_scene_end(struct scene *s);
 

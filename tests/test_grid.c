@@ -1298,21 +1298,6 @@ Test(grid_trace, block_skipping_same_hits)
     scene_free(s);
 }
 
-/* The unit cube's 12 triangles, with vertices shared exactly. */
-static void add_box(struct scene *s, const float lo[3], const float hi[3])
-{
-    float v[8][3];
-    for (int i = 0; i < 8; i++)
-        for (int k = 0; k < 3; k++)
-            v[i][k] = (i >> k) & 1 ? hi[k] : lo[k];
-    static const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
-                                    {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
-    for (int f = 0; f < 6; f++) {
-        fixture_tri(s, v[faces[f][0]], v[faces[f][1]], v[faces[f][2]]);
-        fixture_tri(s, v[faces[f][0]], v[faces[f][2]], v[faces[f][3]]);
-    }
-}
-
 /* From inside the unit cube every ray hits: random directions, towards
  * every vertex, along the face diagonals the triangles share, along axes
  * with signed zeros; from outside through the faces and past the cube. */
@@ -1320,7 +1305,7 @@ Test(grid_trace, unit_cube)
 {
     struct scene *s = fixture_scene_begin("unit cube");
     float lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
-    add_box(s, lo, hi);
+    fixture_box(s, lo, hi);
     fixture_scene_end(s);
     enum { N = 2000 };
     struct ray *rays = calloc(N, sizeof *rays);
@@ -1861,10 +1846,10 @@ static void nan_inf_case(bool nan_origins)
 {
     struct scene *s = fixture_scene_begin("cube for NaN");
     float lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
-    add_box(s, lo, hi);
+    fixture_box(s, lo, hi);
     /* a second box so the grid has empty cells around the first */
     float lo2[3] = {3, 3, 3}, hi2[3] = {4, 4, 4};
-    add_box(s, lo2, hi2);
+    fixture_box(s, lo2, hi2);
     fixture_scene_end(s);
     const float nan = NAN, inf = INFINITY;
     const float inf_o[][3] = {{inf, 0, 0},     {-inf, 0, 0}, {0, 0, inf},

@@ -29,7 +29,7 @@ Test(rtbench, bad_options_exit_2_with_a_message)
     expect_usage_error("render --width 0", "--width");
     expect_usage_error("render --width abc", "abc");
     /* An option the tracer cannot honour is refused, never ignored. */
-    expect_usage_error("render --tracer bih --watertight", "--watertight");
+    expect_usage_error("render --tracer bih --block-skip", "--block-skip");
     expect_usage_error("render --tracer bih --no-microcache", "--no-microcache");
     expect_usage_error("render --tracer embree --grid-lambda 3", "--grid-lambda");
     expect_usage_error("render --tracer grid --bih-leaf 4", "--bih-leaf");

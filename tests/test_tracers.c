@@ -15,6 +15,7 @@
 #include "harness/verify.h"
 #include "scenes/scene.h"
 #include "tests/fixture.h"
+#include "tests/rng.h"
 #include "tracers/frame.h"
 #include "tracers/tracer.h"
 
@@ -247,4 +248,65 @@ Test(tracers, textures_smaller_than_a_line_are_read_inside_their_block, .timeout
     }
     free(ref.px);
     scene_free(s);
+}
+
+/* Watertight through the one shared intersector: from inside a closed box
+ * (8 shared vertices) no ray escapes, for grid, hgrid and BIH, at the
+ * origin and 2.6e5 away (Embree's own verify suite checks a watertight
+ * sphere near (148376, 1234, -223423)). A third of the rays aim exactly at
+ * vertices and along the face diagonals the triangles share, where
+ * Möller-Trumbore may slip through (reported). */
+Test(tracers, watertight_rays_never_escape_a_closed_box_for_any_tracer, .timeout = 120)
+{
+    static const char *const tracers[] = {"grid", "hgrid", "bih"};
+    static const float centre[2][3] = {{0.5f, 0.5f, 0.5f}, {148376.0f, 1234.0f, -223423.0f}};
+    enum { N = 30000 };
+    struct ray *rays = calloc(N, sizeof *rays);
+    struct hit *h = calloc(N, sizeof *h);
+    cr_assert(rays && h);
+    for (int c = 0; c < 2; c++) {
+        struct scene *s = fixture_scene_begin("closed box");
+        float lo[3], hi[3];
+        for (int a = 0; a < 3; a++)
+            lo[a] = centre[c][a] - 0.5f, hi[a] = centre[c][a] + 0.5f;
+        fixture_box(s, lo, hi);
+        fixture_scene_end(s);
+        struct rng r = {(uint64_t)(7 + c)};
+        for (uint32_t i = 0; i < N; i++) {
+            float o[3], d[3];
+            for (int a = 0; a < 3; a++)
+                o[a] = rng_uniform(&r, lo[a] + 0.05f, hi[a] - 0.05f);
+            if (i % 3 == 0) { /* at a vertex, or a point of a face diagonal */
+                float t = i % 2 ? 1.0f : rng_uniform(&r, 0, 1);
+                int f = (int)rng_below(&r, 3);
+                for (int a = 0; a < 3; a++)
+                    d[a] = (rng_below(&r, 2) ? hi[a] : lo[a]) - o[a];
+                d[(f + 1) % 3] = lo[(f + 1) % 3] + t * (hi[(f + 1) % 3] - lo[(f + 1) % 3]) -
+                                 o[(f + 1) % 3];
+                d[(f + 2) % 3] = lo[(f + 2) % 3] + t * (hi[(f + 2) % 3] - lo[(f + 2) % 3]) -
+                                 o[(f + 2) % 3];
+            } else {
+                rng_dir(&r, d);
+            }
+            rays[i] = fixture_ray(o, d, 0, INFINITY, RAY_PRIMARY);
+        }
+        for (int t = 0; t < 3; t++)
+            for (int wt = 0; wt < 2; wt++) {
+                struct tracer_desc desc = {.watertight = wt};
+                fixture_trace(registry_find(tracers[t]), s, &desc, rays, h, N, 2);
+                uint32_t escaped = 0;
+                for (uint32_t i = 0; i < N; i++)
+                    escaped += h[i].prim == HIT_NONE;
+                cr_log_info("%s, box at %g: %s: %u of %u rays escape", tracers[t],
+                            (double)centre[c][0], wt ? "watertight" : "Moller-Trumbore", escaped,
+                            (unsigned)N);
+                if (wt)
+                    cr_assert_eq(escaped, 0, "%s, watertight, box at (%g, %g, %g): %u escape",
+                                 tracers[t], (double)centre[c][0], (double)centre[c][1],
+                                 (double)centre[c][2], escaped);
+            }
+        scene_free(s);
+    }
+    free(rays);
+    free(h);
 }

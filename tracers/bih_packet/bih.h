@@ -81,9 +81,12 @@ struct bih_node_line {
 };
 
 /* A triangle as the intersection test wants it (40 bytes): a vertex, the two
- * edges from it, and the scene's triangle index. */
+ * edges from it, and the scene's triangle index. With --watertight the three
+ * vertices themselves (v0, v1 in e1, v2 in e2): edges rounded in float would
+ * let neighbours' shared vertices differ, and the watertight test is exact
+ * only on identical ones. */
 struct bih_tri {
-    float v0[3], e1[3], e2[3]; /* e1 = v1 - v0, e2 = v2 - v0 */
+    float v0[3], e1[3], e2[3]; /* e1 = v1 - v0, e2 = v2 - v0; v1, v2 if watertight */
     uint32_t prim;
 };
 
@@ -101,7 +104,8 @@ struct bih_params {
     float lo[3], hi[3];       /* the root's box: the scene's bounds */
     uint32_t nnodes, ntris;
     uint32_t empty;           /* 1: no triangles, every ray misses */
-    uint32_t pad[19];
+    uint32_t watertight;      /* 1: the watertight test (tris hold vertices) */
+    uint32_t pad[18];
 };
 
 /* The built tracer (host memory). */
@@ -151,6 +155,11 @@ struct bih_rays {
     v4f t[BIH_VECS];     /* in: tmax; out: the nearest hit's distance (tmax if none) */
     v4f u[BIH_VECS], v[BIH_VECS];
     v4i prim[BIH_VECS];  /* in: HIT_NONE; out: the hit triangle, or HIT_NONE */
+    /* The watertight test's per-lane axes (kx, ky, kz as masks: axis 0, axis
+     * 1, else 2) and shear, made for each pass (tracers/isect.h). */
+    v4b kx0[BIH_VECS], kx1[BIH_VECS], ky0[BIH_VECS], ky1[BIH_VECS], kz0[BIH_VECS],
+        kz1[BIH_VECS];
+    v4f shear[3][BIH_VECS];
 };
 
 /* Traces the lanes of r set in lanes (bit i = ray i) through the tree in a

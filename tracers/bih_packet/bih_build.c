@@ -342,7 +342,7 @@ static bool relayout(struct build *b)
 
 /* Lays the nodes out in lines and the triangles in leaf order. */
 static enum err_status pack(struct tracer *t, const struct build *b, const struct scene *s,
-                            struct err *e)
+                            bool watertight, struct err *e)
 {
     t->nlines = (b->nnodes + BIH_NODES_PER_LINE - 1) / BIH_NODES_PER_LINE;
     t->ntri_lines = (s->ntris + BIH_TRIS_PER_LINE - 1) / BIH_TRIS_PER_LINE;
@@ -370,8 +370,8 @@ static enum err_status pack(struct tracer *t, const struct build *b, const struc
         struct bih_tri *r = &t->tris[i / BIH_TRIS_PER_LINE].t[i % BIH_TRIS_PER_LINE];
         for (int a = 0; a < 3; a++) {
             r->v0[a] = st->v[0][a];
-            r->e1[a] = st->v[1][a] - st->v[0][a];
-            r->e2[a] = st->v[2][a] - st->v[0][a];
+            r->e1[a] = watertight ? st->v[1][a] : st->v[1][a] - st->v[0][a];
+            r->e2[a] = watertight ? st->v[2][a] : st->v[2][a] - st->v[0][a];
         }
         r->prim = b->prims[i].id;
     }
@@ -445,7 +445,7 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
     if (st == ERR_OK && !relayout(&b))
         st = err_set(e, ERR_NOMEM, "bih: out of memory laying out %u nodes", b.nnodes);
     if (st == ERR_OK)
-        st = pack(t, &b, s, e);
+        st = pack(t, &b, s, desc->watertight, e);
     if (st != ERR_OK) {
         build_free(&b);
         bih_destroy(t);
@@ -468,6 +468,7 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
     p->nnodes = b.nnodes;
     p->ntris = n;
     p->empty = n == 0;
+    p->watertight = desc->watertight;
     uint32_t nnodes = b.nnodes;
     build_free(&b);
     stats->build_ms = clock_now_ms() - t0;
@@ -475,10 +476,11 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
                    (uint64_t)t->ntri_lines * sizeof *t->tris;
     snprintf(stats->detail, sizeof stats->detail,
              "BIH %u nodes (%u leaves, %u empty, %u one-sided), depth %u, leaf size %u, "
-             "largest leaf %u, %.2f triangles per non-empty leaf, 1 build thread",
+             "largest leaf %u, %.2f triangles per non-empty leaf, 1 build thread%s",
              nnodes, t->leaves, t->empty_leaves, t->one_sided, t->depth, t->leaf_size,
              t->largest_leaf,
-             t->leaves > t->empty_leaves ? (double)n / (t->leaves - t->empty_leaves) : 0.0);
+             t->leaves > t->empty_leaves ? (double)n / (t->leaves - t->empty_leaves) : 0.0,
+             desc->watertight ? ", watertight" : "");
     *out = t;
     return ERR_OK;
 }

@@ -148,20 +148,72 @@ static inline const struct bih_tri_line *tri_line_read(struct worker *w, uint32_
 
 /* --- intersection ---------------------------------------------------------- */
 
-/* Möller-Trumbore of one triangle against the 4 rays of vector k, by the
- * arithmetic every tracer shares (tracers/isect.h), updating the lanes in
- * act whose hit is nearer. co: the rays share the origin o (per axis,
- * splat), as camera rays do. */
+/* One triangle against the 4 rays of vector k, by the arithmetic every
+ * tracer shares (tracers/isect.h): Möller-Trumbore, or the watertight test
+ * over the permuted vertices, updating the lanes in act whose hit is
+ * nearer. co: the rays share the origin o (per axis, splat), as camera rays
+ * do. */
+/* Coordinate (m0: axis 0, else m1: axis 1, else axis 2) of x, y, z, per lane. */
+static inline v4f pick(v4b m0, v4b m1, v4f x, v4f y, v4f z)
+{
+    return v4f_select(m0, x, v4f_select(m1, y, z));
+}
+
+/* The watertight test's per-lane axes and shear for the first nv vectors
+ * of r: kz the dominant axis of the direction, kx and ky the next two,
+ * swapped where d[kz] < 0 to keep the winding. */
+static void shear_prepare(struct bih_rays *r, unsigned nv)
+{
+    for (unsigned k = 0; k < nv; k++) {
+        v4f dx = r->d[0][k], dy = r->d[1][k], dz = r->d[2][k];
+        v4f ax = v4f_abs(dx), ay = v4f_abs(dy), az = v4f_abs(dz);
+        v4b xy = v4f_gt(ax, ay);
+        v4b z0 = v4b_and(xy, v4f_gt(ax, az));
+        v4b z1 = v4b_and(v4b_not(xy), v4f_gt(ay, az));
+        v4b z2 = v4b_not(v4b_or(z0, z1));
+        /* kx = kz + 1, ky = kz + 2 (mod 3), then swapped where d[kz] < 0 */
+        v4b neg = v4f_lt(pick(z0, z1, dx, dy, dz), v4f_zero());
+        v4b x0 = z2, x1 = z0, y0 = z1, y1 = z2;
+        r->kx0[k] = v4b_or(v4b_and(neg, y0), v4b_and(v4b_not(neg), x0));
+        r->kx1[k] = v4b_or(v4b_and(neg, y1), v4b_and(v4b_not(neg), x1));
+        r->ky0[k] = v4b_or(v4b_and(neg, x0), v4b_and(v4b_not(neg), y0));
+        r->ky1[k] = v4b_or(v4b_and(neg, x1), v4b_and(v4b_not(neg), y1));
+        r->kz0[k] = z0;
+        r->kz1[k] = z1;
+        v4f dkz = pick(z0, z1, dx, dy, dz);
+        r->shear[0][k] = v4f_div(pick(r->kx0[k], r->kx1[k], dx, dy, dz), dkz);
+        r->shear[1][k] = v4f_div(pick(r->ky0[k], r->ky1[k], dx, dy, dz), dkz);
+        r->shear[2][k] = v4f_div(v4f_splat(1.0f), dkz);
+    }
+}
+
+/* One coordinate of a vertex relative to the rays' origins, permuted. */
+static inline struct v4x3 wt_vertex(const struct bih_rays *r, unsigned k, const float v[3],
+                                    struct v4x3 o)
+{
+    v4f x = v4f_sub(v4f_splat(v[0]), o.x), y = v4f_sub(v4f_splat(v[1]), o.y),
+        z = v4f_sub(v4f_splat(v[2]), o.z);
+    return (struct v4x3){pick(r->kx0[k], r->kx1[k], x, y, z), pick(r->ky0[k], r->ky1[k], x, y, z),
+                         pick(r->kz0[k], r->kz1[k], x, y, z)};
+}
+
 static inline __attribute__((always_inline)) void
 isect4(struct bih_rays *r, unsigned k, v4b act, const struct bih_tri *tri, const bool co,
-       const v4f *o)
+       const v4f *o, const bool watertight)
 {
     struct v4x3 ro = {co ? o[0] : r->o[0][k], co ? o[1] : r->o[1][k], co ? o[2] : r->o[2][k]};
-    struct v4x3 d = {r->d[0][k], r->d[1][k], r->d[2][k]};
-    struct v4x3 v0 = {v4f_splat(tri->v0[0]), v4f_splat(tri->v0[1]), v4f_splat(tri->v0[2])};
-    struct v4x3 e1 = {v4f_splat(tri->e1[0]), v4f_splat(tri->e1[1]), v4f_splat(tri->e1[2])};
-    struct v4x3 e2 = {v4f_splat(tri->e2[0]), v4f_splat(tri->e2[1]), v4f_splat(tri->e2[2])};
-    struct isect4 x = isect_mt4(ro, d, v0, e1, e2, r->tmin[k], r->t[k]);
+    struct isect4 x;
+    if (watertight) {
+        struct v4x3 s = {r->shear[0][k], r->shear[1][k], r->shear[2][k]};
+        x = isect_wt4(wt_vertex(r, k, tri->v0, ro), wt_vertex(r, k, tri->e1, ro),
+                      wt_vertex(r, k, tri->e2, ro), s, r->tmin[k], r->t[k]);
+    } else {
+        struct v4x3 d = {r->d[0][k], r->d[1][k], r->d[2][k]};
+        struct v4x3 v0 = {v4f_splat(tri->v0[0]), v4f_splat(tri->v0[1]), v4f_splat(tri->v0[2])};
+        struct v4x3 e1 = {v4f_splat(tri->e1[0]), v4f_splat(tri->e1[1]), v4f_splat(tri->e1[2])};
+        struct v4x3 e2 = {v4f_splat(tri->e2[0]), v4f_splat(tri->e2[1]), v4f_splat(tri->e2[2])};
+        x = isect_mt4(ro, d, v0, e1, e2, r->tmin[k], r->t[k]);
+    }
     v4b hit = v4b_and(act, x.ok);
     if (v4b_any(hit)) {
         r->t[k] = v4f_select(hit, x.t, r->t[k]);
@@ -198,7 +250,7 @@ leaf_visit(struct worker *w, struct bih_rays *r, uint32_t first, uint32_t count,
             for (unsigned k = 0; k < nv; k++) {
                 if (!nact[k])
                     continue;
-                isect4(r, k, act[k], tri, co, o);
+                isect4(r, k, act[k], tri, co, o, w->p->watertight);
                 pc->packet_tests++;
                 pc->tri_tests += nact[k];
             }
@@ -221,6 +273,15 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
     const struct bih_params *p = w->p;
     struct pass_count pc = {0};
     v4f tn[BIH_VECS], tf[BIH_VECS], cut[BIH_VECS];
+    /* Watertight needs a traversal that never loses a leaf to rounding:
+     * every distance where a ray leaves a box is scaled by 1 + 2 gamma(3)
+     * (Ize, "Robust BVH ray traversal", JCGT 2013), gamma(3) = 3 u / (1 -
+     * 3 u), u = 2^-24. Without it a ray aimed at a box's corner or at a clip
+     * plane could skip the leaf its hit is in. By default the factor is 1,
+     * which changes no distance (x * 1 = x exactly). */
+    const v4f far_scale = v4f_splat(p->watertight ? 1.0f + 2.0f * (3.0f * 0x1p-24f) /
+                                                           (1.0f - 3.0f * 0x1p-24f)
+                                                  : 1.0f);
     v4f inf = v4f_splat(INFINITY), ninf = v4f_splat(-INFINITY);
     v4b any_lanes[BIH_VECS];
 
@@ -236,7 +297,7 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
             v4f near = v4f_splat(sign[a] ? p->hi[a] : p->lo[a]);
             v4f far = v4f_splat(sign[a] ? p->lo[a] : p->hi[a]);
             n = v4f_max(v4f_mul(v4f_sub(near, r->o[a][k]), r->rd[a][k]), n);
-            f = v4f_min(v4f_mul(v4f_sub(far, r->o[a][k]), r->rd[a][k]), f);
+            f = v4f_min(v4f_mul(v4f_mul(v4f_sub(far, r->o[a][k]), r->rd[a][k]), far_scale), f);
         }
         tn[k] = v4f_select(lm, n, inf);
         tf[k] = v4f_select(lm, f, ninf);
@@ -272,7 +333,7 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
                     dn = v4f_sub(cn, r->o[axis][k]);
                     df = v4f_sub(cf, r->o[axis][k]);
                 }
-                nx[k] = v4f_min(v4f_mul(dn, rd), tf[k]);
+                nx[k] = v4f_min(v4f_mul(v4f_mul(dn, rd), far_scale), tf[k]);
                 fe[k] = v4f_max(v4f_mul(df, rd), tn[k]);
                 nm = v4b_or(nm, v4f_le(tn[k], nx[k]));
                 fm = v4b_or(fm, v4f_le(fe[k], tf[k]));
@@ -351,6 +412,8 @@ TRACE_PASS_N(trace_pass4_common_origin, 4, true)
 static inline void trace_pass_nv(struct worker *w, struct bih_rays *r, unsigned lanes,
                                  unsigned anyhit, const unsigned sign[3], unsigned nv, bool co)
 {
+    if (w->p->watertight)
+        shear_prepare(r, nv);
     switch (nv) {
     case 1: trace_pass1(w, r, lanes, anyhit, sign); break;
     case 2: trace_pass2(w, r, lanes, anyhit, sign); break;

@@ -166,6 +166,11 @@ static inline v4f dda_boundaries(const struct dda_grid *g, const struct dda *d, 
     v4i far = v4i_add(d->cell, v4i_and(v4b_as_v4i(v4i_gt(d->step, v4i_zero())), v4i_splat(1)));
     v4f plane = v4f_madd(v4i_to_v4f(far), g->cell_size, g->lo);
     v4f t = v4f_mul(v4f_sub(plane, org), inv);
+    /* 0 x inf (an origin on the wall, a denormal component whose 1 / d
+     * overflows): the ray is on that wall at 0, as in dda_entry(). Left NaN,
+     * no lane of the walk's step would be the nearest and it never moved:
+     * an extreme-ray test hung on it. */
+    t = v4f_select(v4f_eq(t, t), t, v4f_zero());
     t = v4f_select(v4f_eq(dir, v4f_zero()), v4f_splat(INFINITY), t);
     return v4f_insert(t, 3, NAN);
 }

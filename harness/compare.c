@@ -37,9 +37,12 @@ static bool is_run(const cJSON *j)
  * the row lacks them, and "row": true (kept in root, freed with it). */
 static cJSON *row_run(cJSON *root, const cJSON *row)
 {
+    if (!cJSON_IsObject(row))
+        return NULL;
     cJSON *r = cJSON_Duplicate(row, true);
     if (!r)
         return NULL;
+    cJSON_DeleteItemFromObjectCaseSensitive(r, "row");
     cJSON_AddBoolToObject(r, "row", true);
     static const char *const from_file[] = {"figure", "scene", "tracer", "options"};
     for (size_t i = 0; i < sizeof from_file / sizeof from_file[0]; i++) {
@@ -113,6 +116,21 @@ static bool names_row(const cJSON *x)
            !(n >= 7 && strcmp(x->string + n - 7, "_phases") == 0);
 }
 
+/* Whether a row's number names the row: a depth, an index, a tile's
+ * size, a worker count (fig8's rows differ by depth alone). */
+static bool keys_row(const cJSON *x)
+{
+    static const char *const keys[] = {"depth", "index", "tile_w", "tile_h", "workers",
+                                       "group", "switch_index", "scene_index", "tracer_index",
+                                       "spes", "pattern"};
+    if (!cJSON_IsNumber(x))
+        return false;
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        if (strcmp(x->string, keys[i]) == 0)
+            return true;
+    return false;
+}
+
 static bool same_text(const cJSON *a, const cJSON *b, const char *key)
 {
     const char *x = text_of(a, key), *y = text_of(b, key);
@@ -133,14 +151,25 @@ const char *compare_mismatch(const cJSON *base, const cJSON *now)
     /* A row is named by its text fields (a tile shape, a variant, ...). */
     const cJSON *x;
     if (cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(base, "row")))
-        cJSON_ArrayForEach(x, base) if (names_row(x) &&
-                                        cJSON_GetObjectItemCaseSensitive(now, x->string) &&
-                                        !same_text(base, now, x->string))
-            return "another row"; /* a field one side lacks (added since) is no key */
-    if (workers_of(base) != workers_of(now))
+    {
+        cJSON_ArrayForEach(x, base)
+        {
+            const cJSON *y = cJSON_GetObjectItemCaseSensitive(now, x->string);
+            if (!y) /* a field one side lacks (added since) is no key */
+                continue;
+            if (names_row(x) && !same_text(base, now, x->string))
+                return "another row";
+            if (keys_row(x) && !cJSON_Compare(x, y, true))
+                return "another row";
+        }
+    }
+    double wb = workers_of(base), wn = workers_of(now);
+    if (!(wb == wn || (isnan(wb) && isnan(wn))))
         return "another worker count (counters depend on it)";
     const cJSON *ob = cJSON_GetObjectItemCaseSensitive(base, "options"),
                 *on = cJSON_GetObjectItemCaseSensitive(now, "options");
+    if (!cJSON_IsObject(ob) || !cJSON_IsObject(on))
+        return cJSON_IsObject(ob) == cJSON_IsObject(on) ? NULL : "options missing on one side";
     const cJSON *o;
     cJSON_ArrayForEach(o, ob)
     {
@@ -300,6 +329,19 @@ static void compare_timing(const char *key, const cJSON *b, const cJSON *n,
     if (!nb || !nn)
         return;
     double p = compare_mann_whitney(sb, nb, sn, nn);
+    /* The smallest p these sample sizes can give (every sample of one side
+     * beyond the other's): if it is not below alpha, the test cannot say
+     * anything, and the change is shown as untested (3 against 3 gives
+     * 0.081). */
+    if (!isnan(p)) {
+        double all_apart[MAX_SAMPLES], above[MAX_SAMPLES];
+        for (unsigned i = 0; i < nb; i++)
+            all_apart[i] = (double)i;
+        for (unsigned i = 0; i < nn; i++)
+            above[i] = (double)(nb + i);
+        if (compare_mann_whitney(all_apart, nb, above, nn) >= o->alpha)
+            p = (double)NAN;
+    }
     double mb = median(sb, nb), mn = median(sn, nn);
     if (!(mb > 0.0) || !moved(mb, mn, o->tolerance))
         return;
@@ -345,20 +387,32 @@ static void compare_row(const cJSON *base, const cJSON *now, const struct compar
                         struct compare_pair *out)
 {
     size_t m = 0;
-    m += (size_t)snprintf(out->key, sizeof out->key, "%s", text_of(base, "figure"));
+    m += (size_t)snprintf(out->key, sizeof out->key, "%s", text_of(base, "figure") ? text_of(base, "figure") : "?");
     const cJSON *x;
-    cJSON_ArrayForEach(x, base) if (names_row(x) && strcmp(x->string, "figure") != 0 &&
-                                    m + 2 < sizeof out->key)
-        m += (size_t)snprintf(out->key + m, sizeof out->key - m, " %s", x->valuestring);
+    cJSON_ArrayForEach(x, base)
+    {
+        if (m + 2 >= sizeof out->key)
+            break;
+        if (names_row(x) && strcmp(x->string, "figure") != 0)
+            m += (size_t)snprintf(out->key + m, sizeof out->key - m, " %s", x->valuestring);
+        else if (keys_row(x))
+            m += (size_t)snprintf(out->key + m, sizeof out->key - m, " %s %g", x->string,
+                                  x->valuedouble);
+    }
     const bool one_worker = workers_of(base) == 1;
     unsigned skipped = 0;
     cJSON_ArrayForEach(x, base)
     {
         const cJSON *y = cJSON_GetObjectItemCaseSensitive(now, x->string);
         const cJSON *sx = cJSON_GetObjectItemCaseSensitive(x, "samples");
-        if (cJSON_IsObject(x) && cJSON_IsArray(sx)) {
+        size_t len = strlen(x->string);
+        /* Only times are timings: a speed-up or a gain is better when
+         * higher, a load is no timing; they are not compared. */
+        bool time = len > 3 && (strcmp(x->string + len - 3, "_ms") == 0 ||
+                                strcmp(x->string + len - 3, "_ns") == 0);
+        if (cJSON_IsObject(x) && cJSON_IsArray(sx) && time && len < 48) {
             cJSON *a = cJSON_CreateObject(), *b = cJSON_CreateObject();
-            char key[80];
+            char key[64];
             snprintf(key, sizeof key, "%s_samples", x->string);
             cJSON_AddItemToObject(a, key, cJSON_Duplicate(sx, true));
             const cJSON *sy = cJSON_GetObjectItemCaseSensitive(y, "samples");
@@ -399,14 +453,19 @@ void compare_pair(const cJSON *base, const cJSON *now, const struct compare_opts
                 *cn = cJSON_GetObjectItemCaseSensitive(now, "counters"), *x;
     cJSON_ArrayForEach(x, cb)
         compare_count(x->string, x, cJSON_GetObjectItemCaseSensitive(cn, x->string), o, out);
-    cJSON_ArrayForEach(x, cn) if (!cJSON_GetObjectItemCaseSensitive(cb, x->string))
-        compare_count(x->string, NULL, x, o, out);
+    size_t m0 = 0;
+    cJSON_ArrayForEach(x, cn) if (!cJSON_GetObjectItemCaseSensitive(cb, x->string) &&
+                                  m0 + 64 < sizeof out->notes)
+        m0 += (size_t)snprintf(out->notes + m0, sizeof out->notes - m0, "%snew counter %s",
+                               m0 ? "; " : "", x->string);
     for (size_t i = 0; i < sizeof timings / sizeof timings[0]; i++)
         compare_timing(timings[i], base, now, o, out);
     /* Options one side records and the other does not. */
     const cJSON *ob = cJSON_GetObjectItemCaseSensitive(base, "options"),
                 *on = cJSON_GetObjectItemCaseSensitive(now, "options");
-    size_t m = 0;
+    size_t m = strlen(out->notes);
+    if (!cJSON_IsObject(ob) || !cJSON_IsObject(on))
+        return;
     cJSON_ArrayForEach(x, on) if (!cJSON_GetObjectItemCaseSensitive(ob, x->string) &&
                                   m + 64 < sizeof out->notes)
         m += (size_t)snprintf(out->notes + m, sizeof out->notes - m, "%snew option %s",

@@ -212,6 +212,19 @@ enum err_status cmd_compare(const struct cli *c, struct err *e)
                          key.key, c->args[0], why);
         }
     }
+    /* And every run of BASE must be in NEW: a run that disappeared (a
+     * tracer that failed and wrote nothing) must not pass the gate. */
+    static bool used[MAX_RUNS];
+    memset(used, 0, sizeof used);
+    for (unsigned i = 0; st == ERR_OK && i < now.n; i++)
+        used[match[i]] = true;
+    for (unsigned k = 0; st == ERR_OK && k < base.n; k++)
+        if (!used[k]) {
+            struct compare_pair key;
+            compare_pair(base.run[k], base.run[k], &o, &key);
+            st = err_set(e, ERR_INPUT, "%s: run %s has no match in %s: a run that disappeared",
+                         base.file[k], key.key, c->args[1]);
+        }
     unsigned regressions = 0, pairs = 0;
     cJSON *j = c->json && st == ERR_OK ? cJSON_CreateObject() : NULL;
     cJSON *list = j ? cJSON_AddArrayToObject(j, "runs") : NULL;

@@ -230,6 +230,22 @@ enum err_status cmd_track(const struct cli *c, struct err *e)
 
 /* ---- trend ---- */
 
+/* s made safe to put into a gnuplot script (out, at most size bytes): only
+ * letters, digits, space and ._+-() are kept, every other byte becomes '_'.
+ * A history is a file anyone may hand us, and gnuplot runs what stands
+ * between backticks, even inside a quoted string. */
+static void gp_safe(char *out, size_t size, const char *s)
+{
+    size_t n = 0;
+    for (; s && *s && n + 1 < size; s++, n++) {
+        char ch = *s;
+        bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+                  strchr(" ._+-()", ch) != NULL;
+        out[n] = ok ? ch : '_';
+    }
+    out[n] = '\0';
+}
+
 #define MAX_LINES 8192
 #define MAX_COMMITS 256
 
@@ -288,7 +304,12 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
         unsigned k = 0;
         while (k < ncommit && strcmp(commit[k], ci) != 0)
             k++;
-        if (k == ncommit && ncommit < MAX_COMMITS)
+        if (k == ncommit && ncommit == MAX_COMMITS) {
+            st = err_set(e, ERR_LIMIT, "%s: more than %d commits of one CPU", c->history,
+                         MAX_COMMITS);
+            break;
+        }
+        if (k == ncommit)
             commit[ncommit++] = ci;
     }
     /* The ratios plotted: against the Embree of the history's last line
@@ -352,11 +373,9 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
      * tracer), and the ratio against Embree with its interval. */
     struct figures_text gp = {0};
     static const char *const ours[] = {"grid", "hgrid", "bih"};
-    char cpu_title[128]; /* the CPU's name as gnuplot text: no quotes */
-    snprintf(cpu_title, sizeof cpu_title, "%s", cpu ? cpu : "");
-    for (char *q = cpu_title; *q; q++)
-        if (*q == '\'' || *q == '"' || *q == '\\')
-            *q = ' ';
+    char cpu_title[128], isa_title[32];
+    gp_safe(cpu_title, sizeof cpu_title, cpu);
+    gp_safe(isa_title, sizeof isa_title, isa);
     for (unsigned plot = 0; st == ERR_OK && plot < 2; plot++) {
         gp.n = 0;
         if (gp.s)
@@ -367,7 +386,7 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
                      "render time / Embree single rays held to %s, %s\\nbars: interval of "
                      "the median over rounds (95 %% from 6 rounds, min-max with fewer); "
                      "commits against another Embree left out",
-                     isa, cpu_title);
+                     isa_title, cpu_title);
         else
             snprintf(title, sizeof title, "modelled Cell cycles (cost model, exact counts), %s",
                      cpu_title);
@@ -375,8 +394,11 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
         figures_cat(&gp, FIGURES_GP_CSV "set multiplot layout 1,3 title \"%s\" font ',10'\n",
                     title);
         figures_cat(&gp, "set xtics rotate by -45 font ',8' (");
-        for (unsigned k = 0; k < ncommit; k++)
-            figures_cat(&gp, "%s'%.8s' %u", k ? ", " : "", commit[k], k);
+        for (unsigned k = 0; k < ncommit; k++) {
+            char tic[16];
+            gp_safe(tic, 9, commit[k]);
+            figures_cat(&gp, "%s'%s' %u", k ? ", " : "", tic, k);
+        }
         figures_cat(&gp, ")\nset xrange [-0.5:%u.5]\nset grid ytics\nset key below font ',9'\n",
                     ncommit ? ncommit - 1 : 0);
         for (unsigned s = 0; s < FIGURES_NSCENES; s++) {

@@ -457,3 +457,60 @@ Test(compare, a_figures_rows_match_by_their_names_and_compare_counts_of_one_work
     for (unsigned i = 0; i < 5; i++)
         cJSON_Delete(all[i]);
 }
+
+Test(compare, three_samples_a_side_cannot_be_significant_so_a_change_shows_untested)
+{
+    const double a3[] = {1.1, 1.0, 1.2}, b3[] = {9.1, 9.0, 9.2};
+    cJSON *a = record("eye", "grid", 1, 500, 900, a3, 3), *b = record("eye", "grid", 1, 500, 900, b3, 3);
+    struct compare_pair p;
+    struct compare_opts o = compare_defaults();
+    compare_pair(a, b, &o, &p);
+    cr_assert_eq(p.nchanges, 1u, "a 8x slowdown is shown, not hidden by a test that cannot decide");
+    cr_assert(isnan(p.change[0].p), "as untested (3 against 3 reaches p 0.081 at best)");
+    cJSON_Delete(a);
+    cJSON_Delete(b);
+}
+
+Test(compare, figure_rows_are_keyed_by_their_depth_too)
+{
+    cJSON *f = cJSON_CreateObject();
+    cJSON_AddStringToObject(f, "figure", "fig8");
+    cJSON *rows = cJSON_AddArrayToObject(f, "rows");
+    for (int d = 0; d < 2; d++) {
+        cJSON *r = cJSON_CreateObject();
+        cJSON_AddStringToObject(r, "tracer", "grid");
+        cJSON_AddNumberToObject(r, "depth", d);
+        cJSON_AddNumberToObject(r, "rays", 100 * (d + 1));
+        cJSON_AddItemToArray(rows, r);
+    }
+    cJSON *g = cJSON_Duplicate(f, true);
+    const cJSON *rf[2], *rg[2];
+    compare_collect(f, rf, 2);
+    compare_collect(g, rg, 2);
+    cr_assert_null(compare_mismatch(rf[1], rg[1]));
+    cr_assert(strstr(compare_mismatch(rf[0], rg[1]), "row"), "depth 0 is not depth 1");
+    cJSON_Delete(f);
+    cJSON_Delete(g);
+}
+
+/* Names from a history go into gnuplot scripts only as safe text: a commit
+ * or CPU with backticks (which gnuplot would run) runs nothing. */
+Test(track, trend_runs_nothing_a_history_names, .init = suite_make, .fini = suite_remove,
+     .timeout = 120)
+{
+    char hist[1300], dir[1300], mark[1300], args[4000];
+    in_root(hist, sizeof hist, "evil.jsonl");
+    in_root(dir, sizeof dir, "evil-trend");
+    in_root(mark, sizeof mark, "ran");
+    char line[6000];
+    snprintf(line, sizeof line,
+             "{\"commit\":\"'`touch %s`'\",\"date\":\"d\",\"cpu\":\"X`touch %s`\",\"scene\":"
+             "\"eye\",\"tracer\":\"grid\",\"modelled_cycles\":5,\"embree_max_isa\":\"`touch "
+             "%s`\",\"render_ms\":[1,2,3],\"ratio_vs_embree\":[1,1,1]}\n",
+             mark, mark, mark);
+    write_file(hist, line);
+    snprintf(args, sizeof args, "trend --history %s --out %s", hist, dir);
+    rtbench_run(args, out, sizeof out, err, sizeof err);
+    FILE *f = fopen(mark, "r");
+    cr_assert_null(f, "gnuplot ran a command from the history");
+}

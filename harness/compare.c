@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cell/counters.h"
+#include "harness/paired.h"
 
 struct compare_opts compare_defaults(void)
 {
@@ -305,18 +306,6 @@ static unsigned samples_of(const cJSON *run, const char *key, double *v, unsigne
     return n;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, unsigned n)
-{
-    qsort(v, n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 #define MAX_SAMPLES 256
 
 /* A timing: moved when the medians differ by more than the tolerance and
@@ -342,7 +331,7 @@ static void compare_timing(const char *key, const cJSON *b, const cJSON *n,
         if (compare_mann_whitney(all_apart, nb, above, nn) >= o->alpha)
             p = (double)NAN;
     }
-    double mb = median(sb, nb), mn = median(sn, nn);
+    double mb = paired_estimate(sb, nb).median, mn = paired_estimate(sn, nn).median;
     if (!(mb > 0.0) || !moved(mb, mn, o->tolerance))
         return;
     if (!isnan(p) && p >= o->alpha)

@@ -407,20 +407,13 @@ enum err_status cmd_trend(const struct cli *c, struct err *e)
             for (unsigned t = 0; t < 3; t++) {
                 char series[64];
                 snprintf(series, sizeof series, "%s %s", figures_scenes[s], ours[t]);
-                if (plot)
-                    figures_cat(&gp,
-                                "%sdatafile using (strcol('series') eq '%s' ? column("
-                                "'commit_index') : NaN):'ratio_median':'ratio_lo':'ratio_hi' "
-                                "with yerrorlines lc rgb '%s' title '%s'",
-                                t ? ", " : "", series, figures_colour(ours[t]),
-                                figures_label(ours[t]));
-                else
-                    figures_cat(&gp,
-                                "%sdatafile using (strcol('series') eq '%s' ? column("
-                                "'commit_index') : NaN):'modelled_cycles' with linespoints lc "
-                                "rgb '%s' title '%s'",
-                                t ? ", " : "", series, figures_colour(ours[t]),
-                                figures_label(ours[t]));
+                figures_cat(&gp,
+                            "%sdatafile using (strcol('series') eq '%s' ? column("
+                            "'commit_index') : NaN):%s lc rgb '%s' title '%s'",
+                            t ? ", " : "", series,
+                            plot ? "'ratio_median':'ratio_lo':'ratio_hi' with yerrorlines"
+                                 : "'modelled_cycles' with linespoints",
+                            figures_colour(ours[t]), figures_label(ours[t]));
             }
             figures_cat(&gp, "\n");
         }

@@ -236,6 +236,7 @@ leaf_visit(struct worker *w, struct bih_rays *r, uint32_t first, uint32_t count,
 {
     v4b act[BIH_VECS];
     unsigned nact[BIH_VECS];
+    const bool watertight = w->p->watertight; /* read once a leaf, not once a test */
     for (unsigned k = 0; k < nv; k++) {
         act[k] = v4f_le(tn[k], tf[k]);
         nact[k] = (unsigned)v4b_count(act[k]);
@@ -250,7 +251,7 @@ leaf_visit(struct worker *w, struct bih_rays *r, uint32_t first, uint32_t count,
             for (unsigned k = 0; k < nv; k++) {
                 if (!nact[k])
                     continue;
-                isect4(r, k, act[k], tri, co, o, w->p->watertight);
+                isect4(r, k, act[k], tri, co, o, watertight);
                 pc->packet_tests++;
                 pc->tri_tests += nact[k];
             }

@@ -34,6 +34,9 @@ struct build_stats;
 #define GRID_DEFAULT_LAMBDA 4.0f        /* cells per triangle (cube-root rule) */
 #define GRID_DEFAULT_MAX_CELLS 800000u  /* paper §3.8: the bit array's local-store limit */
 #define GRID_MAX_RES 2048               /* cells per axis */
+#define GRID_MIN_CELL_STEPS 16.0        /* float steps of the box's largest coordinate a cell
+                                           spans at least (grid_build.c choose_resolution) */
+#define GRID_PAD_STEPS 2.0              /* and the cell padding spans at least (grid_pad_floor) */
 #define GRID_CELL_PAD 1e-3f             /* cells are padded by this fraction in insertion */
 /* Empty-block skipping tests blocks of GRID_BLOCK^3 cells (8^3 was a little
  * faster than 4^3: results/notes/measurements.md). */
@@ -107,6 +110,18 @@ struct grid {
     uint32_t max_tris;              /* most triangles in one cell */
 };
 
+/* The float32 spacing at the largest coordinate of p's box (its lo, hi):
+ * no cell, nor sub-cell of the hgrid, is narrower than GRID_MIN_CELL_STEPS
+ * of it. */
+double grid_coord_step(const struct grid_params *p);
+
+/* The least padding of a cell in insertion and in its box code:
+ * GRID_PAD_STEPS float steps. Far from the origin GRID_CELL_PAD of a cell
+ * is less than one step, and a triangle whose vertex lay on a cell wall
+ * was missed by the cell the DDA computed for it (watertight rays escaped
+ * a sphere 1e-3 wide at distance 100). */
+float grid_pad_floor(const struct grid_params *p);
+
 /* Builds a grid over s (host side, "PPU"); records its phases in stats
  * (may be NULL). */
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
@@ -122,9 +137,9 @@ void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, 
 
 /* The box code (above) of the triangles in packets p[0..npackets-1]
  * (padding lanes skipped; packed for the watertight test or not) inside the
- * cell at lo of the given size. */
+ * cell at lo of the given size, padded by at least pad_floor. */
 uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool watertight,
-                       const float lo[3], const float size[3]);
+                       const float lo[3], const float size[3], float pad_floor);
 
 /* Makes lane k of p a triangle that can never be hit: collapsed to one point
  * outside the grid (a zero determinant in either test). */

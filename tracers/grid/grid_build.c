@@ -91,9 +91,11 @@ int grid_tri_box_overlap(const float *centre_p, const float *half_p, const float
 }
 
 /* Chooses the resolution: k = cbrt(lambda N / V) cells per unit length,
- * shrunk until the cell count fits the limit. */
-static void choose_resolution(vec3 ext, uint32_t ntris, float lambda, uint32_t max_cells,
-                              int32_t res[3])
+ * shrunk until the cell count fits the limit. No axis gets cells narrower
+ * than GRID_MIN_CELL_STEPS float steps (step: grid_coord_step): the DDA's cell walls would round onto each other (a small
+ * object far from the origin let watertight rays escape through them). */
+static void choose_resolution(vec3 ext, double step, uint32_t ntris, float lambda,
+                              uint32_t max_cells, int32_t res[3])
 {
     double vol = (double)ext.x * (double)ext.y * (double)ext.z;
     double k = cbrt((double)lambda * (ntris ? ntris : 1) / vol);
@@ -101,6 +103,7 @@ static void choose_resolution(vec3 ext, uint32_t ntris, float lambda, uint32_t m
         uint64_t cells = 1;
         for (int a = 0; a < 3; a++) {
             double r = floor((double)v3_get(ext, a) * k + 0.5);
+            r = fmin(r, floor((double)v3_get(ext, a) / (GRID_MIN_CELL_STEPS * step)));
             res[a] = (int32_t)(!(r >= 1) ? 1 : r > GRID_MAX_RES ? GRID_MAX_RES : r);
             cells *= (uint64_t)res[a];
         }
@@ -109,6 +112,19 @@ static void choose_resolution(vec3 ext, uint32_t ntris, float lambda, uint32_t m
         k *= 0.99;
     }
     res[0] = res[1] = res[2] = 1;
+}
+
+double grid_coord_step(const struct grid_params *p)
+{
+    float mag = 0;
+    for (int a = 0; a < 3; a++)
+        mag = fmaxf(mag, fmaxf(fabsf(p->lo[a]), fabsf(p->hi[a])));
+    return (double)nextafterf(mag, INFINITY) - (double)mag;
+}
+
+float grid_pad_floor(const struct grid_params *p)
+{
+    return (float)(GRID_PAD_STEPS * grid_coord_step(p));
 }
 
 void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, bool watertight)
@@ -195,7 +211,7 @@ static void add_part_in_box(double v[3][3], const double clo[3], const double ch
 }
 
 uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool watertight,
-                       const float lo[3], const float size[3])
+                       const float lo[3], const float size[3], float pad_floor)
 {
     double blo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, bhi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     /* The cell padded as the uniform grid inserts into it (a sub-grid pads
@@ -203,8 +219,9 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
      * to the cell below, as it would anyway). */
     double clo[3], chi[3];
     for (int a = 0; a < 3; a++) {
-        clo[a] = (double)lo[a] - (double)(GRID_CELL_PAD * size[a]);
-        chi[a] = (double)lo[a] + (double)size[a] + (double)(GRID_CELL_PAD * size[a]);
+        double pad = (double)fmaxf(GRID_CELL_PAD * size[a], pad_floor);
+        clo[a] = (double)lo[a] - pad;
+        chi[a] = (double)lo[a] + (double)size[a] + pad;
     }
     /* The vertices from the packets (read in order, unlike the scene's). */
     for (uint32_t i = 0; i < npackets; i++)
@@ -298,7 +315,7 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     vec3 lo = v3_load(g->p.lo), hi = v3_load(g->p.hi);
     vec3 ext = v3_sub(hi, lo);
     int32_t res[3];
-    choose_resolution(ext, s->ntris, lambda, max_cells, res);
+    choose_resolution(ext, grid_coord_step(&g->p), s->ntris, lambda, max_cells, res);
     uint32_t ncells = (uint32_t)res[0] * (uint32_t)res[1] * (uint32_t)res[2];
     for (int a = 0; a < 3; a++) {
         g->p.res[a] = res[a];
@@ -321,7 +338,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     /* Every (cell, triangle) pair whose boxes overlap and whose plane crosses the cell. */
     struct refs refs = {0};
     vec3 cs = v3_load(g->p.cell_size);
-    vec3 cell_pad = v3_scale(cs, CELL_PAD);
+    const float pad_floor = grid_pad_floor(&g->p);
+    vec3 cell_pad = v3_max(v3_scale(cs, CELL_PAD), v3(pad_floor, pad_floor, pad_floor));
     vec3 half = v3_add(v3_scale(cs, 0.5f), cell_pad);
     for (uint32_t t = 0; t < s->ntris; t++) {
         const struct scene_tri *tri = &s->tris[t];
@@ -438,7 +456,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
         for (int a = 0; a < 3; a++)
             clo[a] = g->p.lo[a] + (float)xyz[a] * size[a];
         g->cells[c].box = grid_box_code(ea_host_ptr(g->cells[c].packets),
-                                        grid_cell_npackets(&g->cells[c]), watertight, clo, size);
+                                        grid_cell_npackets(&g->cells[c]), watertight, clo, size,
+                                        pad_floor);
     }
     g->npackets = npackets;
     g->refs = refs.n;

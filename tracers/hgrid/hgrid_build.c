@@ -64,9 +64,9 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
     /* Sub-cells are padded by the top cell's padding (not an eighth of it):
      * every triangle that reached the top cell through its padding reaches
      * a sub-cell too. */
-    float pad[3];
+    float pad[3], pad_floor = grid_pad_floor(gp);
     for (int a = 0; a < 3; a++)
-        pad[a] = GRID_CELL_PAD * gp->cell_size[a];
+        pad[a] = fmaxf(GRID_CELL_PAD * gp->cell_size[a], pad_floor);
     uint32_t rx = (uint32_t)gp->res[0], ry = (uint32_t)gp->res[1];
     uint32_t cx = c % rx, cy = (c / rx) % ry, cz = c / (rx * ry);
     float lo[3], cs[3];
@@ -146,7 +146,7 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
             slo[a] = lo[a] + (float)kc[a] * cs[a];
         struct grid_cell *sc = &b->cells[record_of[k]];
         sc->box = grid_box_code(&b->packets[first_packet[k]], grid_cell_npackets(sc), watertight,
-                                slo, cs);
+                                slo, cs, pad_floor);
     }
     return 1;
 }
@@ -180,6 +180,13 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
     uint32_t *count = malloc(HGRID_SUBCELLS * sizeof *count);
     struct build b = {0};
     int ok = h->ranks && h->records && prims && count;
+    /* Sub-cells narrower than the top grid's own floor (GRID_MIN_CELL_STEPS
+     * float steps, grid.h) would round onto each other: then no cell gets
+     * a sub-grid. */
+    double step = grid_coord_step(&g->p);
+    bool subgrids = true;
+    for (int a = 0; a < 3; a++)
+        subgrids &= (double)g->p.cell_size[a] / HGRID_SUB >= GRID_MIN_CELL_STEPS * step;
     uint32_t r = 0;
     for (uint32_t c = 0; ok && c < ncells; c++) {
         if (c % HGRID_RANK_BLOCK == 0)
@@ -188,7 +195,7 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         if (!gc->ntris)
             continue;
         struct hgrid_record *rec = &h->records[r++];
-        if (gc->ntris <= threshold) {
+        if (gc->ntris <= threshold || !subgrids) {
             plain_record(rec, gc);
             continue;
         }

@@ -1,5 +1,5 @@
-/* The brute-force oracle of the tracer tests: see brute.h. */
-#include "tests/brute.h"
+/* The brute-force oracle: see brute.h. */
+#include "harness/brute.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -62,8 +62,12 @@ struct brute_expect brute_nearest(const struct scene *s, const struct ray *r)
         if (cosang < 1e-4) {
             /* Nearly parallel: only a ray close to the plane could hit. */
             double dist = fabs(n[0] * tv[0] + n[1] * tv[1] + n[2] * tv[2]) / nl;
-            if (dist <= 1e-4 * fmax(scale, size))
+            if (dist <= 1e-4 * fmax(scale, size)) {
+                /* In its plane, or as good as: rounding may put a hit
+                 * anywhere along the ray, before any definite one too. */
                 possible = true;
+                t_pos = fmin(t_pos, tmin);
+            }
             continue;
         }
         double u = (tv[0] * p[0] + tv[1] * p[1] + tv[2] * p[2]) / det;

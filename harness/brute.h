@@ -1,9 +1,10 @@
-/* A brute-force oracle for the tracer tests: the nearest hit of one ray
- * over every triangle of a scene, in double precision, and whether float
- * rounding in a tracer could give another answer (then the test skips the
- * ray and counts it). Shared by tests/test_grid.c and tests/test_hgrid.c. */
-#ifndef CELLRT_TESTS_BRUTE_H
-#define CELLRT_TESTS_BRUTE_H
+/* A brute-force oracle: the nearest hit of one ray over every triangle of
+ * a scene, in double precision, and whether float rounding in a tracer
+ * could give another answer (then the caller skips the ray and counts it).
+ * Used by the grid tests and by rtbench hardcases (harness/hardcases.c),
+ * whose extreme rays and degenerate triangles Embree cannot referee. */
+#ifndef CELLRT_HARNESS_BRUTE_H
+#define CELLRT_HARNESS_BRUTE_H
 
 #include <stdbool.h>
 

@@ -44,7 +44,7 @@
 #include "tracers/grid/grid_dda.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
-#include "tests/brute.h"
+#include "harness/brute.h"
 #include "tests/fixture.h"
 #include "tests/rng.h"
 

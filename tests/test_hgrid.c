@@ -49,7 +49,7 @@
 #include "tracers/hgrid/hgrid.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
-#include "tests/brute.h"
+#include "harness/brute.h"
 #include "tests/fixture.h"
 #include "tests/rng.h"
 

@@ -145,15 +145,13 @@ static vec3 texture_sample(const struct shade_ctx *ctx, int32_t index, float u, 
     return v3_add(v3_scale(top, 1.0f - ay), v3_scale(bot, ay));
 }
 
-/* How far a secondary ray starts off the surface at P. */
-static float offset_distance(const struct shade_ctx *ctx, vec3 p)
+float shade_offset_distance(const struct shade_opts *o, float extent, const float p[3])
 {
-    const struct shade_opts *o = ctx->opts;
     if (o->offset == OFFSET_FIXED)
         return o->offset_eps > 0.0f ? o->offset_eps : SHADE_OFFSET_FIXED_EPS;
     float eps = o->offset_eps > 0.0f ? o->offset_eps : SHADE_OFFSET_SCALED_EPS;
-    float mag = fmaxf(fabsf(p.x), fmaxf(fabsf(p.y), fabsf(p.z)));
-    return eps * (mag + ctx->sc->extent);
+    float mag = fmaxf(fabsf(p[0]), fmaxf(fabsf(p[1]), fabsf(p[2])));
+    return eps * (mag + extent);
 }
 
 static int worth_spawning(const struct shade_ctx *ctx, vec3 w)
@@ -239,7 +237,9 @@ unsigned shade_result(const struct shade_ctx *ctx, const struct ray *r, const st
     float opaque = 1.0f - kt;
     float local = opaque * (1.0f - kr);
     unsigned nspawn = 0;
-    float off = offset_distance(ctx, p);
+    float pa[3];
+    v3_store(pa, p);
+    float off = shade_offset_distance(ctx->opts, sc->extent, pa);
     vec3 p_out = v3_madd(p, ng, off);
 
     if (local > 0.0f) {

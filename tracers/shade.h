@@ -116,6 +116,11 @@ struct shade_opts {
                                   default 1/512 (half an 8-bit step); negative: spawn every ray */
 };
 
+/* How far a secondary ray starts off the surface at p, along the face
+ * normal, under o (extent: the diagonal of the scene's bounds). rtbench
+ * hardcases offsets its rays with it, so it measures the shader's offsets. */
+float shade_offset_distance(const struct shade_opts *o, float extent, const float p[3]);
+
 /* A camera set up for one image size: the ray through pixel (x, y) has
  * direction corner + (x + 0.5) dx + (y + 0.5) dy, normalised; y = 0 is the top row. */
 struct camera_frame {

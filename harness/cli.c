@@ -25,6 +25,7 @@ static const struct {
     {"baseline", CMD_BASELINE, "the fixed suite CI compares against (--out DIR)"},
     {"track", CMD_TRACK, "RESULT...: add results to a per-commit history (--history FILE)"},
     {"trend", CMD_TREND, "plot a history over its commits (--history FILE --out DIR)"},
+    {"hardcases", CMD_HARDCASES, "numerically hard cases through every tracer: failures, ns/ray"},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
 
@@ -55,7 +56,7 @@ enum err_status cli_parse(int argc, char **argv, struct cli *c, struct err *e)
     if (!c->command)
         return err_set(e, ERR_USAGE,
                        "unknown command '%s' (render, verify, bench, figures, tiles, table1, "
-                       "scenes, compare, baseline, track, trend)",
+                       "scenes, compare, baseline, track, trend, hardcases)",
                        cmd);
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];

@@ -26,6 +26,7 @@ enum cli_command {
     CMD_BASELINE = 1u << 8,
     CMD_TRACK = 1u << 9,
     CMD_TREND = 1u << 10,
+    CMD_HARDCASES = 1u << 11,
 };
 
 /* The most arguments that are not options a command takes (compare: 2,

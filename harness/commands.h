@@ -34,4 +34,7 @@ enum err_status cmd_baseline(const struct cli *c, struct err *e);
 enum err_status cmd_track(const struct cli *c, struct err *e);
 enum err_status cmd_trend(const struct cli *c, struct err *e);
 
+/* rtbench hardcases (harness/hardcases_cmd.c). */
+enum err_status cmd_hardcases(const struct cli *c, struct err *e);
+
 #endif

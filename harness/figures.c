@@ -65,6 +65,8 @@ static const struct figure figures[] = {
      figures_ablations, 24, 290},
     {"accuracy", "Accuracy versus time: image error and render time over depth",
      figures_accuracy, 33, 105},
+    {"hardcases", "Hard cases: escapes, shared edges, offsets, extreme rays, degenerate geometry",
+     figures_hardcases, 12, 200},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 

@@ -240,5 +240,6 @@ enum err_status figures_fig8(struct figures_ctx *f, struct err *e);
 enum err_status figures_table1(struct figures_ctx *f, struct err *e);
 enum err_status figures_ablations(struct figures_ctx *f, struct err *e);
 enum err_status figures_accuracy(struct figures_ctx *f, struct err *e);
+enum err_status figures_hardcases(struct figures_ctx *f, struct err *e);
 
 #endif

@@ -1193,7 +1193,7 @@ static const struct accuracy_row *acc_find(const struct accuracy_row *r, unsigne
  * default image is already within ACC_INVISIBLE_DB of the converged
  * reference cannot lose visibly. */
 static void accuracy_visible(const struct accuracy_row *rows, unsigned n, const char *variant,
-                             struct report_claim *x)
+                             const char *base, struct report_claim *x)
 {
     static const char *const scenes[3] = {"spherebox", "eye", "forest"};
     double worst = -HUGE_VAL;
@@ -1201,7 +1201,7 @@ static void accuracy_visible(const struct accuracy_row *rows, unsigned n, const 
     unsigned have = 0;
     char text[300] = "";
     for (int s = 0; s < 3; s++) {
-        const struct accuracy_row *d9 = acc_find(rows, n, scenes[s], "depth", 9),
+        const struct accuracy_row *d9 = acc_find(rows, n, scenes[s], base, 9),
                                   *v = acc_find(rows, n, scenes[s], variant, 9);
         if (!d9 || !v)
             continue;
@@ -1229,8 +1229,8 @@ static void accuracy_visible(const struct accuracy_row *rows, unsigned n, const 
  * variant traces no more rays than the defaults (ACC_MORE_RAYS) is left
  * out: the variant changes nothing there to cost time. */
 static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const char *variant,
-                          bool at_least_t, double t, double partly_t, bool only_more_rays,
-                          struct report_claim *x)
+                          const char *base, bool at_least_t, double t, double partly_t,
+                          bool only_more_rays, struct report_claim *x)
 {
     static const char *const scenes[3] = {"spherebox", "eye", "forest"};
     struct test all = {TRI_TRUE, exact(at_least_t ? (double)INFINITY : -(double)INFINITY), t};
@@ -1239,7 +1239,7 @@ static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const cha
     unsigned have = 0, kept = 0;
     char text[300] = "";
     for (int s = 0; s < 3; s++) {
-        const struct accuracy_row *d9 = acc_find(rows, n, scenes[s], "depth", 9),
+        const struct accuracy_row *d9 = acc_find(rows, n, scenes[s], base, 9),
                                   *v = acc_find(rows, n, scenes[s], variant, 9);
         if (!d9 || !v)
             continue;
@@ -1263,7 +1263,8 @@ static void accuracy_cost(const struct accuracy_row *rows, unsigned n, const cha
         unmeasured(x, "a scene's renders are missing");
         return;
     }
-    say(x->measured, sizeof x->measured, "t(%s) / t(default) at depth 9: %s", variant, text);
+    say(x->measured, sizeof x->measured, "t(%s) / t(%s) at depth 9: %s", variant,
+        strcmp(base, "depth") ? base : "default", text);
     if (!kept) { /* it changed nothing on any scene: nothing was saved */
         decide(x, exact_test(false), exact_test(false), false, 0);
         return;
@@ -1291,23 +1292,262 @@ unsigned judge_accuracy(const struct accuracy_row *rows, unsigned n, struct repo
               "scene: holds if <= 0.5 dB; partly if <= 2 dB; a scene whose cut-off image is "
               "already >= %.0f dB has nothing visible left to lose and is left out",
               ACC_INVISIBLE_DB);
-    accuracy_visible(rows, n, "every ray", x);
+    accuracy_visible(rows, n, "every ray", "depth", x);
     x = claim(c, &k, "(design) the scaled offset is at least as accurate as a fixed one",
               "PSNR(fixed) - PSNR(scaled) at depth 9, worst scene: holds if <= 0.5 dB; partly if "
               "<= 2 dB; a scene whose scaled image is already >= %.0f dB is left out",
               ACC_INVISIBLE_DB);
-    accuracy_visible(rows, n, "fixed offset", x);
+    accuracy_visible(rows, n, "fixed offset", "depth", x);
     x = claim(c, &k, "(design) what the cut-off saves: tracing every ray costs more time",
               "t(every ray) / t(cut-off) at depth 9, a round each: holds if >= %.2f on every "
               "scene where the every-ray render traces >= %.0f %% more rays (elsewhere the "
               "cut-off cut nothing); partly if >= 1 on each of them; does not hold if it cut "
               "nothing anywhere",
               ACC_CUTOFF_SAVES, 100 * (ACC_MORE_RAYS - 1));
-    accuracy_cost(rows, n, "every ray", true, ACC_CUTOFF_SAVES, 1.0, true, x);
+    accuracy_cost(rows, n, "every ray", "depth", true, ACC_CUTOFF_SAVES, 1.0, true, x);
     x = claim(c, &k, "(ours) the watertight triangle test costs little time",
               "t(watertight) / t(Moller-Trumbore) at depth 9, a round each: holds if <= %.2f on "
               "every scene; partly if <= %.2f",
               ACC_WATERTIGHT_COST, 1.25);
-    accuracy_cost(rows, n, "watertight", false, ACC_WATERTIGHT_COST, 1.25, false, x);
+    accuracy_cost(rows, n, "watertight", "depth", false, ACC_WATERTIGHT_COST, 1.25, false, x);
+    static const char *const others[2] = {"hgrid", "bih"};
+    for (int t = 0; t < 2; t++) {
+        char variant[32], text[96];
+        snprintf(variant, sizeof variant, "%s watertight", others[t]);
+        snprintf(text, sizeof text, "(ours) %s: the watertight test costs little time",
+                 others[t]);
+        x = claim(c, &k, text,
+                  "t(watertight) / t(Moller-Trumbore) of %s at depth 9, a round each: holds if "
+                  "<= %.2f on every scene; partly if <= %.2f",
+                  others[t], ACC_WATERTIGHT_COST, 1.25);
+        accuracy_cost(rows, n, variant, others[t], false, ACC_WATERTIGHT_COST, 1.25, false, x);
+        snprintf(variant, sizeof variant, "%s fixed offset", others[t]);
+        snprintf(text, sizeof text, "(design) %s: the scaled offset is at least as accurate as "
+                 "a fixed one", others[t]);
+        x = claim(c, &k, text,
+                  "PSNR(fixed) - PSNR(scaled) of %s at depth 9, worst scene: holds if <= 0.5 "
+                  "dB; partly if <= 2 dB; a scene whose scaled image is already >= %.0f dB is "
+                  "left out",
+                  others[t], ACC_INVISIBLE_DB);
+        accuracy_visible(rows, n, variant, others[t], x);
+    }
+    return k;
+}
+
+/* ---- Hard cases ---- */
+
+static bool hc_ours(const struct hardcases_row *r) { return strncmp(r->tracer, "embree", 6) != 0; }
+
+/* The rows of one family and method, of our tracers or Embree's (and only
+ * representable points, if asked), summed: failures of both kinds, rays,
+ * rows, and the tracers with any failure (names, once each). */
+struct hc_sum {
+    uint64_t fail, fail2, rays;
+    unsigned rows, bad_rows, bad_tracers;
+    char bad[96];
+};
+
+/* robust: 0 or 1 for that method, -1 for both. */
+static struct hc_sum hc_sum(const struct hardcases_row *rows, unsigned n, const char *family,
+                            int robust, bool ours, bool representable_only)
+{
+    struct hc_sum x = {0};
+    for (unsigned i = 0; i < n; i++) {
+        const struct hardcases_row *r = &rows[i];
+        if (strcmp(r->family, family) != 0 || (robust >= 0 && r->robust != (robust == 1)) ||
+            hc_ours(r) != ours || (representable_only && !r->representable))
+            continue;
+        x.rows++;
+        x.fail += r->failures;
+        x.fail2 += r->failures2;
+        x.rays += r->rays - r->ambiguous;
+        if (r->failures || r->failures2) {
+            x.bad_rows++;
+            if (!strstr(x.bad, r->tracer)) {
+                x.bad_tracers++;
+                size_t k = strlen(x.bad);
+                snprintf(x.bad + k, sizeof x.bad - k, "%s%s", k ? ", " : "", r->tracer);
+            }
+        }
+    }
+    return x;
+}
+
+/* Holds if no row of ours fails; partly if some tracer of ours never does;
+ * otherwise does not hold. */
+static void hc_none_fail(struct report_claim *x, const struct hardcases_row *rows, unsigned n,
+                         const char *family, int robust, bool representable_only)
+{
+    struct hc_sum o = hc_sum(rows, n, family, robust, true, representable_only);
+    struct hc_sum m = hc_sum(rows, n, family, robust, false, representable_only);
+    if (!o.rows) {
+        unmeasured(x, "no rows");
+        return;
+    }
+    const struct hardcases_row *f = rows;
+    while (strcmp(f->family, family) != 0)
+        f++; /* o.rows > 0: one is there */
+    say(x->measured, sizeof x->measured,
+        "grid, hgrid, bih: %llu %s, %llu %s, over %llu decided rays in %u rows%s%s; Embree (%s): "
+        "%llu and %llu over %llu",
+        (unsigned long long)o.fail, f->failure, (unsigned long long)o.fail2, f->failure2,
+        (unsigned long long)o.rays, o.rows, o.bad[0] ? "; failing: " : "", o.bad,
+        robust < 0 ? "both modes" : robust ? "robust" : "default", (unsigned long long)m.fail,
+        (unsigned long long)m.fail2, (unsigned long long)m.rays);
+    decide(x, exact_test(o.bad_rows == 0), exact_test(o.bad_tracers < 3), false, 0);
+}
+
+/* Moller-Trumbore's escapes of random-direction rays at distance 0 and at
+ * the farthest representable distance, every tracer of ours and scale:
+ * holds if the far rate is above the near one everywhere; partly if for
+ * some; does not hold if nowhere. */
+static void hc_grows(struct report_claim *x, const struct hardcases_row *rows, unsigned n)
+{
+    unsigned grew = 0, pairs = 0;
+    char text[400] = "";
+    size_t len = 0;
+    for (unsigned i = 0; i < n; i++) {
+        const struct hardcases_row *near = &rows[i];
+        if (strcmp(near->family, "escape") || near->robust || !hc_ours(near) ||
+            near->distance != 0)
+            continue;
+        const struct hardcases_row *far = NULL;
+        for (unsigned j = 0; j < n; j++) {
+            const struct hardcases_row *r = &rows[j];
+            if (!strcmp(r->family, "escape") && !r->robust && r->representable &&
+                !strcmp(r->tracer, near->tracer) && r->scale == near->scale &&
+                (!far || r->distance > far->distance))
+                far = r;
+        }
+        if (!far || far->distance <= 0)
+            continue;
+        pairs++;
+        grew += far->rate2 > near->rate2;
+        if (!strcmp(near->tracer, "grid") && len < sizeof text)
+            len += (size_t)snprintf(text + len, sizeof text - len,
+                                    "%sscale %g: %.2e at 0, %.2e at %g", len ? "; " : "",
+                                    near->scale, near->rate2, far->rate2, far->distance);
+    }
+    if (!pairs) {
+        unmeasured(x, "no representable point away from the origin");
+        return;
+    }
+    say(x->measured, sizeof x->measured, "grid, random rays: %s (far above near in %u of %u "
+        "tracer-scale pairs)", text, grew, pairs);
+    decide(x, exact_test(grew == pairs), exact_test(grew > 0), false, 0);
+}
+
+/* At each distance and configuration, every fixed epsilon's (acne, leak)
+ * is matched by a scaled epsilon with no more of either; holds if so
+ * everywhere and a scaled one does strictly better somewhere; partly if
+ * matched at all but some points. */
+static void hc_offsets(struct report_claim *x, const struct hardcases_row *rows, unsigned n)
+{
+    unsigned fixed = 0, matched = 0, beaten = 0;
+    for (unsigned i = 0; i < n; i++) {
+        const struct hardcases_row *f = &rows[i];
+        if (strcmp(f->family, "offset") || strcmp(f->offset, "fixed"))
+            continue;
+        fixed++;
+        bool match = false, beat = false;
+        for (unsigned j = 0; j < n; j++) {
+            const struct hardcases_row *r = &rows[j];
+            if (strcmp(r->family, "offset") || strcmp(r->offset, "scaled") ||
+                r->distance != f->distance || strcmp(r->tracer, f->tracer) ||
+                r->robust != f->robust)
+                continue;
+            if (r->rate <= f->rate && r->rate2 <= f->rate2) {
+                match = true;
+                beat |= r->rate < f->rate || r->rate2 < f->rate2;
+            }
+        }
+        matched += match;
+        beaten += beat;
+    }
+    if (!fixed) {
+        unmeasured(x, "no offset rows");
+        return;
+    }
+    say(x->measured, sizeof x->measured,
+        "of %u (fixed epsilon, distance, configuration) points, %u are matched by a scaled "
+        "epsilon with no more acne and no more leaks, %u beaten by one", fixed, matched, beaten);
+    decide(x, exact_test(matched == fixed && beaten > 0), exact_test(matched * 2 >= fixed), false,
+           0);
+}
+
+/* The slowest chunk of extreme rays against the ordinary rays' ns per ray,
+ * every configuration: holds if within the bound everywhere; partly if
+ * within twice it. */
+static void hc_bounded(struct report_claim *x, const struct hardcases_row *rows, unsigned n)
+{
+    double worst = 0;
+    const char *who = "";
+    for (unsigned i = 0; i < n; i++) {
+        const struct hardcases_row *r = &rows[i];
+        if (strcmp(r->family, "extreme") || !(r->control_worst_chunk_ns_per_ray > 0))
+            continue;
+        double q = r->worst_chunk_ns_per_ray / r->control_worst_chunk_ns_per_ray;
+        if (q > worst)
+            worst = q, who = r->tracer;
+    }
+    if (!(worst > 0)) {
+        unmeasured(x, "no extreme rows");
+        return;
+    }
+    say(x->measured, sizeof x->measured,
+        "slowest chunk of %u extreme rays: at most %.2fx the slowest chunk of as many "
+        "ordinary rays (%s); one measurement a configuration", HARDCASES_CHUNK_EXTREME, worst,
+        who);
+    decide(x, exact_test(worst <= HARDCASES_TIME_BOUND),
+           exact_test(worst <= 2 * HARDCASES_TIME_BOUND), false, 0);
+}
+
+unsigned judge_hardcases(const struct hardcases_row *rows, unsigned n, struct report_claim *c)
+{
+    unsigned k = 0;
+    struct report_claim *x = claim(
+        c, &k, "(ours) watertight: no ray escapes a closed mesh at any distance or scale, "
+        "grid, hgrid and bih",
+        "escapes with the watertight test, over every representable point (radius >= %.0f "
+        "float steps of the centre): holds if none; partly if one or two of the three tracers "
+        "have none; does not hold otherwise. Embree's robust mode is shown beside",
+        HARDCASES_MIN_ULPS);
+    hc_none_fail(x, rows, n, "escape", 1, true);
+    x = claim(c, &k, "(ours) watertight: no ray slips through an edge or a vertex two "
+              "triangles share",
+              "misses and hits on a triangle that does not own the point, watertight test, fan "
+              "and regular mesh at distance 0 and 1e4: holds if none; partly if one or two "
+              "tracers have none");
+    hc_none_fail(x, rows, n, "shared", 1, false);
+    x = claim(c, &k, "Moller-Trumbore escapes grow with distance from the origin",
+              "escape rate of random-direction rays (those aimed at vertices and edges fail at "
+              "any distance) at the farthest representable distance against distance 0, each "
+              "tracer of ours and scale: holds if higher in every pair; partly if in some");
+    hc_grows(x, rows, n);
+    x = claim(c, &k, "the scaled offset has less acne than the fixed one at equal leak",
+              "each fixed epsilon's (acne rate, leak rate) at each distance against the scaled "
+              "epsilons' there, same tracer and method: holds if a scaled one has no more of "
+              "either everywhere and less of one somewhere; partly if at half the points");
+    hc_offsets(x, rows, n);
+    x = claim(c, &k, "(ours) extreme rays end in bounded time",
+              "ns per ray of the slowest chunk of extreme rays over the slowest chunk of as many "
+              "ordinary rays on the same scene, every tracer and method: holds if <= %.0fx; "
+              "partly if <= %.0fx",
+              HARDCASES_TIME_BOUND, 2 * HARDCASES_TIME_BOUND);
+    hc_bounded(x, rows, n);
+    for (int robust = 0; robust < 2; robust++) {
+        x = claim(c, &k, robust ? "(ours) extreme rays: a clean miss or the right hit, watertight"
+                                : "(ours) extreme rays: a clean miss or the right hit, "
+                                  "Moller-Trumbore",
+                  "answers unlike the double-precision reference (where it decides) and unclean "
+                  "hits (a distance not in (tmin, tmax], a missing or zero-area triangle), grid, "
+                  "hgrid and bih: holds if none; partly if one or two tracers have none");
+        hc_none_fail(x, rows, n, "extreme", robust, false);
+    }
+    x = claim(c, &k, "(ours) degenerate geometry: right and clean answers",
+              "the same counts over zero-area and needle triangles, a triangle spanning the grid, "
+              "100 000 overlapping triangles and a sphere at scale 1e-7, both methods: holds if "
+              "none; partly if one or two tracers have none");
+    hc_none_fail(x, rows, n, "degenerate", -1, false);
     return k;
 }

@@ -18,6 +18,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "harness/hardcases.h"
 #include "harness/paired.h"
 #include "harness/report.h"
 #include "harness/table.h"
@@ -196,5 +197,12 @@ struct accuracy_row {
 #define ACC_MORE_RAYS 1.01      /* rays(every ray) / rays(cut-off) below which it cut nothing */
 #define ACC_WATERTIGHT_COST 1.10 /* t(watertight) / t(default) at most: "costs little" */
 unsigned judge_accuracy(const struct accuracy_row *rows, unsigned n, struct report_claim *c);
+
+/* ---- Hard cases (harness/hardcases.h) ---- */
+
+/* Counts are exact: every claim is decided by its counts alone, but for
+ * the bounded-time one, which reads one measurement of each configuration
+ * against a bound HARDCASES_TIME_BOUND times the ordinary rays' time. */
+unsigned judge_hardcases(const struct hardcases_row *rows, unsigned n, struct report_claim *c);
 
 #endif

@@ -306,6 +306,7 @@ static const struct {
     {OPT_OUT, CMD_RENDER, "FILE", "image to write (.png, .exr, ...; default: none)"},
     {OPT_OUT, CMD_VERIFY, "FILE", "the render's image (.png, .exr, ...; default: none)"},
     {OPT_QUICK, CMD_TABLE1, NULL, "a 4 MiB buffer, 4096 loads and 3 repeats a pattern"},
+    {OPT_QUICK, CMD_HARDCASES, NULL, "50 000 rays a point instead of 1 000 000 (under a minute)"},
     {OPT_REPEATS, CMD_BASELINE, "N", "rounds of the suite (default 5)"},
     {OPT_REPEATS, CMD_BENCH, "N", "timed repeats of each side (default 5; medians reported)"},
     {OPT_REPEATS, CMD_TABLE1, "N", "timed repeats of each load pattern (default 5)"},

@@ -26,7 +26,7 @@
 /* The tracers' switches: also for the baseline suite, whose scenes, sizes and
  * workers are fixed. */
 #define CMD_SWITCHES (CMD_TRACING | CMD_BASELINE)
-#define CMD_ALL 0x7ffu
+#define CMD_ALL 0xfffu
 
 #define OPTIONS_LIST(X)                                                                          \
     X(SCENE, "scene", "NAME|FILE", CMD_TRACING, TEXT, scene, 0, 0, 0, 0,                          \
@@ -39,7 +39,7 @@
       FRAME_DEFAULT_H, 1, "image height (default 1024)")                                         \
     X(DEPTH, "depth", "D", CMD_TRACING, UINT, render.shade.max_depth, 0, DEPTH_MAX, 0, 1,        \
       "maximum recursion depth (default 0: ray casting)")                                        \
-    X(WORKERS, "workers", "N", CMD_TRACING | CMD_FIGURES, UINT, render.spe.workers, 1, 256,      \
+    X(WORKERS, "workers", "N", CMD_TRACING | CMD_FIGURES | CMD_HARDCASES, UINT, render.spe.workers, 1, 256,      \
       spe_default_workers(), 1, "worker threads (\"SPEs\"); default: the machine's cores")       \
     X(TILE, "tile", "WxH", CMD_TRACING, CUSTOM, render.tile_w, 0, 0, 0, 1,                        \
       "tile size (default 32x32)")                                                               \
@@ -100,7 +100,7 @@
       "with (default 6)")                                     \
     X(WARMUP, "warmup", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES, UINT, warmup, 0, 1000, 0, 0,    \
       "untimed warm-up runs (default 1)")                                                        \
-    X(QUICK, "quick", NULL, CMD_FIGURES | CMD_TABLE1, FLAG, quick, 0, 0, 0, 0,                    \
+    X(QUICK, "quick", NULL, CMD_FIGURES | CMD_TABLE1 | CMD_HARDCASES, FLAG, quick, 0, 0, 0, 0,                    \
       "smaller images and fewer repeats")                                                        \
     X(ONLY, "only", "LIST", CMD_FIGURES, TEXT, only, 0, 0, 0, 0,                                  \
       "figures to run, e.g. fig3,fig8 (default: all)")                                           \

@@ -245,6 +245,7 @@ int main(int argc, char **argv)
     case CMD_BASELINE: st = cmd_baseline(&c, &e); break;
     case CMD_TRACK: st = cmd_track(&c, &e); break;
     case CMD_TREND: st = cmd_trend(&c, &e); break;
+    case CMD_HARDCASES: st = cmd_hardcases(&c, &e); break;
     default:
         st = err_set(&e, ERR_USAGE, "%s: not available yet in this version", c.command_name);
         break;

@@ -36,7 +36,12 @@
  *   judge_table1    0 atomic vs DMA sync, 1 atomic async cheapest, 2 cold vs hot cache
  *   judge_ablations 0..2 measured: micro-cache, unroll, direct secondary; 3..5 modelled
  *   judge_accuracy  0 spherebox depth 4, 1 weight cut-off's images, 2 scaled offset,
- *                   3 weight cut-off's time saved, 4 watertight test's cost
+ *                   3 weight cut-off's time saved, 4 watertight test's cost, 5 hgrid's
+ *                   watertight cost, 6 hgrid's scaled offset, 7 bih's watertight cost,
+ *                   8 bih's scaled offset
+ *   judge_hardcases 0 watertight escapes, 1 shared edges, 2 Moller-Trumbore over distance,
+ *                   3 scaled against fixed offset, 4 bounded time, 5 extreme rays with
+ *                   Moller-Trumbore, 6 with the watertight test, 7 degenerate geometry
  *
  * What is missing is "not measured": a missing row, scene or switch
  * leaves its claims unmeasured, neither judged on zeros or on nothing
@@ -2183,13 +2188,45 @@ static uint64_t acc_bits(unsigned v)
 static unsigned accuracy_judge(const struct accuracy_row *r, unsigned nr, struct report_claim *c)
 {
     unsigned n = judge_accuracy(r, nr, c);
-    cr_assert_eq(n, 5u, "judge_accuracy emits 5 claims");
+    cr_assert_eq(n, 9u, "judge_accuracy emits 9 claims");
     pick(c, n, 0, "past depth 4");
     pick(c, n, 1, "cut-off loses nothing visible");
     pick(c, n, 2, "scaled offset");
     pick(c, n, 3, "what the cut-off saves");
     pick(c, n, 4, "watertight");
+    pick(c, n, 5, "hgrid: the watertight");
+    pick(c, n, 6, "hgrid: the scaled offset");
+    pick(c, n, 7, "bih: the watertight");
+    pick(c, n, 8, "bih: the scaled offset");
     return n;
+}
+
+/* hgrid and bih at depth 9 on every scene (defaults 35 dB, 100 ms):
+ * hgrid's watertight test 1.05x and its fixed offset -1 dB hold; bih's
+ * watertight 1.30x and a fixed offset 3 dB better than its scaled one do
+ * not. */
+Test(judge_accuracy, hgrid_and_bih_methods_are_judged_against_their_own_defaults)
+{
+    struct accuracy_row r[ACC_N + 18];
+    accuracy_make(r, false);
+    static const char *const v[6] = {"hgrid", "hgrid watertight", "hgrid fixed offset",
+                                     "bih", "bih watertight", "bih fixed offset"};
+    static const double psnr[6] = {35, 35, 34, 35, 35, 38}, ms[6] = {100, 105, 100,
+                                                                      100, 130, 100};
+    unsigned n = ACC_N;
+    for (unsigned sc = 0; sc < 3; sc++)
+        for (unsigned k = 0; k < 6; k++, n++)
+            r[n] = (struct accuracy_row){.scene = scenes3[sc], .variant = v[k], .depth = 9,
+                                         .psnr = psnr[k], .ms = times(ms[k], false),
+                                         .rays = 1000, .point = (int)n};
+    struct report_claim c[ROOM];
+    accuracy_judge(r, n, c);
+    TIMED(&c[5], REPORT_HOLDS);
+    EXACT(&c[6], REPORT_HOLDS);
+    TIMED(&c[7], REPORT_NOT);
+    EXACT(&c[8], REPORT_NOT);
+    SAYS(&c[5], "t(hgrid watertight) / t(hgrid) at depth 9: spherebox 1.05x");
+    SAYS(&c[7], "t(bih watertight) / t(bih) at depth 9: spherebox 1.30x");
 }
 
 Test(judge_accuracy, paper_like_images_and_times_hold_every_claim)
@@ -2365,5 +2402,121 @@ Test(judge_accuracy, renders_not_made_are_unmeasured)
     accuracy_judge(d, nd, c);
     EXACT(&c[0], REPORT_HOLDS);
     for (unsigned i = 1; i < 5; i++)
+        VERDICT(&c[i], REPORT_UNMEASURED);
+}
+
+/* ---- hard cases ---- */
+
+/* A hard-case row: family, point, tracer (index into the five), method,
+ * failures of each kind over 1000 rays. */
+static struct hardcases_row hc_row(const char *family, double distance, double scale,
+                                   unsigned tracer, bool robust, uint64_t f, uint64_t f2)
+{
+    static const char *const tracers[] = {"grid", "hgrid", "bih", "embree", "embree16"};
+    struct hardcases_row r;
+    memset(&r, 0, sizeof r);
+    r.family = family;
+    r.point = "p";
+    r.tracer = tracers[tracer];
+    r.method = robust ? "watertight" : "moller-trumbore";
+    r.robust = robust;
+    r.distance = distance;
+    r.scale = scale;
+    r.offset = "";
+    r.eps = NAN;
+    r.representable = true;
+    r.rays = r.rays2 = 1000;
+    r.failure = "a";
+    r.failure2 = "b";
+    r.failures = f;
+    r.failures2 = f2;
+    r.rate = f / 1000.0;
+    r.rate2 = f2 / 1000.0;
+    r.worst_chunk_ns_per_ray = r.control_ns_per_ray = r.control_worst_chunk_ns_per_ray = NAN;
+    return r;
+}
+
+/* Every family, every tracer and method: clean where robust, Moller-Trumbore
+ * escapes growing with distance, a scaled offset matching each fixed one
+ * and beating one, extreme rays within the time bound. */
+static unsigned hc_table(struct hardcases_row *rows)
+{
+    unsigned n = 0;
+    for (unsigned t = 0; t < 5; t++)
+        for (int robust = 0; robust < 2; robust++) {
+            rows[n++] = hc_row("escape", 0, 1, t, robust, robust ? 0 : 5, robust ? 0 : 1);
+            rows[n++] = hc_row("escape", 1e4, 1, t, robust, robust ? 0 : 9, robust ? 0 : 4);
+            rows[n++] = hc_row("shared", 0, NAN, t, robust, robust ? 0 : 30, 0);
+            struct hardcases_row x = hc_row("extreme", NAN, NAN, t, robust, 0, 0);
+            x.worst_chunk_ns_per_ray = 300;
+            x.control_worst_chunk_ns_per_ray = 100;
+            rows[n++] = x;
+            rows[n++] = hc_row("degenerate", NAN, NAN, t, robust, 0, 0);
+            for (int o = 0; o < 2; o++) {
+                x = hc_row("offset", 100, NAN, t, robust, o ? 40 : 0, 0);
+                x.offset = o ? "fixed" : "scaled";
+                rows[n++] = x;
+            }
+        }
+    return n;
+}
+
+Test(judge_hardcases, clean_counts_and_growing_escapes_hold)
+{
+    struct hardcases_row rows[128];
+    unsigned n = hc_table(rows);
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = judge_hardcases(rows, n, c);
+    const char *words[] = {"no ray escapes", "slips through", "grow with distance",
+                           "scaled offset", "bounded time", "Moller-Trumbore", "watertight",
+                           "degenerate"};
+    for (unsigned i = 0; i < 8; i++) {
+        const struct report_claim *x = pick(c, nc, i, words[i]);
+        VERDICT(x, REPORT_HOLDS);
+        cr_assert(!x->timed && !x->undecided, "%s: counts are exact", x->claim);
+    }
+}
+
+Test(judge_hardcases, one_watertight_escape_or_a_slow_chunk_fails_its_claim)
+{
+    struct hardcases_row rows[128];
+    unsigned n = hc_table(rows);
+    for (unsigned i = 0; i < n; i++) {
+        struct hardcases_row *r = &rows[i];
+        if (!strcmp(r->family, "escape") && r->robust && !strcmp(r->tracer, "hgrid"))
+            r->failures = 1; /* one tracer of three: partly */
+        if (!strcmp(r->family, "extreme") && !strcmp(r->tracer, "bih"))
+            r->worst_chunk_ns_per_ray = 1500; /* 15x: within twice the bound */
+        if (!strcmp(r->family, "escape") && !r->robust && r->distance > 0)
+            r->rate2 = 0; /* fewer far away: does not grow */
+        if (!strcmp(r->family, "offset") && !strcmp(r->offset, "scaled"))
+            r->rate2 = 0.5; /* the scaled one leaks: it matches no fixed one */
+    }
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = judge_hardcases(rows, n, c);
+    VERDICT(pick(c, nc, 0, "no ray escapes"), REPORT_PARTLY);
+    cr_assert(strstr(c[0].measured, "failing: hgrid"), "names the tracer: %s", c[0].measured);
+    VERDICT(pick(c, nc, 2, "grow with distance"), REPORT_NOT);
+    VERDICT(pick(c, nc, 3, "scaled offset"), REPORT_NOT);
+    VERDICT(pick(c, nc, 4, "bounded time"), REPORT_PARTLY);
+    for (unsigned i = 0; i < n; i++)
+        if (!strcmp(rows[i].family, "extreme"))
+            rows[i].worst_chunk_ns_per_ray = 2500; /* 25x */
+    nc = judge_hardcases(rows, n, c);
+    VERDICT(pick(c, nc, 4, "bounded time"), REPORT_NOT);
+}
+
+Test(judge_hardcases, unrepresentable_points_are_left_out_and_no_rows_are_unmeasured)
+{
+    struct hardcases_row rows[128];
+    unsigned n = hc_table(rows);
+    struct hardcases_row far = hc_row("escape", 1e6, 1e-3, 0, true, 1000, 1000);
+    far.representable = false;
+    rows[n++] = far;
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = judge_hardcases(rows, n, c);
+    VERDICT(pick(c, nc, 0, "no ray escapes"), REPORT_HOLDS);
+    nc = judge_hardcases(rows, 0, c);
+    for (unsigned i = 0; i < nc; i++)
         VERDICT(&c[i], REPORT_UNMEASURED);
 }

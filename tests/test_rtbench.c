@@ -47,6 +47,49 @@ Test(rtbench, bad_options_exit_2_with_a_message)
     expect_usage_error("render --disable gravity", "gravity");
     expect_usage_error("bench --embree-max-isa sse5",
                        "--embree-max-isa: unknown instruction set 'sse5'");
+    expect_usage_error("hardcases --scene eye", "--scene");
+    expect_usage_error("hardcases --workers 0", "--workers");
+}
+
+/* rtbench hardcases --quick --json: every family, every tracer with both
+ * methods, and the counts its rates are made of. */
+Test(rtbench, hardcases_json_has_every_family_and_tracer, .timeout = 240)
+{
+    static char out[1 << 22], err[1 << 14];
+    int rc = rtbench_run("hardcases --quick --json --workers 2", out, sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 0, "exit %d: %s", rc, err);
+    cJSON *j = cJSON_Parse(out);
+    cr_assert_not_null(j, "not JSON (%zu bytes)", strlen(out));
+    const cJSON *rows = cJSON_GetObjectItem(j, "rows");
+    cr_assert(cJSON_IsArray(rows));
+    static const char *const families[] = {"escape", "shared", "offset", "extreme",
+                                           "degenerate"};
+    static const char *const tracers[] = {"grid", "hgrid", "bih", "embree", "embree16"};
+    for (int f = 0; f < 5; f++)
+        for (int t = 0; t < 5; t++)
+            for (int robust = 0; robust < 2; robust++) {
+                unsigned seen = 0;
+                const cJSON *r;
+                cJSON_ArrayForEach(r, rows)
+                {
+                    if (strcmp(cJSON_GetObjectItem(r, "family")->valuestring, families[f]) ||
+                        strcmp(cJSON_GetObjectItem(r, "tracer")->valuestring, tracers[t]) ||
+                        cJSON_IsTrue(cJSON_GetObjectItem(r, "robust")) != robust)
+                        continue;
+                    seen++;
+                    double rays = cJSON_GetObjectItem(r, "rays")->valuedouble,
+                           amb = cJSON_GetObjectItem(r, "ambiguous")->valuedouble,
+                           fail = cJSON_GetObjectItem(r, "failures")->valuedouble;
+                    cr_assert_gt(rays, 0);
+                    cr_assert_leq(amb + fail, rays, "%s %s: more failures than rays",
+                                  families[f], tracers[t]);
+                    cr_assert_gt(cJSON_GetObjectItem(r, "ns_per_ray")->valuedouble, 0);
+                }
+                cr_assert_gt(seen, 0, "no %s rows for %s (robust %d)", families[f], tracers[t],
+                             robust);
+            }
+    cr_assert_not_null(cJSON_GetObjectItem(j, "options"), "the run's options are recorded");
+    cJSON_Delete(j);
 }
 
 Test(rtbench, bad_mesh_files_exit_2_naming_the_file)

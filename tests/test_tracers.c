@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "harness/embree_scene.h"
+#include "harness/hardcases.h"
 #include "harness/registry.h"
 #include "harness/verify.h"
 #include "scenes/scene.h"
@@ -311,57 +312,76 @@ Test(tracers, watertight_rays_never_escape_a_closed_box_for_any_tracer, .timeout
     free(h);
 }
 
+/* The watertight test on rtbench hardcases' closed geosphere (5120
+ * triangles, shared vertices; a third of the rays aimed exactly at its
+ * vertices and edges): no ray escapes for grid, hgrid and bih, from the
+ * origin to 1e6 away, at every point float32 can hold (radius >= 64 float
+ * steps of the centre: radius 1 at 1e6 is 16, and its rounded vertices
+ * collapse 43 triangles). Radius 1e-3 at distance 100 and radius 1 at
+ * 1.5e5 are where the grids lost a vertex on a cell wall before the
+ * padding of grid_pad_floor (grid.h). Moller-Trumbore is logged. */
+Test(tracers, watertight_rays_never_escape_a_closed_geosphere, .timeout = 240)
+{
+    static const char *const tracers[] = {"grid", "hgrid", "bih"};
+    static const double points[][2] = {{0, 1}, {100, 1e-3}, {1e4, 1}, {1.5e5, 1}, {1e6, 1e3}};
+    enum { N = 20000 };
+    struct ray *rays = calloc(N, sizeof *rays);
+    struct hit *h = calloc(N, sizeof *h);
+    cr_assert(rays && h);
+    for (size_t p = 0; p < sizeof points / sizeof points[0]; p++) {
+        double u[3] = {148376.0, 1234.0, -223423.0}, c[3];
+        double l = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        for (int k = 0; k < 3; k++)
+            c[k] = points[p][0] * u[k] / l;
+        struct err e = {0};
+        struct scene *s = NULL;
+        cr_assert_eq(hardcases_geosphere(c, points[p][1], 4, &s, &e), ERR_OK, "%s", e.msg);
+        hardcases_inside_rays(s, c, points[p][1], 90 + p, rays, N);
+        for (int t = 0; t < 3; t++)
+            for (int wt = 0; wt < 2; wt++) {
+                struct tracer_desc desc = {.watertight = wt};
+                fixture_trace(registry_find(tracers[t]), s, &desc, rays, h, N, 2);
+                uint32_t escaped = 0;
+                for (uint32_t i = 0; i < N; i++)
+                    escaped += h[i].prim == HIT_NONE;
+                cr_log_info("geosphere at %g, radius %g, %s, %s: %u of %u escape", points[p][0],
+                            points[p][1], tracers[t], wt ? "watertight" : "Moller-Trumbore",
+                            escaped, (unsigned)N);
+                if (wt)
+                    cr_assert_eq(escaped, 0, "%s, watertight, geosphere at %g, radius %g: %u of "
+                                 "%u rays escape", tracers[t], points[p][0], points[p][1],
+                                 escaped, (unsigned)N);
+            }
+        scene_free(s);
+    }
+    free(rays);
+    free(h);
+}
+
 /* Extreme rays end cleanly and in bounded time (the test's timeout) for
- * every tracer and both tests: direction components of +0, -0 and
- * denormals, tmax = inf, origins on the box's walls and corners and on the
- * planes k/16 of it (cell walls of most grid resolutions), rays in the
- * plane of a face and grazing ones. Each of our tracers' results is a miss
- * or a hit on a real triangle at a distance in (tmin, inf), and with the
- * watertight test grid, hgrid and bih give the same answers (one
- * intersector, watertight traversals). Embree is logged, not asserted: it
- * reports a hit with a NaN distance for 456 of these rays (denormal and
- * zero direction components), so it cannot be the reference here. */
+ * every tracer and both tests, on rtbench hardcases' own generator:
+ * direction components of +0, -0 and denormals, NaN and Inf in origins and
+ * directions, tmax = inf, origins on the box's walls and corners and on the
+ * planes k/16 and k/128 of it (cell and sub-cell walls of most
+ * resolutions), rays in the plane of a face and grazing ones. Each of our
+ * tracers' results is a miss or a hit on a real triangle at a distance in
+ * (tmin, inf), and with the watertight test grid, hgrid and bih give the
+ * same answers (one intersector, watertight traversals). Embree is logged,
+ * not asserted: it reports hits with a NaN distance for hundreds of these
+ * rays (denormal and zero direction components), so it cannot be the
+ * reference here. */
 Test(tracers, extreme_rays_end_cleanly_for_every_tracer, .timeout = 120)
 {
-    struct scene *s = fixture_scene_begin("box for extreme rays");
-    float lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
-    fixture_box(s, lo, hi);
-    float a[3] = {-0.5f, -0.5f, 0}, b[3] = {0.5f, -0.5f, 0}, c[3] = {0, 0.5f, 0};
-    fixture_tri(s, a, b, c); /* a triangle inside, in the plane z = 0 */
-    fixture_scene_end(s);
+    struct err e = {0};
+    struct scene *s = NULL;
+    cr_assert_eq(hardcases_extreme_scene(&s, &e), ERR_OK, "%s", e.msg);
     enum { N = 4000 };
     struct ray *rays = calloc(N, sizeof *rays);
     struct hit *h = calloc(N, sizeof *h), *ref = calloc(N, sizeof *ref);
     struct hit *first = calloc(N, sizeof *first);
     bool *in_plane = calloc(N, sizeof *in_plane);
     cr_assert(rays && h && ref && first && in_plane);
-    struct rng r = {42};
-    static const float odd[] = {0.0f, -0.0f, 1e-40f, -1e-40f, 1.0f, -1.0f, 1e-30f};
-    for (uint32_t i = 0; i < N; i++) {
-        float o[3], d[3];
-        for (int k = 0; k < 3; k++) {
-            switch (i % 4) {
-            case 0: o[k] = -1.0f + (float)rng_below(&r, 33) / 16.0f; break; /* planes k/16 */
-            case 1: o[k] = rng_below(&r, 2) ? 1.0f : -1.0f; break;         /* corners */
-            default: o[k] = rng_uniform(&r, -0.9f, 0.9f); break;
-            }
-            d[k] = odd[rng_below(&r, sizeof odd / sizeof odd[0])];
-        }
-        if (d[0] == 0.0f && d[1] == 0.0f && d[2] == 0.0f)
-            d[2] = 1.0f;
-        if (i % 10 == 9) { /* in the plane z = 0 of the inner triangle */
-            o[2] = 0.0f;
-            d[2] = i % 20 == 9 ? 0.0f : -0.0f;
-            if (d[0] == 0.0f && d[1] == 0.0f)
-                d[0] = 1.0f;
-            in_plane[i] = true;
-        } else if (i % 10 == 8) { /* grazing the inner triangle */
-            o[2] = 1e-6f;
-            d[0] = 1.0f, d[1] = 0.37f, d[2] = -1e-7f;
-            in_plane[i] = true;
-        }
-        rays[i] = fixture_ray(o, d, 0.0f, INFINITY, i % 7 == 6 ? RAY_SHADOW : RAY_PRIMARY);
-    }
+    hardcases_extreme_rays(42, rays, in_plane, N);
     static const char *const tracers[] = {"grid", "hgrid", "bih", "embree16"};
     for (int wt = 0; wt < 2; wt++) {
         struct tracer_desc desc = {.watertight = wt};

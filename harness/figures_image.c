@@ -43,7 +43,7 @@
 
 #define ACC_REF_DEPTH 16
 #define ACC_DEPTHS 10 /* 0 .. 9 */
-#define ACC_NVARIANTS (ACC_DEPTHS + 3)
+#define ACC_NVARIANTS (ACC_DEPTHS + 9)
 #define ACC_NROWS (FIGURES_NSCENES * ACC_NVARIANTS)
 
 #define NCOLS(a) ((unsigned)(sizeof(a) / sizeof((a)[0])))
@@ -621,38 +621,74 @@ enum err_status figures_fig7(struct figures_ctx *f, struct err *e)
 
 /* ---- accuracy versus time ---------------------------------------------- */
 
-/* The variants of a scene: depth 0..9 with the defaults, then at depth 9
- * one change each. */
-enum { V_FIXED = ACC_DEPTHS, V_ALLRAYS, V_WATERTIGHT };
+/* The variants of a scene: the Uniform Grid at depth 0..9 with the
+ * defaults, then at depth 9 one change each; then hgrid and bih at depth
+ * 9, each with the defaults, the watertight test and the fixed offset. */
+enum {
+    V_FIXED = ACC_DEPTHS, V_ALLRAYS, V_WATERTIGHT,
+    V_HGRID, V_HGRID_WATERTIGHT, V_HGRID_FIXED,
+    V_BIH, V_BIH_WATERTIGHT, V_BIH_FIXED
+};
+_Static_assert(V_BIH_FIXED + 1 == ACC_NVARIANTS, "every variant counted");
+_Static_assert(ACC_NROWS <= 64, "figures_decide adds rounds to points 0..63");
 
 /* The judge's names (judge.h struct accuracy_row). */
 static const char *variant_name(unsigned v)
 {
-    return v < ACC_DEPTHS ? "depth" : v == V_FIXED ? "fixed offset"
-                                  : v == V_ALLRAYS ? "every ray" : "watertight";
+    static const char *const names[] = {"fixed offset", "every ray", "watertight",
+                                        "hgrid", "hgrid watertight", "hgrid fixed offset",
+                                        "bih", "bih watertight", "bih fixed offset"};
+    return v < ACC_DEPTHS ? "depth" : names[v - ACC_DEPTHS];
 }
 
 static const char *variant_text(unsigned v)
 {
-    return v < ACC_DEPTHS ? "defaults"
-           : v == V_FIXED ? "fixed offset (1e-4) instead of scaled"
-           : v == V_ALLRAYS ? "every ray (min-weight 0) instead of 1/512"
-                            : "watertight triangle test instead of Moller-Trumbore";
+    static const char *const texts[] = {
+        "fixed offset (1e-4) instead of scaled", "every ray (min-weight 0) instead of 1/512",
+        "watertight triangle test instead of Moller-Trumbore", "hgrid, defaults",
+        "hgrid, watertight test", "hgrid, fixed offset", "bih, defaults", "bih, watertight test",
+        "bih, fixed offset"};
+    return v < ACC_DEPTHS ? "defaults" : texts[v - ACC_DEPTHS];
+}
+
+static const char *variant_tracer(unsigned v)
+{
+    return v >= V_BIH ? "bih" : v >= V_HGRID ? "hgrid" : "grid";
+}
+
+static bool variant_watertight(unsigned v)
+{
+    return v == V_WATERTIGHT || v == V_HGRID_WATERTIGHT || v == V_BIH_WATERTIGHT;
+}
+
+static bool variant_fixed(unsigned v)
+{
+    return v == V_FIXED || v == V_HGRID_FIXED || v == V_BIH_FIXED;
 }
 
 static unsigned variant_depth(unsigned v) { return v < ACC_DEPTHS ? v : ACC_DEPTHS - 1; }
 
-/* The variant a row's step is measured from: the depth below, or for a
- * method the defaults at depth 9; -1 for depth 0. */
+/* The variant a row's step is measured from: the depth below; for a change
+ * of the grid, and for hgrid's and bih's defaults, the grid's defaults at
+ * depth 9; for a change of hgrid or bih, that tracer's defaults; -1 for
+ * depth 0. */
 static int variant_base(unsigned v)
 {
-    return v == 0 ? -1 : v < ACC_DEPTHS ? (int)v - 1 : ACC_DEPTHS - 1;
+    if (v == 0)
+        return -1;
+    if (v < ACC_DEPTHS)
+        return (int)v - 1;
+    if (v > V_HGRID && v < V_BIH)
+        return V_HGRID;
+    if (v > V_BIH)
+        return V_BIH;
+    return ACC_DEPTHS - 1;
 }
 
 /* One render of the accuracy study: the judge's row and what the CSV adds. */
 struct acc_entry {
     struct accuracy_row r;          /* r.ms: the point's samples (the point owns them) */
-    const char *what, *base;        /* base: what the step columns compare with ("" if none) */
+    const char *tracer, *what, *base; /* base: what the step columns compare with ("" if none) */
     uint64_t scene_index, depth;
     double rmse, max_error, share_over;
     double psnr_gain_db;            /* over base (NaN if none) */
@@ -665,6 +701,7 @@ static const struct col acc_cols[] = {
     AE("scene", COL_TEXT, r.scene),
     AE("scene_index", COL_UINT, scene_index),
     AE("variant", COL_TEXT, r.variant),
+    AE("tracer", COL_TEXT, tracer),
     AE("what", COL_TEXT, what),
     AE("depth", COL_UINT, depth),
     AE("render_ms", COL_SAMPLES, r.ms),
@@ -683,7 +720,8 @@ static const struct col acc_cols[] = {
 /* What a scene's points render with: kept until the claims are decided,
  * since rounds added then render again. */
 struct acc_scene {
-    struct run_setup ref, grid, watertight; /* grid and watertight over ref's scene */
+    struct run_setup ref;                 /* Embree, which also holds the scene */
+    struct run_setup tracers[3][2];       /* grid, hgrid, bih; [1]: watertight */
     struct tracer_desc watertight_desc;
     uint64_t ref_rays;
     double ref_ms;
@@ -697,10 +735,18 @@ struct acc_state {
     struct acc_scene scenes[FIGURES_NSCENES];
 };
 
+static const char *const acc_tracers[3] = {"grid", "hgrid", "bih"};
+
+static unsigned tracer_index(const char *tracer)
+{
+    return tracer[0] == 'g' ? 0 : tracer[0] == 'h' ? 1 : 2;
+}
+
 static void acc_teardown(struct acc_scene *s)
 {
-    run_teardown(&s->watertight);
-    run_teardown(&s->grid);
+    for (unsigned t = 0; t < 3; t++)
+        for (unsigned w = 0; w < 2; w++)
+            run_teardown(&s->tracers[t][w]);
     run_teardown(&s->ref);
 }
 
@@ -723,9 +769,9 @@ static void acc_points(const struct figures_ctx *f, struct acc_state *a, unsigne
         unsigned i = s * ACC_NVARIANTS + v;
         struct figures_point *p = &a->pts[i];
         p->opts = figures_opts(f, variant_depth(v));
-        p->setup = v == V_WATERTIGHT ? &a->scenes[s].watertight : &a->scenes[s].grid;
+        p->setup = &a->scenes[s].tracers[tracer_index(variant_tracer(v))][variant_watertight(v)];
         p->keep_image = true;
-        if (v == V_FIXED)
+        if (variant_fixed(v))
             p->opts.shade.offset = OFFSET_FIXED;
         if (v == V_ALLRAYS)
             p->opts.shade.min_weight = -1.0f;
@@ -756,6 +802,7 @@ static enum err_status acc_compare(struct acc_state *a, unsigned s, const struct
         x->r.rays = a->pts[i].ctr.rays;
         x->r.point = (int)i;
         x->what = variant_text(v);
+        x->tracer = variant_tracer(v);
         x->scene_index = s;
         x->depth = variant_depth(v);
         x->rmse = d.rmse;
@@ -782,10 +829,11 @@ static enum err_status acc_measure_scene(struct figures_ctx *f, struct acc_state
     figures_step(f, "reference (Embree, depth 16, every ray)");
     sc->watertight_desc = f->cli->desc;
     sc->watertight_desc.watertight = true;
-    if (st == ERR_OK)
-        st = run_setup_same_scene(&sc->ref, "grid", &f->cli->desc, &sc->grid, e);
-    if (st == ERR_OK)
-        st = run_setup_same_scene(&sc->ref, "grid", &sc->watertight_desc, &sc->watertight, e);
+    for (unsigned t = 0; st == ERR_OK && t < 3; t++)
+        for (unsigned w = 0; st == ERR_OK && w < 2; w++)
+            st = run_setup_same_scene(&sc->ref, acc_tracers[t],
+                                      w ? &sc->watertight_desc : &f->cli->desc,
+                                      &sc->tracers[t][w], e);
     acc_points(f, a, s);
     if (st == ERR_OK)
         st = figures_time(f, &a->pts[s * ACC_NVARIANTS], ACC_NVARIANTS, e);
@@ -826,7 +874,9 @@ static enum err_status acc_steps(struct acc_state *a, struct err *e)
         st = round_ratio(&a->pts[s * ACC_NVARIANTS + ACC_DEPTHS - 1].ms, &x->r.ms,
                          &x->time_vs_depth9, e);
         int b = variant_base(v);
-        x->base = b < 0 ? "" : v < ACC_DEPTHS ? "the depth below" : "defaults at depth 9";
+        x->base = b < 0 ? "" : v < ACC_DEPTHS ? "the depth below"
+                  : b == V_HGRID ? "hgrid's defaults at depth 9"
+                  : b == V_BIH ? "bih's defaults at depth 9" : "the grid's defaults at depth 9";
         x->psnr_gain_db = (double)NAN;
         if (b < 0 || st != ERR_OK)
             continue;
@@ -844,7 +894,8 @@ static enum err_status acc_emit(const struct figures_ctx *f, const struct acc_st
     cJSON *head = figures_json(f, "accuracy",
                                "image error against Embree at depth 16 with every ray, and "
                                "render time, of the Uniform Grid over depth 0..9 and over "
-                               "methods; times of a scene measured in the same rounds");
+                               "methods, and of hgrid and bih with each method at depth 9; "
+                               "times of a scene measured in the same rounds");
     if (!head)
         return nomem(e);
     cJSON_AddNumberToObject(head, "reference_depth", ACC_REF_DEPTH);
@@ -979,6 +1030,75 @@ static enum err_status acc_plot(const struct figures_ctx *f, struct err *e)
     return st;
 }
 
+/* What each step of accuracy costs, every tracer: a panel a scene, a
+ * point a tracer (its colour) and method (defaults, watertight, fixed
+ * offset: the point type) at depth 9, PSNR against render time over the
+ * grid's defaults (a round each, 95 % interval). Each series is a
+ * datablock of its own point. */
+static void acc_tracers_script(const struct figures_ctx *f, const struct acc_state *a,
+                               struct figures_text *gp)
+{
+    static const unsigned first[3] = {ACC_DEPTHS - 1, V_HGRID, V_BIH};
+    static const unsigned watertight[3] = {V_WATERTIGHT, V_HGRID_WATERTIGHT, V_BIH_WATERTIGHT};
+    static const unsigned fixed[3] = {V_FIXED, V_HGRID_FIXED, V_BIH_FIXED};
+    static const char *const methods[3] = {"defaults", "watertight", "fixed offset"};
+    static const unsigned pts[3] = {7, 9, 5};
+    figures_cat(gp, "set termoption noenhanced\n");
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++)
+        for (unsigned t = 0; t < 3; t++)
+            for (unsigned m = 0; m < 3; m++) {
+                unsigned v = m == 0 ? first[t] : m == 1 ? watertight[t] : fixed[t];
+                const struct acc_entry *x = &a->rows[s * ACC_NVARIANTS + v];
+                struct estimate r = paired_estimate(x->time_vs_depth9.v, x->time_vs_depth9.n);
+                figures_cat(gp, "$p%u_%u_%u << EOD\n%.6g %.6g %.6g %.6g\nEOD\n", s, t, m,
+                            r.median, x->r.psnr, r.lo, r.hi);
+            }
+    figures_cat(gp, "set multiplot title 'What accuracy costs: every tracer at depth 9, %ux%u, "
+                    "against Embree at depth 16 with every ray (PSNR capped at %.0f dB)' font "
+                    "',11'\nset grid\nunset key\nset xlabel 'time / grid defaults (95 %% "
+                    "interval)'\nset ylabel 'PSNR (dB)'\nset offsets graph 0.08, graph 0.08, "
+                    "graph 0.1, graph 0.1\n",
+                f->width, f->height, PSNR_CAP);
+    for (unsigned s = 0; s < FIGURES_NSCENES; s++) {
+        figures_panel(gp, 1, FIGURES_NSCENES, s, 0.07, 0.08);
+        figures_cat(gp, "set title '%s'\n", figures_scenes[s]);
+        for (unsigned t = 0; t < 3; t++)
+            for (unsigned m = 0; m < 3; m++)
+                figures_cat(gp, "%s $p%u_%u_%u using 1:2:3:4 with xerrorbars pt %u ps 1.5 lw 1.5 "
+                                "lc rgb '%s' notitle",
+                            t || m ? ", \\\n    " : "plot", s, t, m, pts[m],
+                            figures_colour(acc_tracers[t]));
+        figures_cat(gp, "\n");
+    }
+    const char *titles[6];
+    char styles[6][96];
+    const char *sp[6];
+    for (unsigned t = 0; t < 3; t++) {
+        titles[t] = acc_tracers[t];
+        snprintf(styles[t], sizeof styles[t], "with points pt 7 ps 1.4 lc rgb '%s'",
+                 figures_colour(acc_tracers[t]));
+        titles[3 + t] = methods[t];
+        snprintf(styles[3 + t], sizeof styles[3 + t], "with points pt %u ps 1.4 lc rgb "
+                 "'#333333'", pts[t]);
+    }
+    for (unsigned k = 0; k < 6; k++)
+        sp[k] = styles[k];
+    figures_key_strip(gp, 0.07, titles, sp, 6);
+    figures_cat(gp, "unset multiplot\n");
+}
+
+static enum err_status acc_tracers_plot(const struct figures_ctx *f, const struct acc_state *a,
+                                        struct err *e)
+{
+    struct figures_text gp = {0};
+    acc_tracers_script(f, a, &gp);
+    enum err_status st = gp.failed ? nomem(e)
+                                   : results_plot(f->dir, "accuracy_tracers", "accuracy.csv",
+                                                  figures_str(&gp), e);
+    figures_text_free(&gp);
+    return st;
+}
+
 /* A per-round statistic for a table: "median [lo, hi]" with decimals and
  * unit after each number, or "-" if there are no rounds. */
 static const char *est_text(const struct samples *s, int decimals, const char *unit, char *buf,
@@ -1036,9 +1156,12 @@ static void acc_why_costs(const struct acc_state *a, struct figures_text *why)
         figures_cat(why, "; at depth 9 every ray takes %s the time for %+.2f dB, ",
                     est_text(&rows[V_ALLRAYS].time_vs_base, 2, "x", t, sizeof t),
                     rows[V_ALLRAYS].psnr_gain_db);
-        figures_cat(why, "the watertight test %s for %+.2f dB. ",
+        figures_cat(why, "the watertight test %s for %+.2f dB (hgrid %s, bih ",
                     est_text(&rows[V_WATERTIGHT].time_vs_base, 2, "x", t, sizeof t),
-                    rows[V_WATERTIGHT].psnr_gain_db);
+                    rows[V_WATERTIGHT].psnr_gain_db,
+                    est_text(&rows[V_HGRID_WATERTIGHT].time_vs_base, 2, "x", t, sizeof t));
+        figures_cat(why, "%s). ", est_text(&rows[V_BIH_WATERTIGHT].time_vs_base, 2, "x", t,
+                                          sizeof t));
     }
 }
 
@@ -1115,7 +1238,7 @@ static enum err_status acc_report(struct figures_ctx *f, const struct acc_state 
         return nomem(e);
     }
     char run_line[640];
-    figures_run_line(f, "Uniform Grid against Embree at depth 16, min-weight 0", run_line,
+    figures_run_line(f, "grid, hgrid and bih against Embree at depth 16, min-weight 0", run_line,
                      sizeof run_line);
     struct report_section r;
     enum err_status st = report_begin(&r, f->dir, "accuracy",
@@ -1132,13 +1255,18 @@ static enum err_status acc_report(struct figures_ctx *f, const struct acc_state 
                      "depth %u with every ray (min-weight 0); the Uniform Grid renders depths "
                      "0..9 with the defaults (offset scaled to the hit point, rays weaker than "
                      "1/512 not spawned, Moller-Trumbore), and at depth 9 one method changed at "
-                     "a time. All points of a scene are timed in the same interleaved rounds, "
+                     "a time; hgrid and bih render depth 9 with the defaults, the watertight "
+                     "test and the fixed offset. All points of a scene are timed in the same interleaved rounds, "
                      "so each time ratio is one per round, shown as its median with the 95 %% "
                      "interval. It renders at %ux%u, every render and the reference alike: "
                      "a full run halves the paper's size here, since this study has the most "
                      "renders of any and is ours, not the paper's.\n\n",
                 ACC_REF_DEPTH, f->width, f->height);
         report_image(&r, "accuracy.png", "Accuracy versus time");
+        fprintf(r.f, "Every tracer at depth 9 with each method (ours): the grid, hgrid and "
+                     "bih share one triangle intersector, so a method costs each what its "
+                     "traversal adds.\n\n");
+        report_image(&r, "accuracy_tracers.png", "What accuracy costs, every tracer");
         for (unsigned s = 0; s < FIGURES_NSCENES; s++)
             acc_table(&r, a, s);
         fprintf(r.f, "\"time / depth 9\" is each render's time over the defaults' at depth 9, "
@@ -1147,7 +1275,8 @@ static enum err_status acc_report(struct figures_ctx *f, const struct acc_state 
                      "costs in time and buys in PSNR.\n\n");
         report_claims(&r, c, nc, figures_str(&why));
         static const char *const files[] = {"accuracy.csv", "accuracy.json", "accuracy.png",
-                                            "accuracy.svg"};
+                                            "accuracy.svg", "accuracy_tracers.png",
+                                            "accuracy_tracers.svg"};
         report_files(&r, files, NCOLS(files));
         st = report_end(&r, e);
     }
@@ -1190,6 +1319,8 @@ enum err_status figures_accuracy(struct figures_ctx *f, struct err *e)
         st = acc_emit(f, a, e);
     if (st == ERR_OK)
         st = acc_plot(f, e);
+    if (st == ERR_OK)
+        st = acc_tracers_plot(f, a, e);
     if (st == ERR_OK)
         st = acc_report(f, a, c, nc, e);
     acc_free(a);

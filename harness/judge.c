@@ -1435,6 +1435,37 @@ static void hc_grows(struct report_claim *x, const struct hardcases_row *rows, u
     say(x->measured, sizeof x->measured, "grid, random rays: %s (far above near in %u of %u "
         "tracer-scale pairs)", text, grew, pairs);
     decide(x, exact_test(grew == pairs), exact_test(grew > 0), false, 0);
+    if (grew == pairs)
+        return;
+    /* Why, at radius 1: the aimed rays' rate near and far for the grid, and
+     * Embree's default test's random rays, which do grow. */
+    const struct hardcases_row *g0 = NULL, *g1 = NULL, *e0 = NULL, *e1 = NULL;
+    for (unsigned i = 0; i < n; i++) {
+        const struct hardcases_row *r = &rows[i];
+        if (strcmp(r->family, "escape") || r->robust || !r->representable || r->scale != 1)
+            continue;
+        const struct hardcases_row **lo = !strcmp(r->tracer, "grid")     ? &g0
+                                          : !strcmp(r->tracer, "embree") ? &e0
+                                                                         : NULL;
+        if (!lo)
+            continue;
+        const struct hardcases_row **hi = lo == &g0 ? &g1 : &e1;
+        if (r->distance == 0)
+            *lo = r;
+        else if (!*hi || r->distance > (*hi)->distance)
+            *hi = r;
+    }
+    if (!g0 || !g1 || !e0 || !e1 || g0->rays <= g0->rays2 || g1->rays <= g1->rays2)
+        return;
+    double a0 = (double)(g0->failures - g0->failures2) / (double)(g0->rays - g0->rays2),
+           a1 = (double)(g1->failures - g1->failures2) / (double)(g1->rays - g1->rays2);
+    say(x->mechanism, sizeof x->mechanism,
+        "counted, not timed: our Moller-Trumbore loses %llu and %llu random rays at 0 and %g "
+        "(radius 1); its escapes are the rays aimed exactly at a vertex or an edge, %.2f %% of "
+        "them at 0 and %.2f %% at %g, fewer where float32 rounds the aimed-at point off the "
+        "edge. Embree's default test does lose more random rays far away: %.1e at 0, %.1e at %g",
+        (unsigned long long)g0->failures2, (unsigned long long)g1->failures2, g1->distance,
+        100 * a0, 100 * a1, g1->distance, e0->rate2, e1->rate2, e1->distance);
 }
 
 /* At each distance and configuration, every fixed epsilon's (acne, leak)

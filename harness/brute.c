@@ -16,6 +16,29 @@ bool brute_degenerate(const struct scene_tri *t)
     return n0 == 0 && n1 == 0 && n2 == 0;
 }
 
+/* Where the ray o + t d, t in [tmin, tmax], is inside triangle t's
+ * bounding box grown by tol: false if nowhere. */
+static bool ray_box_range(const double o[3], const double d[3], const struct scene_tri *t,
+                          double tol, double tmin, double tmax, double *enter, double *leave)
+{
+    double t0 = tmin, t1 = tmax;
+    for (int k = 0; k < 3; k++) {
+        double lo = fmin(t->v[0][k], fmin(t->v[1][k], t->v[2][k])) - tol,
+               hi = fmax(t->v[0][k], fmax(t->v[1][k], t->v[2][k])) + tol;
+        if (d[k] == 0) {
+            if (o[k] < lo || o[k] > hi)
+                return false;
+            continue;
+        }
+        double a = (lo - o[k]) / d[k], b = (hi - o[k]) / d[k];
+        t0 = fmax(t0, fmin(a, b));
+        t1 = fmin(t1, fmax(a, b));
+    }
+    *enter = t0;
+    *leave = t1;
+    return t0 <= t1;
+}
+
 struct brute_expect brute_nearest(const struct scene *s, const struct ray *r)
 {
     struct brute_expect x = {{.t = INFINITY, .prim = HIT_NONE}, false};
@@ -62,11 +85,13 @@ struct brute_expect brute_nearest(const struct scene *s, const struct ray *r)
         if (cosang < 1e-4) {
             /* Nearly parallel: only a ray close to the plane could hit. */
             double dist = fabs(n[0] * tv[0] + n[1] * tv[1] + n[2] * tv[2]) / nl;
-            if (dist <= 1e-4 * fmax(scale, size)) {
-                /* In its plane, or as good as: rounding may put a hit
-                 * anywhere along the ray, before any definite one too. */
+            double tol = 1e-4 * fmax(scale, size);
+            double enter, leave;
+            if (dist <= tol && ray_box_range(o, d, tri, tol, tmin, tmax, &enter, &leave)) {
+                /* In its plane, or as good as, and across the triangle's
+                 * box: rounding may put a hit anywhere the ray crosses it. */
                 possible = true;
-                t_pos = fmin(t_pos, tmin);
+                t_pos = fmin(t_pos, enter);
             }
             continue;
         }

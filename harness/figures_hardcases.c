@@ -11,10 +11,9 @@
 #include "harness/hardcases.h"
 #include "harness/judge.h"
 #include "harness/results.h"
+#include "tracers/shade.h"
 
 static enum err_status nomem(struct err *e) { return err_set(e, ERR_NOMEM, "out of memory"); }
-
-static bool ours(const char *tracer) { return strncmp(tracer, "embree", 6) != 0; }
 
 /* The row of family, point, tracer and robustness (NULL if none). */
 static const struct hardcases_row *find(const struct hardcases_result *r, const char *family,
@@ -31,27 +30,66 @@ static const struct hardcases_row *find(const struct hardcases_result *r, const 
 
 /* ---- the plot ------------------------------------------------------------ */
 
-static const char *method_of(const char *tracer, bool robust)
-{
-    return ours(tracer) ? (robust ? "watertight" : "moller-trumbore")
-                        : (robust ? "robust" : "default");
-}
-
 /* The x position of an escape distance (its index among them). */
 static int distance_index(double d)
 {
-    static const double ds[] = {0, 1e2, 1e4, 1.5e5, 1e6};
-    for (int k = 0; k < 5; k++)
-        if (d == ds[k])
+    for (int k = 0; k < HARDCASES_NESCAPE; k++)
+        if (d == hardcases_escape_distances[k])
             return k;
     return -1;
+}
+
+/* The escape rows at distance 0 and radius 1: one a configuration, in
+ * order; each configuration is one series of the plot. */
+static bool series_row(const struct hardcases_row *x)
+{
+    return !strcmp(x->family, "escape") && x->scale == 1 && x->distance == 0;
+}
+
+/* A value for a log axis: NaN stays NaN (gnuplot leaves it out), zero and
+ * anything under floor is drawn at floor. */
+static double log_floor(double x, double floor)
+{
+    return isnan(x) ? x : x > floor ? x : floor;
 }
 
 /* Each series is a datablock of its own rows ($NAME << EOD ... EOD):
  * gnuplot breaks a line at every row a filter leaves out of a CSV. */
 static void block_end(struct figures_text *gp) { figures_cat(gp, "EOD\n"); }
 
-/* 2x2: escapes per million rays over distance (scale 1), each tracer with
+/* The escape family's distances as xtics, label and range. */
+static void distance_axis(struct figures_text *gp)
+{
+    figures_cat(gp, "set xtics (");
+    for (int k = 0; k < HARDCASES_NESCAPE; k++)
+        figures_cat(gp, "%s'%g' %d", k ? ", " : "", hardcases_escape_distances[k], k);
+    figures_cat(gp, ")\nset xlabel 'distance of the centre from the origin'\n"
+                    "set xrange [-0.2:%.1f]\n",
+                HARDCASES_NESCAPE - 0.8);
+}
+
+/* One line a configuration through its escape datablock, column col. */
+static void escape_series(const struct hardcases_result *r, struct figures_text *gp, int col,
+                          bool titled)
+{
+    bool first = true;
+    for (unsigned i = 0; i < r->n; i++) {
+        const struct hardcases_row *x = &r->rows[i];
+        if (!series_row(x))
+            continue;
+        figures_cat(gp, "%s $esc_%s_%d using 1:%d with linespoints lw 2 dt %d pt %d lc rgb '%s' ",
+                    first ? "plot" : ", \\\n    ", x->tracer, x->robust, col, x->robust ? 2 : 1,
+                    x->robust ? 6 : 7, figures_colour(x->tracer));
+        if (titled)
+            figures_cat(gp, "title '%s %s'", x->tracer, x->method);
+        else
+            figures_cat(gp, "notitle");
+        first = false;
+    }
+    figures_cat(gp, "\n");
+}
+
+/* 2x2: escapes per million rays over distance (radius 1), each tracer with
  * each method; acne and leaks over the epsilon (grid, Moller-Trumbore) at
  * two distances; ns per ray over distance; the extreme rays' slowest chunk
  * against ordinary rays', each configuration. Zero is drawn at the axis'
@@ -61,7 +99,7 @@ static void hc_plot_script(const struct hardcases_result *r, struct figures_text
     figures_cat(gp, "set termoption noenhanced\n");
     for (unsigned i = 0; i < r->n; i++) { /* one block a configuration: escapes, ns per ray */
         const struct hardcases_row *x = &r->rows[i];
-        if (strcmp(x->family, "escape") || x->scale != 1 || x->distance != 0)
+        if (!series_row(x))
             continue;
         figures_cat(gp, "$esc_%s_%d << EOD\n", x->tracer, x->robust);
         for (unsigned j = 0; j < r->n; j++) {
@@ -69,7 +107,7 @@ static void hc_plot_script(const struct hardcases_result *r, struct figures_text
             if (!strcmp(y->family, "escape") && y->scale == 1 && !strcmp(y->tracer, x->tracer) &&
                 y->robust == x->robust)
                 figures_cat(gp, "%d %.6g %.6g\n", distance_index(y->distance),
-                            y->failures ? y->rate * 1e6 : 0.1, y->ns_per_ray);
+                            log_floor(y->rate * 1e6, 0.1), y->ns_per_ray);
         }
         block_end(gp);
     }
@@ -82,43 +120,33 @@ static void hc_plot_script(const struct hardcases_result *r, struct figures_text
                 const struct hardcases_row *y = &r->rows[j];
                 if (!strcmp(y->family, "offset") && !strcmp(y->tracer, "grid") && !y->robust &&
                     !strcmp(y->offset, method) && y->distance == dists[d])
-                    figures_cat(gp, "%.6g %.6g %.6g\n", y->eps, y->rate > 1e-7 ? y->rate : 1e-7,
-                                y->rate2 > 1e-7 ? y->rate2 : 1e-7);
+                    figures_cat(gp, "%.6g %.6g %.6g\n", y->eps, log_floor(y->rate, 1e-7),
+                                log_floor(y->rate2, 1e-7));
             }
             block_end(gp);
         }
     figures_cat(gp, "$extreme << EOD\n");
-    for (unsigned j = 0; j < r->n; j++) {
+    for (unsigned j = 0, t = 0; j < r->n; j++) {
         const struct hardcases_row *y = &r->rows[j];
         if (strcmp(y->family, "extreme"))
             continue;
-        unsigned t = 0;
-        while (t + 1 < FIGURES_NTRACERS && strcmp(figures_tracers[t], y->tracer))
-            t++;
-        figures_cat(gp, "%.2f %d %.6g\n", t + (y->robust ? 0.1 : -0.1), y->robust,
+        figures_cat(gp, "%.2f %d %.6g\n", t / 2 + (y->robust ? 0.1 : -0.1), y->robust,
                     y->worst_chunk_ns_per_ray / y->control_worst_chunk_ns_per_ray);
+        t++; /* the extreme rows: one a configuration, two a tracer, in registry order */
     }
     block_end(gp);
     figures_cat(gp, "set multiplot layout 2,2 title 'Hard cases (ours): %u rays a point, %u "
                     "worker%s' font ',12'\nset grid\nset key top left font ',8'\n",
-                (unsigned)r->rays_escape, r->workers, r->workers == 1 ? "" : "s");
-    const char *dist_tics = "set xtics ('0' 0, '1e2' 1, '1e4' 2, '1.5e5' 3, '1e6' 4)\n"
-                            "set xlabel 'distance of the centre from the origin'\n"
-                            "set xrange [-0.2:4.2]\n";
-    figures_cat(gp, "set title 'escapes from a closed sphere of radius 1'\n%sset logscale y\n"
-                    "set yrange [0.05:*]\nset ylabel 'escapes per million rays (0 at 0.1)'\n",
-                dist_tics);
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-        for (int robust = 0; robust < 2; robust++)
-            figures_cat(gp, "%s $esc_%s_%d using 1:2 with linespoints lw 2 dt %d pt %d lc rgb "
-                            "'%s' title '%s %s'",
-                        t || robust ? ", \\\n    " : "plot", figures_tracers[t], robust,
-                        robust ? 2 : 1, robust ? 6 : 7, figures_colour(figures_tracers[t]),
-                        figures_tracers[t], method_of(figures_tracers[t], robust));
-    figures_cat(gp, "\nset title 'offsets: acne and leaks (grid, Moller-Trumbore)'\nset xrange "
+                (unsigned)r->rays_a_point, r->workers, r->workers == 1 ? "" : "s");
+    figures_cat(gp, "set title 'escapes from a closed sphere of radius 1'\n");
+    distance_axis(gp);
+    figures_cat(gp, "set logscale y\nset yrange [0.05:*]\nset ylabel 'escapes per million rays "
+                    "(0 at 0.1)'\n");
+    escape_series(r, gp, 2, true);
+    figures_cat(gp, "set title 'offsets: acne and leaks (grid, Moller-Trumbore)'\nset xrange "
                     "[*:*]\nset xtics auto\nset format x '%%.0e'\nset logscale x\nset xlabel "
                     "'epsilon (scaled: of |P| + extent; fixed: world units)'\nset yrange "
-                    "[5e-8:1e4]\nset format y '%%g'\nset ylabel 'share of secondary rays (0 at "
+                    "[5e-8:1e3]\nset format y '%%g'\nset ylabel 'share of secondary rays (0 at "
                     "1e-7)'\n");
     static const char *const colours[2][2] = {{"#1f77b4", "#d62728"}, {"#6baed6", "#ff9896"}};
     bool first = true;
@@ -133,24 +161,25 @@ static void hc_plot_script(const struct hardcases_result *r, struct figures_text
                 first = false;
             }
     figures_cat(gp, "\nset title 'ns per ray, escape rays (radius 1)'\nunset logscale\n"
-                    "set format x '%%g'\n%sset yrange [0:*]\nset ylabel 'ns per ray (wall)'\n",
-                dist_tics);
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
-        for (int robust = 0; robust < 2; robust++)
-            figures_cat(gp, "%s $esc_%s_%d using 1:3 with linespoints lw 2 dt %d pt %d lc rgb "
-                            "'%s' notitle",
-                        t || robust ? ", \\\n    " : "plot", figures_tracers[t], robust,
-                        robust ? 2 : 1, robust ? 6 : 7, figures_colour(figures_tracers[t]));
-    figures_cat(gp, "\nset title 'extreme rays: slowest chunk of %u, against ordinary rays'\n"
-                    "set xtics ('grid' 0, 'hgrid' 1, 'bih' 2, 'embree' 3, 'embree16' 4)\n"
-                    "set xlabel ''\nset xrange [-0.5:4.5]\nset yrange [0:%g]\nset ylabel "
-                    "'slowest chunk: extreme / ordinary'\n",
-                HARDCASES_CHUNK_EXTREME, HARDCASES_TIME_BOUND * 1.2);
+                    "set format x '%%g'\n");
+    distance_axis(gp);
+    figures_cat(gp, "set yrange [0:*]\nset ylabel 'ns per ray (wall)'\n");
+    escape_series(r, gp, 3, false);
+    figures_cat(gp, "set title 'extreme rays: slowest chunk of %u, against ordinary rays'\n"
+                    "set xtics (",
+                HARDCASES_CHUNK_EXTREME);
+    for (unsigned j = 0, t = 0; j < r->n; j++)
+        if (!strcmp(r->rows[j].family, "extreme") && !r->rows[j].robust) {
+            figures_cat(gp, "%s'%s' %u", t ? ", " : "", r->rows[j].tracer, t);
+            t++;
+        }
+    figures_cat(gp, ")\nset xlabel ''\nset xrange [-0.5:*]\nset yrange [0:*]\nset ylabel "
+                    "'slowest chunk: extreme / ordinary'\n");
     figures_cat(gp, "plot $extreme using 1:($2 == 0 ? $3 : NaN) with points pt 7 ps 1.5 lc rgb "
                     "'#444444' title 'Moller-Trumbore / default', \\\n    $extreme using 1:($2 "
                     "== 1 ? $3 : NaN) with points pt 6 ps 1.5 lw 2 lc rgb '#444444' title "
                     "'watertight / robust', \\\n    %g with lines dt 2 lc rgb '#d62728' title "
-                    "'bound'\nunset multiplot\n",
+                    "'bound (ours)'\nunset multiplot\n",
                 HARDCASES_TIME_BOUND);
 }
 
@@ -236,23 +265,26 @@ static void hc_table(struct report_section *s, const struct hardcases_result *r,
  * shares, a column a distance (the other tracers are in the CSV). */
 static void hc_offset_table(struct report_section *s, const struct hardcases_result *r)
 {
-    static const double dists[] = {0, 10, 100, 1000, 10000};
+    const double *dists = hardcases_offset_distances;
     fprintf(s->f, "**Offsets: acne / leak, share of secondary rays** (grid, Moller-Trumbore; "
                   "the other tracers agree within a few rays, see hardcases.csv)\n\n| epsilon |");
-    for (unsigned d = 0; d < 5; d++)
+    for (unsigned d = 0; d < HARDCASES_NOFFSET; d++)
         fprintf(s->f, " at %g |", dists[d]);
-    fprintf(s->f, "\n|---|---|---|---|---|---|\n");
+    fprintf(s->f, "\n|---|");
+    for (unsigned d = 0; d < HARDCASES_NOFFSET; d++)
+        fprintf(s->f, "---|");
+    fputc('\n', s->f);
     for (unsigned i = 0; i < r->n; i++) {
         const struct hardcases_row *x = &r->rows[i];
         if (strcmp(x->family, "offset") || strcmp(x->tracer, "grid") || x->robust ||
             x->distance != 0)
             continue;
         fprintf(s->f, "| %s %g%s |", x->offset, x->eps,
-                (!strcmp(x->offset, "scaled") && fabs(x->eps - 1e-5) < 1e-9) ||
-                        (!strcmp(x->offset, "fixed") && fabs(x->eps - 1e-4) < 1e-8)
+                (!strcmp(x->offset, "scaled") && x->eps == (double)SHADE_OFFSET_SCALED_EPS) ||
+                        (!strcmp(x->offset, "fixed") && x->eps == (double)SHADE_OFFSET_FIXED_EPS)
                     ? " (default)"
                     : "");
-        for (unsigned d = 0; d < 5; d++)
+        for (unsigned d = 0; d < HARDCASES_NOFFSET; d++)
             for (unsigned j = 0; j < r->n; j++) {
                 const struct hardcases_row *y = &r->rows[j];
                 if (!strcmp(y->family, "offset") && !strcmp(y->tracer, "grid") && !y->robust &&
@@ -262,23 +294,50 @@ static void hc_offset_table(struct report_section *s, const struct hardcases_res
         fputc('\n', s->f);
     }
     fputc('\n', s->f);
+    /* What the shipped defaults do, in words. */
+    fprintf(s->f, "The defaults, acne / leak (scaled %g, fixed %g):", (double)SHADE_OFFSET_SCALED_EPS,
+            (double)SHADE_OFFSET_FIXED_EPS);
+    for (unsigned d = 0; d < HARDCASES_NOFFSET; d++) {
+        const struct hardcases_row *sc = NULL, *fx = NULL;
+        for (unsigned j = 0; j < r->n; j++) {
+            const struct hardcases_row *y = &r->rows[j];
+            if (strcmp(y->family, "offset") || strcmp(y->tracer, "grid") || y->robust ||
+                y->distance != dists[d])
+                continue;
+            if (!strcmp(y->offset, "scaled") && y->eps == (double)SHADE_OFFSET_SCALED_EPS)
+                sc = y;
+            if (!strcmp(y->offset, "fixed") && y->eps == (double)SHADE_OFFSET_FIXED_EPS)
+                fx = y;
+        }
+        if (sc && fx)
+            fprintf(s->f, "%s at %g scaled %.3g / %.3g, fixed %.3g / %.3g", d ? ";" : "",
+                    dists[d], sc->rate, sc->rate2, fx->rate, fx->rate2);
+    }
+    fprintf(s->f, ". The slab is %g beyond the surface: a scaled offset of %g x (|P| + extent) "
+                  "passes it once |P| nears %g / %g, while a fixed offset re-hits its own "
+                  "surface once the float spacing at |P| outgrows it.\n\n",
+            HARDCASES_SLAB_GAP, (double)SHADE_OFFSET_SCALED_EPS, HARDCASES_SLAB_GAP,
+            (double)SHADE_OFFSET_SCALED_EPS);
 }
 
 /* The extreme rays, a line a configuration. */
 static void hc_extreme_table(struct report_section *s, const struct hardcases_result *r)
 {
     fprintf(s->f, "**Extreme rays** (the reference decides %s of them)\n\n| tracer | method | "
-                  "wrong | unclean | ns per ray | slowest chunk of %u | ordinary rays |\n"
-                  "|---|---|---|---|---|---|---|\n",
+                  "wrong | unclean | ns per ray | slowest chunk of %u | ordinary rays: ns per ray, "
+                  "slowest chunk | slowest / slowest |\n|---|---|---|---|---|---|---|---|\n",
             "most", HARDCASES_CHUNK_EXTREME);
     for (unsigned i = 0; i < r->n; i++) {
         const struct hardcases_row *x = &r->rows[i];
         if (strcmp(x->family, "extreme"))
             continue;
-        fprintf(s->f, "| %s | %s | %llu of %llu | %llu | %.0f | %.0f | %.0f |\n", x->tracer,
-                x->method, (unsigned long long)x->failures,
+        fprintf(s->f, "| %s | %s | %llu of %llu | %llu of %llu | %.0f | %.0f | %.0f, %.0f | "
+                      "%.2f |\n",
+                x->tracer, x->method, (unsigned long long)x->failures,
                 (unsigned long long)(x->rays - x->ambiguous), (unsigned long long)x->failures2,
-                x->ns_per_ray, x->worst_chunk_ns_per_ray, x->control_ns_per_ray);
+                (unsigned long long)x->rays2, x->ns_per_ray, x->worst_chunk_ns_per_ray,
+                x->control_ns_per_ray, x->control_worst_chunk_ns_per_ray,
+                x->worst_chunk_ns_per_ray / x->control_worst_chunk_ns_per_ray);
     }
     fputc('\n', s->f);
 }
@@ -286,9 +345,10 @@ static void hc_extreme_table(struct report_section *s, const struct hardcases_re
 static enum err_status hc_report(struct figures_ctx *f, const struct hardcases_result *r,
                                  const struct report_claim *c, unsigned nc, struct err *e)
 {
-    char run_line[640], extra[160];
-    snprintf(extra, sizeof extra, "%u rays a point, %u worker%s, ns per ray measured once",
-             (unsigned)r->rays_escape, r->workers, r->workers == 1 ? "" : "s");
+    char run_line[640], extra[192];
+    snprintf(extra, sizeof extra, "%u rays a point (degenerate: a tenth, a 500th for 100 000 "
+             "triangles), %u worker%s, ns per ray measured once",
+             (unsigned)r->rays_a_point, r->workers, r->workers == 1 ? "" : "s");
     figures_run_line(f, extra, run_line, sizeof run_line);
     struct report_section s;
     enum err_status st = report_begin(&s, f->dir, "hardcases",
@@ -321,10 +381,9 @@ static enum err_status hc_report(struct figures_ctx *f, const struct hardcases_r
     hc_table(&s, r, "degenerate", "Degenerate geometry: wrong; unclean answers, MT / WT", true);
     report_claims(&s, c, nc,
                   "The watertight test shares one intersector among grid, hgrid and bih "
-                  "(tracers/isect.h), so their counts differ only where traversal does. Rays "
-                  "aimed exactly at a vertex or an edge are where Moller-Trumbore loses rays at "
-                  "every distance; a float32 sphere far from the origin is a coarser polyhedron, "
-                  "so fewer random rays land within rounding of an edge there.");
+                  "(tracers/isect.h), so their counts differ only where traversal does. Embree's "
+                  "robust mode, the oracle's stable counterpart, still loses some of the rays "
+                  "aimed exactly at a vertex or an edge (the escape and shared tables).");
     static const char *const files[] = {"hardcases.csv", "hardcases.json", "hardcases.png",
                                         "hardcases.svg"};
     report_files(&s, files, sizeof files / sizeof files[0]);
@@ -346,7 +405,7 @@ enum err_status figures_hardcases(struct figures_ctx *f, struct err *e)
                                "and ns per ray (measured once)");
     st = head ? ERR_OK : nomem(e);
     if (st == ERR_OK) {
-        cJSON_AddNumberToObject(head, "rays_a_point", (double)r.rays_escape);
+        cJSON_AddNumberToObject(head, "rays_a_point", (double)r.rays_a_point);
         cJSON_AddNumberToObject(head, "hardcases_workers", r.workers);
         cJSON_AddNumberToObject(head, "wall_s", r.wall_s);
         st = figures_emit(f, "hardcases", &t, head, e);

@@ -12,7 +12,6 @@
 
 #include "cell/spe.h"
 #include "harness/brute.h"
-#include "harness/figures.h"
 #include "harness/registry.h"
 #include "harness/run.h"
 #include "harness/verify.h"
@@ -79,12 +78,6 @@ static double rng_range(struct procgen_rng *r, double lo, double hi)
     return lo + (hi - lo) * rng_double(r);
 }
 
-/* The distance between float32 values at magnitude x. */
-static double float_step(double x)
-{
-    float f = (float)fabs(x);
-    return (double)nextafterf(f, INFINITY) - (double)f;
-}
 
 static struct ray make_ray(const double o[3], const double d[3], float tmax, enum ray_kind kind)
 {
@@ -175,7 +168,7 @@ static enum err_status mesh_scene(const struct mesh *m, const char *name, struct
         return nomem(e);
     struct material mat = {.ambient = {1, 1, 1}, .diffuse = {0.8f, 0.8f, 0.8f}, .ior = 1.0f,
                            .texture = -1};
-    enum err_status st = scene_add_material(s, &mat, e) == 0 ? ERR_OK : ERR_NOMEM;
+    enum err_status st = scene_add_material(s, &mat, e) >= 0 ? ERR_OK : e->status;
     if (st == ERR_OK)
         st = scene_reserve(s, m->nt, e);
     for (uint32_t i = 0; st == ERR_OK && i < m->nt; i++) {
@@ -320,22 +313,32 @@ struct hc_run {
     struct hit *hits;
 };
 
-/* The ten configurations of a point: every tracer with each method. */
-#define NCONFIGS (2 * FIGURES_NTRACERS)
-
-static const char *method_name(unsigned tracer, bool robust)
+/* The configurations of a point: every registered tracer with each method
+ * (configuration c: tracer c / 2, robust c % 2). */
+static unsigned nconfigs(void)
 {
-    bool embree = tracer >= 3;
-    return embree ? (robust ? "robust" : "default") : robust ? "watertight" : "moller-trumbore";
+    unsigned n;
+    registry_all(&n);
+    return 2 * n;
 }
 
-/* Builds configuration c (tracer c / 2, robust c % 2) over s. */
+static const struct tracer_ops *config_ops(unsigned c)
+{
+    unsigned n;
+    return registry_all(&n)[c / 2];
+}
+
+static const char *method_name(const struct tracer_ops *ops, bool robust)
+{
+    return !ops->on_runtime ? (robust ? "robust" : "default")
+                            : robust ? "watertight" : "moller-trumbore";
+}
+
+/* Builds configuration c over s. */
 static enum err_status config_build(unsigned c, const struct scene *s, const struct tracer_ops **ops,
                                     struct tracer **t, struct err *e)
 {
-    *ops = registry_find(figures_tracers[c / 2]);
-    if (!*ops)
-        return err_set(e, ERR_USAGE, "hardcases: no tracer %s", figures_tracers[c / 2]);
+    *ops = config_ops(c);
     struct tracer_desc d = {.watertight = c % 2 == 1};
     struct build_stats bs;
     return (*ops)->build(s, &d, t, &bs, e);
@@ -376,9 +379,11 @@ static struct hardcases_row row_begin(const char *family, const char *point, uns
     memset(&x, 0, sizeof x);
     x.family = family;
     snprintf(x.point_text, sizeof x.point_text, "%s", point);
-    x.tracer = figures_tracers[c / 2];
+    const struct tracer_ops *ops = config_ops(c);
+    x.tracer = ops->name;
+    x.ours = ops->on_runtime;
     x.robust = c % 2 == 1;
-    x.method = method_name(c / 2, x.robust);
+    x.method = method_name(ops, x.robust);
     x.distance = x.scale = x.eps = NAN;
     x.offset = "";
     x.failure = x.failure2 = "";
@@ -407,19 +412,21 @@ static enum err_status row_push(struct hc_run *run, struct hardcases_row *x, str
         r->cap = cap;
     }
     r->rows[r->n++] = *x;
-    if (run->o->progress)
-        fprintf(stderr, "hardcases: %s %s, %s %s: %llu %s%s%s%s of %llu rays (%llu ambiguous), "
-                        "%.0f ns/ray\n",
-                x->family, x->point_text, x->tracer, x->method,
-                (unsigned long long)x->failures, x->failure, *x->failure2 ? ", " : "",
-                *x->failure2 ? x->failure2 : "", "", (unsigned long long)x->rays,
-                (unsigned long long)x->ambiguous, x->ns_per_ray);
+    if (run->o->progress) {
+        fprintf(stderr, "hardcases: %s %s, %s %s: %llu %s of %llu rays (%llu ambiguous)",
+                x->family, x->point_text, x->tracer, x->method, (unsigned long long)x->failures,
+                x->failure, (unsigned long long)x->rays, (unsigned long long)x->ambiguous);
+        if (*x->failure2)
+            fprintf(stderr, ", %llu %s of %llu", (unsigned long long)x->failures2, x->failure2,
+                    (unsigned long long)x->rays2);
+        fprintf(stderr, ", %.0f ns/ray\n", x->ns_per_ray);
+    }
     return ERR_OK;
 }
 
 /* ---- escape: rays from inside a closed geosphere ------------------------ */
 
-static const double escape_distances[] = {0, 1e2, 1e4, 1.5e5, 1e6};
+const double hardcases_escape_distances[HARDCASES_NESCAPE] = {0, 1e2, 1e4, 1.5e5, 1e6};
 static const double escape_scales[] = {1e-3, 1, 1e3};
 #define GEOSPHERE_LEVELS 4 /* 5120 triangles */
 
@@ -439,13 +446,13 @@ static enum err_status escape_point(struct hc_run *run, double dist, double scal
     double big = fmax(fabs(c[0]), fmax(fabs(c[1]), fabs(c[2]))) + scale;
     char point[96];
     snprintf(point, sizeof point, "distance %g, scale %g", dist, scale);
-    for (unsigned cf = 0; st == ERR_OK && cf < NCONFIGS; cf++) {
+    for (unsigned cf = 0; st == ERR_OK && cf < nconfigs(); cf++) {
         const struct tracer_ops *ops;
         struct tracer *t = NULL;
         struct hardcases_row x = row_begin("escape", point, cf, s);
         x.distance = dist;
         x.scale = scale;
-        x.representable = scale >= HARDCASES_MIN_ULPS * float_step(big);
+        x.representable = scale >= HARDCASES_MIN_ULPS * float_spacing((float)big);
         x.failure = "escapes";
         x.failure2 = "escapes of random rays";
         st = config_build(cf, s, &ops, &t, e);
@@ -486,10 +493,13 @@ static uint32_t owners(const struct mesh *m, uint32_t a, uint32_t b, uint32_t *o
         bool has_a = false, has_b = false;
         for (int j = 0; j < 3; j++)
             has_a |= m->t[i][j] == a, has_b |= m->t[i][j] == b;
-        if (has_a && has_b && n < cap)
-            own[n++] = i;
+        if (has_a && has_b) {
+            if (n < cap)
+                own[n] = i;
+            n++;
+        }
     }
-    return n;
+    return n; /* all of them, even beyond cap */
 }
 
 /* Target a-b (a == b: the vertex a) if it is interior: an edge that two
@@ -499,6 +509,8 @@ static bool add_target(const struct mesh *m, uint32_t a, uint32_t b, struct targ
     memset(out, 0, sizeof *out);
     out->a = a, out->b = b;
     out->nown = owners(m, a, b, out->own, MAX_OWNERS);
+    if (out->nown > MAX_OWNERS)
+        return false; /* more owners than a target holds: not a case these meshes make */
     if (a != b)
         return out->nown == 2;
     for (uint32_t i = 0; i < out->nown; i++)
@@ -510,15 +522,17 @@ static bool add_target(const struct mesh *m, uint32_t a, uint32_t b, struct targ
     return out->nown >= 3;
 }
 
+/* The tilted planes the shared and offset families lie in. */
+static const double shared_normal[3] = {1, 2, 3}, offset_normal[3] = {0.3, 0.9, 0.3};
+
 /* A fan of 64 triangles around a centre vertex, or a regular 32x32 mesh
  * of quads split on their diagonals, in a tilted plane through o; targets:
  * the shared vertices and edges (interior ones). */
 static enum err_status shared_mesh(bool fan, const double o[3], struct mesh *m,
                                    struct target **targets, uint32_t *ntargets, struct err *e)
 {
-    const double nd[3] = {1, 2, 3};
     double n[3], t1[3], t2[3], p[3];
-    plane_basis(nd, n, t1, t2);
+    plane_basis(shared_normal, n, t1, t2);
     const uint32_t N = fan ? 64 : 32;
     bool ok = true;
     if (fan) {
@@ -565,9 +579,8 @@ static enum err_status shared_mesh(bool fan, const double o[3], struct mesh *m,
 static void shared_rays(const struct mesh *m, const struct target *t, uint32_t nt,
                         struct ray *rays, uint32_t *which, uint32_t n, uint64_t seed)
 {
-    const double nd[3] = {1, 2, 3};
     double pn[3], t1[3], t2[3];
-    plane_basis(nd, pn, t1, t2);
+    plane_basis(shared_normal, pn, t1, t2);
     struct procgen_rng r = procgen_rng_make(seed);
     for (uint32_t i = 0; i < n; i++) {
         uint32_t k = procgen_rng_u32(&r) % nt;
@@ -609,7 +622,7 @@ static enum err_status shared_point(struct hc_run *run, bool fan, double dist, s
     char point[96];
     snprintf(point, sizeof point, "%s at distance %g", fan ? "fan of 64" : "mesh of 32x32x2",
              dist);
-    for (unsigned cf = 0; st == ERR_OK && cf < NCONFIGS; cf++) {
+    for (unsigned cf = 0; st == ERR_OK && cf < nconfigs(); cf++) {
         const struct tracer_ops *ops;
         struct tracer *t = NULL;
         struct hardcases_row x = row_begin("shared", point, cf, s);
@@ -644,7 +657,7 @@ static enum err_status shared_point(struct hc_run *run, bool fan, double dist, s
 
 /* ---- offset: acne against leaks ------------------------------------------ */
 
-static const double offset_distances[] = {0, 1e1, 1e2, 1e3, 1e4};
+const double hardcases_offset_distances[HARDCASES_NOFFSET] = {0, 1e1, 1e2, 1e3, 1e4};
 static const struct {
     enum offset_method m;
     float eps;
@@ -655,19 +668,17 @@ static const struct {
     {OFFSET_FIXED, 1e-2f},
 };
 #define NSETTINGS (sizeof offset_settings / sizeof offset_settings[0])
-#define SLAB_GAP 0.01
 #define SLAB_THICKNESS 0.01
 
 /* The surface A (a 2x2 quad, triangles 0 and 1) through c and the slab B
- * (a closed 1x1 box SLAB_GAP above it, SLAB_THICKNESS thick; its near face
+ * (a closed 1x1 box HARDCASES_SLAB_GAP above it, SLAB_THICKNESS thick; its near face
  * is triangles 2 and 3); primary rays from below A toward the slab's
  * footprint. */
 static enum err_status offset_scene(const double c[3], struct mesh *m, struct scene **s,
                                     struct err *e)
 {
-    const double nd[3] = {0.3, 0.9, 0.3};
     double n[3], t1[3], t2[3], p[3];
-    plane_basis(nd, n, t1, t2);
+    plane_basis(offset_normal, n, t1, t2);
     bool ok = true;
     for (int i = 0; ok && i < 4; i++) {
         plane_point(c, t1, t2, n, i & 1 ? 1 : -1, i & 2 ? 1 : -1, 0, p);
@@ -677,7 +688,7 @@ static enum err_status offset_scene(const double c[3], struct mesh *m, struct sc
     uint32_t b = m->nv;
     for (int i = 0; ok && i < 8; i++) {
         plane_point(c, t1, t2, n, i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5,
-                    i & 4 ? SLAB_GAP + SLAB_THICKNESS : SLAB_GAP, p);
+                    i & 4 ? HARDCASES_SLAB_GAP + SLAB_THICKNESS : HARDCASES_SLAB_GAP, p);
         ok = mesh_vertex(m, p);
     }
     /* near face first (triangles 2, 3), then the rest of the box */
@@ -691,9 +702,8 @@ static enum err_status offset_scene(const double c[3], struct mesh *m, struct sc
 
 static void offset_primaries(const double c[3], struct ray *rays, uint32_t n, uint64_t seed)
 {
-    const double nd[3] = {0.3, 0.9, 0.3};
     double pn[3], t1[3], t2[3], o[3], q[3], d[3];
-    plane_basis(nd, pn, t1, t2);
+    plane_basis(offset_normal, pn, t1, t2);
     struct procgen_rng r = procgen_rng_make(seed);
     for (uint32_t i = 0; i < n; i++) {
         plane_point(c, t1, t2, pn, rng_range(&r, -0.3, 0.3), rng_range(&r, -0.3, 0.3), -0.5, o);
@@ -721,10 +731,9 @@ static bool offset_secondary(const struct scene *s, const struct ray *pr, const 
     float pa[3];
     v3_store(pa, p);
     vec3 org = v3_madd(p, ng, -shade_offset_distance(so, extent, pa));
-    const double nd[3] = {0.3, 0.9, 0.3};
     double pn[3], t1[3], t2[3], q[3], dir[3], o[3];
-    plane_basis(nd, pn, t1, t2);
-    plane_point(c, t1, t2, pn, rng_range(r, -0.4, 0.4), rng_range(r, -0.4, 0.4), SLAB_GAP, q);
+    plane_basis(offset_normal, pn, t1, t2);
+    plane_point(c, t1, t2, pn, rng_range(r, -0.4, 0.4), rng_range(r, -0.4, 0.4), HARDCASES_SLAB_GAP, q);
     o[0] = org.x, o[1] = org.y, o[2] = org.z;
     for (int k = 0; k < 3; k++)
         dir[k] = q[k] - o[k];
@@ -748,9 +757,9 @@ static enum err_status offset_point(struct hc_run *run, double dist, struct err 
     float extent = 0;
     if (st == ERR_OK) {
         offset_primaries(c, run->rays, run->nrays, 31 + (uint64_t)dist);
-        extent = v3_len(v3_sub(v3_load(s->bounds_hi), v3_load(s->bounds_lo)));
+        extent = scene_extent(s);
     }
-    for (unsigned cf = 0; st == ERR_OK && cf < NCONFIGS; cf++) {
+    for (unsigned cf = 0; st == ERR_OK && cf < nconfigs(); cf++) {
         const struct tracer_ops *ops;
         struct tracer *t = NULL;
         double ns;
@@ -828,11 +837,12 @@ void hardcases_extreme_rays(uint64_t seed, struct ray *rays, bool *in_plane, uin
     for (uint32_t i = 0; i < n; i++) {
         float o[3], d[3];
         bool plane = false;
+        unsigned where = procgen_rng_u32(&r) % 5;
         for (int k = 0; k < 3; k++) {
-            switch (i % 5) {
+            switch (where) {
             case 0: o[k] = -1.0f + (float)(procgen_rng_u32(&r) % 33) / 16.0f; break;  /* cell walls */
-            case 1: o[k] = procgen_rng_u32(&r) % 2 ? 1.0f : -1.0f; break;             /* grid boundary */
-            case 2: o[k] = -1.0f + (float)(procgen_rng_u32(&r) % 257) / 128.0f; break; /* sub-grid walls */
+            case 1: o[k] = procgen_rng_u32(&r) % 2 ? 1.0f : -1.0f; break;             /* grid box */
+            case 2: o[k] = -1.0f + (float)(procgen_rng_u32(&r) % 257) / 128.0f; break; /* sub-cells */
             default: o[k] = procgen_rng_range(&r, -0.9f, 0.9f); break;
             }
             d[k] = odd[procgen_rng_u32(&r) % (sizeof odd / sizeof odd[0])];
@@ -845,19 +855,17 @@ void hardcases_extreme_rays(uint64_t seed, struct ray *rays, bool *in_plane, uin
             if (d[0] == 0.0f && d[1] == 0.0f)
                 d[0] = 1.0f;
             plane = true;
-        } else if (i % 10 == 8) { /* grazing the inner triangle */
-            o[2] = 1e-6f;
-            d[0] = 1.0f, d[1] = 0.37f, d[2] = -1e-7f;
+        } else if (i % 10 == 8) { /* grazing the inner triangle: z = 0 at t = 1, x = 0.1 */
+            o[0] = -0.9f, o[1] = procgen_rng_range(&r, -0.45f, 0.0f), o[2] = 1e-7f;
+            d[0] = 1.0f, d[1] = procgen_rng_range(&r, -0.01f, 0.01f), d[2] = -1e-7f;
             plane = true;
         } else if (i % 10 == 7) { /* not a ray: NaN or Inf in the origin or the direction */
             float *v = procgen_rng_u32(&r) % 2 ? o : d;
             v[procgen_rng_u32(&r) % 3] = bad[procgen_rng_u32(&r) % 3];
         }
+        /* make_ray rounds through double exactly: -0, denormals, NaN and Inf stay. */
         const double od[3] = {o[0], o[1], o[2]}, dd[3] = {d[0], d[1], d[2]};
         rays[i] = make_ray(od, dd, INFINITY, i % 7 == 6 ? RAY_SHADOW : RAY_PRIMARY);
-        for (int k = 0; k < 3; k++) /* exact: make_ray rounds doubles of floats exactly, but
-                                       keeps -0 and denormals only through the float */
-            rays[i].org[k] = o[k], rays[i].dir[k] = d[k];
         if (in_plane)
             in_plane[i] = plane;
     }
@@ -937,21 +945,20 @@ static enum err_status reference_point(struct hc_run *run, const char *family, c
     struct brute_expect *x = NULL;
     struct hit *hits = malloc(((size_t)n + nc) * sizeof *hits);
     enum err_status st = hits ? reference_answers(s, rays, skip, n, &x, e) : nomem(e);
-    for (unsigned cf = 0; st == ERR_OK && cf < NCONFIGS; cf++) {
+    for (unsigned cf = 0; st == ERR_OK && cf < nconfigs(); cf++) {
         const struct tracer_ops *ops;
         struct tracer *t = NULL;
         struct hardcases_row row = row_begin(family, point, cf, s);
         row.failure = "wrong";
         row.failure2 = "unclean";
+        row.rays2 = n; /* cleanliness is checked on every ray */
         st = config_build(cf, s, &ops, &t, e);
         if (st == ERR_OK)
             st = trace_chunks(run, ops, t, s, rays, hits, n, nc ? HARDCASES_CHUNK_EXTREME : CHUNK,
-                              &row.ns_per_ray, &row.worst_chunk_ns_per_ray, e);
+                              &row.ns_per_ray, nc ? &row.worst_chunk_ns_per_ray : NULL, e);
         if (st == ERR_OK && nc)
             st = trace_chunks(run, ops, t, s, control, hits + n, nc, HARDCASES_CHUNK_EXTREME,
                               &row.control_ns_per_ray, &row.control_worst_chunk_ns_per_ray, e);
-        if (!nc)
-            row.worst_chunk_ns_per_ray = NAN;
         if (t)
             ops->destroy(t);
         row.rays = n;
@@ -984,7 +991,8 @@ static enum err_status extreme_point(struct hc_run *run, struct err *e)
     return st;
 }
 
-/* The degenerate scenes, all inside the closed box [-1, 1]^3. */
+/* The degenerate scenes: inside the closed box [-1, 1]^3, but the sphere at
+ * scale 1e-7, which stands alone. */
 enum degenerate { DEG_ZERO_AREA, DEG_SPANNING, DEG_OVERLAP, DEG_TINY, DEG_COUNT };
 static const char *const degenerate_names[DEG_COUNT] = {
     "1000 zero-area and 1000 needle triangles", "one triangle spanning the grid",
@@ -1081,22 +1089,22 @@ enum err_status hardcases_run(const struct hardcases_opts *o, struct hardcases_r
     memset(r, 0, sizeof *r);
     r->workers = o->workers ? o->workers : spe_default_workers();
     struct hc_run run = {o, r, o->quick ? RAYS_QUICK : RAYS_FULL, NULL, NULL};
-    r->rays_escape = r->rays_shared = r->rays_offset = r->rays_extreme = run.nrays;
+    r->rays_a_point = run.nrays;
     run.rays = malloc((size_t)run.nrays * sizeof *run.rays);
     run.hits = malloc((size_t)run.nrays * sizeof *run.hits);
     double t0 = run_now_ms();
     enum err_status st = run.rays && run.hits ? ERR_OK : nomem(e);
-    for (unsigned d = 0; st == ERR_OK && d < sizeof escape_distances / sizeof *escape_distances;
+    for (unsigned d = 0; st == ERR_OK && d < HARDCASES_NESCAPE;
          d++)
         for (unsigned k = 0; st == ERR_OK && k < sizeof escape_scales / sizeof *escape_scales;
              k++)
-            st = escape_point(&run, escape_distances[d], escape_scales[k], e);
+            st = escape_point(&run, hardcases_escape_distances[d], escape_scales[k], e);
     for (int fan = 1; st == ERR_OK && fan >= 0; fan--)
         for (int far = 0; st == ERR_OK && far < 2; far++)
             st = shared_point(&run, fan, far ? 1e4 : 0, e);
-    for (unsigned d = 0; st == ERR_OK && d < sizeof offset_distances / sizeof *offset_distances;
+    for (unsigned d = 0; st == ERR_OK && d < HARDCASES_NOFFSET;
          d++)
-        st = offset_point(&run, offset_distances[d], e);
+        st = offset_point(&run, hardcases_offset_distances[d], e);
     if (st == ERR_OK)
         st = extreme_point(&run, e);
     for (unsigned k = 0; st == ERR_OK && k < DEG_COUNT; k++)

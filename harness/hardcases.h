@@ -11,7 +11,8 @@
  *   escape      rays from inside a closed geosphere (shared vertices) at
  *               distances 0 .. 1e6 from the origin and scales 1e-3 .. 1e3,
  *               a third aimed exactly at a vertex or an edge; failure: no
- *               hit (and, counted apart, no hit of a random-direction ray). A point whose sphere float32 cannot hold
+ *               hit (and, counted apart, no hit of a random-direction
+ *               ray). A point whose sphere float32 cannot hold
  *               (radius under HARDCASES_MIN_ULPS of the centre's spacing) is
  *               run and marked not representable.
  *   shared      rays aimed exactly at interior vertices and edges of a fan
@@ -65,17 +66,20 @@ struct hardcases_opts {
 
 struct hardcases_row {
     const char *family, *point, *tracer, *method;
+    bool ours;                /* grid, hgrid or bih (not an Embree reference) */
     bool robust;              /* watertight test, or Embree's robust mode */
     double distance, scale;   /* the point's placement (NaN where it has none) */
     const char *offset;       /* offset: scaled or fixed ("" otherwise) */
     double eps;               /* offset: its epsilon (NaN otherwise) */
     bool representable;       /* escape: float32 holds the sphere (else true) */
     uint64_t triangles, degenerate_triangles; /* of the point's scene (zero area in float32) */
-    uint64_t rays, ambiguous; /* ambiguous: the reference cannot decide; not in the rates */
+    uint64_t rays, ambiguous; /* ambiguous: the reference cannot decide (offset: the primary
+                                 ray missed the surface); not in the rates */
     const char *failure, *failure2; /* what failures and failures2 count */
     uint64_t failures, failures2;
     uint64_t rays2;           /* the rays failures2 is counted over (escape: the random-direction
-                                 ones; elsewhere rays - ambiguous) */
+                                 ones; extreme, degenerate: every ray; elsewhere rays -
+                                 ambiguous) */
     double rate, rate2;       /* failures / (rays - ambiguous), failures2 / rays2 */
     double ns_per_ray;        /* trace wall time / rays */
     double worst_chunk_ns_per_ray; /* extreme: the slowest chunk of rays (NaN otherwise) */
@@ -88,9 +92,19 @@ struct hardcases_result {
     struct hardcases_row *rows;
     unsigned n, cap;
     unsigned workers;
-    uint64_t rays_escape, rays_shared, rays_offset, rays_extreme; /* rays a point */
+    uint64_t rays_a_point; /* of every family but degenerate (a tenth, a 500th with 100 000
+                              triangles: its reference tests every triangle a ray) */
     double wall_s;
 };
+
+/* The escape family's distances and the offset family's (the plot places
+ * points by them). */
+#define HARDCASES_NESCAPE 5
+extern const double hardcases_escape_distances[HARDCASES_NESCAPE];
+#define HARDCASES_NOFFSET 5
+/* The offset family's gap between the surface and the slab beyond it. */
+#define HARDCASES_SLAB_GAP 0.01
+extern const double hardcases_offset_distances[HARDCASES_NOFFSET];
 
 /* Runs every family. */
 enum err_status hardcases_run(const struct hardcases_opts *o, struct hardcases_result *r,

@@ -45,7 +45,7 @@ enum err_status cmd_hardcases(const struct cli *c, struct err *e)
         }
         cJSON_AddStringToObject(j, "command", "hardcases");
         cJSON_AddNumberToObject(j, "workers", r.workers);
-        cJSON_AddNumberToObject(j, "rays_a_point", (double)r.rays_escape);
+        cJSON_AddNumberToObject(j, "rays_a_point", (double)r.rays_a_point);
         cJSON_AddNumberToObject(j, "wall_s", r.wall_s);
         cJSON_AddStringToObject(j, "ns_per_ray",
                                 "each trace's wall time over its rays, on the run's workers, "

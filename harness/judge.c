@@ -1336,18 +1336,27 @@ unsigned judge_accuracy(const struct accuracy_row *rows, unsigned n, struct repo
 
 /* ---- Hard cases ---- */
 
-static bool hc_ours(const struct hardcases_row *r) { return strncmp(r->tracer, "embree", 6) != 0; }
-
-/* The rows of one family and method, of our tracers or Embree's (and only
- * representable points, if asked), summed: failures of both kinds, rays,
- * rows, and the tracers with any failure (names, once each). */
+/* The rows of one family and method (robust: 0 or 1, -1 for both), of our
+ * tracers or Embree's (and only representable points, if asked), summed:
+ * failures of both kinds and the rays each is counted over, rows, and the
+ * tracers seen and those with any failure (by name, each once). */
+#define HC_MAX_TRACERS 8
 struct hc_sum {
-    uint64_t fail, fail2, rays;
-    unsigned rows, bad_rows, bad_tracers;
-    char bad[96];
+    uint64_t fail, fail2, rays, rays2;
+    unsigned rows, bad_rows, ntracers, nbad;
+    const char *tracers[HC_MAX_TRACERS], *bad[HC_MAX_TRACERS];
 };
 
-/* robust: 0 or 1 for that method, -1 for both. */
+/* Adds name to list (of n) unless it is there. */
+static void hc_add_name(const char **list, unsigned *n, const char *name)
+{
+    for (unsigned i = 0; i < *n; i++)
+        if (!strcmp(list[i], name))
+            return;
+    if (*n < HC_MAX_TRACERS)
+        list[(*n)++] = name;
+}
+
 static struct hc_sum hc_sum(const struct hardcases_row *rows, unsigned n, const char *family,
                             int robust, bool ours, bool representable_only)
 {
@@ -1355,22 +1364,28 @@ static struct hc_sum hc_sum(const struct hardcases_row *rows, unsigned n, const 
     for (unsigned i = 0; i < n; i++) {
         const struct hardcases_row *r = &rows[i];
         if (strcmp(r->family, family) != 0 || (robust >= 0 && r->robust != (robust == 1)) ||
-            hc_ours(r) != ours || (representable_only && !r->representable))
+            r->ours != ours || (representable_only && !r->representable))
             continue;
         x.rows++;
         x.fail += r->failures;
         x.fail2 += r->failures2;
         x.rays += r->rays - r->ambiguous;
+        x.rays2 += r->rays2;
+        hc_add_name(x.tracers, &x.ntracers, r->tracer);
         if (r->failures || r->failures2) {
             x.bad_rows++;
-            if (!strstr(x.bad, r->tracer)) {
-                x.bad_tracers++;
-                size_t k = strlen(x.bad);
-                snprintf(x.bad + k, sizeof x.bad - k, "%s%s", k ? ", " : "", r->tracer);
-            }
+            hc_add_name(x.bad, &x.nbad, r->tracer);
         }
     }
     return x;
+}
+
+/* The names of list, comma-separated, into out. */
+static void hc_names(const char *const *list, unsigned n, char *out, size_t size)
+{
+    out[0] = '\0';
+    for (unsigned i = 0, k = 0; i < n && k < size; i++)
+        k += (size_t)snprintf(out + k, size - k, "%s%s", i ? ", " : "", list[i]);
 }
 
 /* Holds if no row of ours fails; partly if some tracer of ours never does;
@@ -1387,14 +1402,17 @@ static void hc_none_fail(struct report_claim *x, const struct hardcases_row *row
     const struct hardcases_row *f = rows;
     while (strcmp(f->family, family) != 0)
         f++; /* o.rows > 0: one is there */
+    char bad[96];
+    hc_names(o.bad, o.nbad, bad, sizeof bad);
     say(x->measured, sizeof x->measured,
-        "grid, hgrid, bih: %llu %s, %llu %s, over %llu decided rays in %u rows%s%s; Embree (%s): "
-        "%llu and %llu over %llu",
-        (unsigned long long)o.fail, f->failure, (unsigned long long)o.fail2, f->failure2,
-        (unsigned long long)o.rays, o.rows, o.bad[0] ? "; failing: " : "", o.bad,
+        "grid, hgrid, bih: %llu %s of %llu decided rays, %llu %s of %llu, in %u rows%s%s; "
+        "Embree (%s): %llu and %llu",
+        (unsigned long long)o.fail, f->failure, (unsigned long long)o.rays,
+        (unsigned long long)o.fail2, f->failure2, (unsigned long long)o.rays2, o.rows,
+        o.nbad ? "; failing: " : "", bad,
         robust < 0 ? "both modes" : robust ? "robust" : "default", (unsigned long long)m.fail,
-        (unsigned long long)m.fail2, (unsigned long long)m.rays);
-    decide(x, exact_test(o.bad_rows == 0), exact_test(o.bad_tracers < 3), false, 0);
+        (unsigned long long)m.fail2);
+    decide(x, exact_test(o.bad_rows == 0), exact_test(o.nbad < o.ntracers), false, 0);
 }
 
 /* Moller-Trumbore's escapes of random-direction rays at distance 0 and at
@@ -1408,7 +1426,7 @@ static void hc_grows(struct report_claim *x, const struct hardcases_row *rows, u
     size_t len = 0;
     for (unsigned i = 0; i < n; i++) {
         const struct hardcases_row *near = &rows[i];
-        if (strcmp(near->family, "escape") || near->robust || !hc_ours(near) ||
+        if (strcmp(near->family, "escape") || near->robust || !near->ours ||
             near->distance != 0)
             continue;
         const struct hardcases_row *far = NULL;
@@ -1459,13 +1477,19 @@ static void hc_grows(struct report_claim *x, const struct hardcases_row *rows, u
         return;
     double a0 = (double)(g0->failures - g0->failures2) / (double)(g0->rays - g0->rays2),
            a1 = (double)(g1->failures - g1->failures2) / (double)(g1->rays - g1->rays2);
-    say(x->mechanism, sizeof x->mechanism,
-        "counted, not timed: our Moller-Trumbore loses %llu and %llu random rays at 0 and %g "
-        "(radius 1); its escapes are the rays aimed exactly at a vertex or an edge, %.2f %% of "
-        "them at 0 and %.2f %% at %g, fewer where float32 rounds the aimed-at point off the "
-        "edge. Embree's default test does lose more random rays far away: %.1e at 0, %.1e at %g",
-        (unsigned long long)g0->failures2, (unsigned long long)g1->failures2, g1->distance,
-        100 * a0, 100 * a1, g1->distance, e0->rate2, e1->rate2, e1->distance);
+    size_t k = (size_t)snprintf(x->mechanism, sizeof x->mechanism,
+                                "counted, not timed: the grid's Moller-Trumbore loses %llu and "
+                                "%llu random rays at 0 and %g (radius 1), and %.2f %% and %.2f "
+                                "%% of the rays aimed exactly at a vertex or an edge",
+                                (unsigned long long)g0->failures2,
+                                (unsigned long long)g1->failures2, g1->distance, 100 * a0,
+                                100 * a1);
+    if (k < sizeof x->mechanism)
+        snprintf(x->mechanism + k, sizeof x->mechanism - k,
+                 "; Embree's default test loses %s random rays far away (%.1e at 0, %.1e at "
+                 "%g)",
+                 e1->rate2 > e0->rate2 ? "more" : "no more", e0->rate2, e1->rate2,
+                 e1->distance);
 }
 
 /* At each distance and configuration, every fixed epsilon's (acne, leak)
@@ -1515,7 +1539,7 @@ static void hc_bounded(struct report_claim *x, const struct hardcases_row *rows,
     const char *who = "";
     for (unsigned i = 0; i < n; i++) {
         const struct hardcases_row *r = &rows[i];
-        if (strcmp(r->family, "extreme") || !(r->control_worst_chunk_ns_per_ray > 0))
+        if (strcmp(r->family, "extreme") || !r->ours || !(r->control_worst_chunk_ns_per_ray > 0))
             continue;
         double q = r->worst_chunk_ns_per_ray / r->control_worst_chunk_ns_per_ray;
         if (q > worst)
@@ -1556,14 +1580,15 @@ unsigned judge_hardcases(const struct hardcases_row *rows, unsigned n, struct re
               "tracer of ours and scale: holds if higher in every pair; partly if in some");
     hc_grows(x, rows, n);
     x = claim(c, &k, "the scaled offset has less acne than the fixed one at equal leak",
-              "each fixed epsilon's (acne rate, leak rate) at each distance against the scaled "
-              "epsilons' there, same tracer and method: holds if a scaled one has no more of "
-              "either everywhere and less of one somewhere; partly if at half the points");
+              "the sweeps against each other: each fixed epsilon's (acne rate, leak rate) at "
+              "each distance, tracer and method against the scaled epsilons' there: holds if "
+              "for every one a scaled epsilon has no more acne and no more leaks, and for some "
+              "one less; partly if for half of them");
     hc_offsets(x, rows, n);
     x = claim(c, &k, "(ours) extreme rays end in bounded time",
               "ns per ray of the slowest chunk of extreme rays over the slowest chunk of as many "
-              "ordinary rays on the same scene, every tracer and method: holds if <= %.0fx; "
-              "partly if <= %.0fx",
+              "ordinary rays on the same scene, grid, hgrid and bih with both methods (one "
+              "measurement each): holds if <= %.0fx; partly if <= %.0fx",
               HARDCASES_TIME_BOUND, 2 * HARDCASES_TIME_BOUND);
     hc_bounded(x, rows, n);
     for (int robust = 0; robust < 2; robust++) {

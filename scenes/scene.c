@@ -388,6 +388,11 @@ enum err_status scene_default_light(struct scene *s, struct err *e)
     return scene_add_light(s, p, color, 0, e);
 }
 
+float scene_extent(const struct scene *s)
+{
+    return v3_len(v3_sub(v3_load(s->bounds_hi), v3_load(s->bounds_lo)));
+}
+
 uint64_t scene_bytes(const struct scene *s)
 {
     uint64_t b = sizeof *s + (uint64_t)s->ntris * (sizeof *s->tris + sizeof *s->shading) +

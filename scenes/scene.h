@@ -209,6 +209,10 @@ enum err_status scene_default_camera(struct scene *s, struct err *e);
 enum err_status scene_default_light(struct scene *s, struct err *e);
 
 /* Bytes of main memory the scene occupies. */
+/* The diagonal of the scene's bounds (after scene_finalize): the scale the
+ * scaled secondary-ray offset adds to |P|. */
+float scene_extent(const struct scene *s);
+
 uint64_t scene_bytes(const struct scene *s);
 
 /* A 64-bit hash of every byte that describes the scene (determinism tests). */

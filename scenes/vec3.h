@@ -42,6 +42,13 @@ static inline vec3 v3_max(vec3 a, vec3 b)
 }
 static inline float v3_maxc(vec3 a) { return fmaxf(a.x, fmaxf(a.y, a.z)); }
 static inline float v3_get(vec3 a, int axis) { return axis == 0 ? a.x : axis == 1 ? a.y : a.z; }
+/* The distance from |x| to the next float32 up: the spacing of floats there. */
+static inline double float_spacing(float x)
+{
+    float a = fabsf(x);
+    return (double)nextafterf(a, INFINITY) - (double)a;
+}
+
 static inline int v3_finite(vec3 a) { return isfinite(a.x) && isfinite(a.y) && isfinite(a.z); }
 
 #endif

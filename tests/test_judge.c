@@ -2418,6 +2418,7 @@ static struct hardcases_row hc_row(const char *family, double distance, double s
     r.family = family;
     r.point = "p";
     r.tracer = tracers[tracer];
+    r.ours = tracer < 3;
     r.method = robust ? "watertight" : "moller-trumbore";
     r.robust = robust;
     r.distance = distance;
@@ -2504,6 +2505,25 @@ Test(judge_hardcases, one_watertight_escape_or_a_slow_chunk_fails_its_claim)
             rows[i].worst_chunk_ns_per_ray = 2500; /* 25x */
     nc = judge_hardcases(rows, n, c);
     VERDICT(pick(c, nc, 4, "bounded time"), REPORT_NOT);
+}
+
+/* hgrid failing first must not hide grid failing later (names are whole
+ * names, not substrings): with all three failing the claim does not hold. */
+Test(judge_hardcases, every_failing_tracer_is_counted_by_its_whole_name)
+{
+    struct hardcases_row rows[128];
+    unsigned n = hc_table(rows);
+    for (unsigned i = 0; i < n; i++) {
+        struct hardcases_row *r = &rows[i];
+        if (!strcmp(r->family, "shared") && r->robust && r->ours && strcmp(r->tracer, "grid"))
+            r->failures = 1;
+    }
+    rows[n++] = hc_row("shared", 1e4, NAN, 0, true, 1, 0); /* grid fails after hgrid */
+    struct report_claim c[JUDGE_MAX_CLAIMS];
+    unsigned nc = judge_hardcases(rows, n, c);
+    const struct report_claim *x = pick(c, nc, 1, "slips through");
+    VERDICT(x, REPORT_NOT);
+    SAYS(x, "failing: hgrid, bih, grid");
 }
 
 Test(judge_hardcases, unrepresentable_points_are_left_out_and_no_rows_are_unmeasured)

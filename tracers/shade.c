@@ -51,7 +51,7 @@ void shade_scene_init(struct shade_scene *sc, const struct scene *s, uint32_t wi
     sc->effects = s->effects & ~opts->effects_off;
     memcpy(sc->ambient, s->ambient, sizeof sc->ambient);
     memcpy(sc->background, s->background, sizeof sc->background);
-    sc->extent = v3_len(v3_sub(v3_load(s->bounds_hi), v3_load(s->bounds_lo)));
+    sc->extent = scene_extent(s);
     sc->width = width;
     sc->height = height;
     sc->ntris = s->ntris;

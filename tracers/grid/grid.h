@@ -122,6 +122,15 @@ double grid_coord_step(const struct grid_params *p);
  * a sphere 1e-3 wide at distance 100). */
 float grid_pad_floor(const struct grid_params *p);
 
+/* How far a cell of width size is padded in insertion and in its box code
+ * (an hgrid sub-cell: by its top cell's): GRID_CELL_PAD of it, or
+ * pad_floor where that is more. */
+static inline float grid_cell_pad(float size, float pad_floor)
+{
+    float pad = GRID_CELL_PAD * size;
+    return pad > pad_floor ? pad : pad_floor;
+}
+
 /* Builds a grid over s (host side, "PPU"); records its phases in stats
  * (may be NULL). */
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,

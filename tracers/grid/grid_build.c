@@ -20,9 +20,10 @@
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 
-/* Boxes are padded by GRID_CELL_PAD of a cell so that rounding in the DDA
- * (entry cell, accumulated boundary distances) never misses a triangle. */
-#define CELL_PAD GRID_CELL_PAD
+/* Boxes are padded (grid_cell_pad: GRID_CELL_PAD of a cell, at least
+ * grid_pad_floor) so that rounding in the DDA (entry cell, accumulated
+ * boundary distances) never misses a triangle. */
+
 /* The grid box is padded by this fraction of the scene's largest extent. */
 #define BOX_PAD 1e-5
 /* No axis of the grid box is thinner than this fraction of the largest. */
@@ -119,7 +120,7 @@ double grid_coord_step(const struct grid_params *p)
     float mag = 0;
     for (int a = 0; a < 3; a++)
         mag = fmaxf(mag, fmaxf(fabsf(p->lo[a]), fabsf(p->hi[a])));
-    return (double)nextafterf(mag, INFINITY) - (double)mag;
+    return float_spacing(mag);
 }
 
 float grid_pad_floor(const struct grid_params *p)
@@ -219,7 +220,7 @@ uint32_t grid_box_code(const struct grid_packet *p, uint32_t npackets, bool wate
      * to the cell below, as it would anyway). */
     double clo[3], chi[3];
     for (int a = 0; a < 3; a++) {
-        double pad = (double)fmaxf(GRID_CELL_PAD * size[a], pad_floor);
+        double pad = (double)grid_cell_pad(size[a], pad_floor);
         clo[a] = (double)lo[a] - pad;
         chi[a] = (double)lo[a] + (double)size[a] + pad;
     }
@@ -339,7 +340,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     struct refs refs = {0};
     vec3 cs = v3_load(g->p.cell_size);
     const float pad_floor = grid_pad_floor(&g->p);
-    vec3 cell_pad = v3_max(v3_scale(cs, CELL_PAD), v3(pad_floor, pad_floor, pad_floor));
+    vec3 cell_pad = v3(grid_cell_pad(cs.x, pad_floor), grid_cell_pad(cs.y, pad_floor),
+                       grid_cell_pad(cs.z, pad_floor));
     vec3 half = v3_add(v3_scale(cs, 0.5f), cell_pad);
     for (uint32_t t = 0; t < s->ntris; t++) {
         const struct scene_tri *tri = &s->tris[t];

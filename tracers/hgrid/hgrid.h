@@ -82,6 +82,8 @@ struct hgrid {
     uint64_t nsubcells, nsubpackets, subrefs;
     uint32_t nsubgrids;          /* top cells with a sub-grid */
     uint32_t nonempty;
+    bool too_fine;               /* sub-cells would be narrower than GRID_MIN_CELL_STEPS float
+                                    steps: no cell got a sub-grid */
 };
 
 /* Builds the hierarchy over s (host side); records its phases in stats

@@ -66,7 +66,7 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
      * a sub-cell too. */
     float pad[3], pad_floor = grid_pad_floor(gp);
     for (int a = 0; a < 3; a++)
-        pad[a] = fmaxf(GRID_CELL_PAD * gp->cell_size[a], pad_floor);
+        pad[a] = grid_cell_pad(gp->cell_size[a], pad_floor);
     uint32_t rx = (uint32_t)gp->res[0], ry = (uint32_t)gp->res[1];
     uint32_t cx = c % rx, cy = (c / rx) % ry, cz = c / (rx * ry);
     float lo[3], cs[3];
@@ -187,6 +187,7 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
     bool subgrids = true;
     for (int a = 0; a < 3; a++)
         subgrids &= (double)g->p.cell_size[a] / HGRID_SUB >= GRID_MIN_CELL_STEPS * step;
+    h->too_fine = !subgrids;
     uint32_t r = 0;
     for (uint32_t c = 0; ok && c < ncells; c++) {
         if (c % HGRID_RANK_BLOCK == 0)

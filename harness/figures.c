@@ -64,9 +64,9 @@ static const struct figure figures[] = {
     {"ablations", "Ablations: micro-cache, loop unrolling, direct secondary intersection",
      figures_ablations, 24, 290},
     {"accuracy", "Accuracy versus time: image error and render time over depth",
-     figures_accuracy, 33, 105},
+     figures_accuracy, 48, 160},
     {"hardcases", "Hard cases: escapes, shared edges, offsets, extreme rays, degenerate geometry",
-     figures_hardcases, 12, 200},
+     figures_hardcases, 14, 220},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 

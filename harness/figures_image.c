@@ -739,7 +739,10 @@ static const char *const acc_tracers[3] = {"grid", "hgrid", "bih"};
 
 static unsigned tracer_index(const char *tracer)
 {
-    return tracer[0] == 'g' ? 0 : tracer[0] == 'h' ? 1 : 2;
+    unsigned t = 0;
+    while (t + 1 < 3 && strcmp(acc_tracers[t], tracer))
+        t++;
+    return t;
 }
 
 static void acc_teardown(struct acc_scene *s)
@@ -1156,12 +1159,12 @@ static void acc_why_costs(const struct acc_state *a, struct figures_text *why)
         figures_cat(why, "; at depth 9 every ray takes %s the time for %+.2f dB, ",
                     est_text(&rows[V_ALLRAYS].time_vs_base, 2, "x", t, sizeof t),
                     rows[V_ALLRAYS].psnr_gain_db);
-        figures_cat(why, "the watertight test %s for %+.2f dB (hgrid %s, bih ",
+        char th[96], tb[96];
+        figures_cat(why, "the watertight test %s for %+.2f dB (hgrid %s, bih %s). ",
                     est_text(&rows[V_WATERTIGHT].time_vs_base, 2, "x", t, sizeof t),
                     rows[V_WATERTIGHT].psnr_gain_db,
-                    est_text(&rows[V_HGRID_WATERTIGHT].time_vs_base, 2, "x", t, sizeof t));
-        figures_cat(why, "%s). ", est_text(&rows[V_BIH_WATERTIGHT].time_vs_base, 2, "x", t,
-                                          sizeof t));
+                    est_text(&rows[V_HGRID_WATERTIGHT].time_vs_base, 2, "x", th, sizeof th),
+                    est_text(&rows[V_BIH_WATERTIGHT].time_vs_base, 2, "x", tb, sizeof tb));
     }
 }
 

@@ -23,8 +23,8 @@ static bool ray_box_range(const double o[3], const double d[3], const struct sce
 {
     double t0 = tmin, t1 = tmax;
     for (int k = 0; k < 3; k++) {
-        double lo = fmin(t->v[0][k], fmin(t->v[1][k], t->v[2][k])) - tol,
-               hi = fmax(t->v[0][k], fmax(t->v[1][k], t->v[2][k])) + tol;
+        double v0 = (double)t->v[0][k], v1 = (double)t->v[1][k], v2 = (double)t->v[2][k];
+        double lo = fmin(v0, fmin(v1, v2)) - tol, hi = fmax(v0, fmax(v1, v2)) + tol;
         if (d[k] == 0) {
             if (o[k] < lo || o[k] > hi)
                 return false;
@@ -44,14 +44,14 @@ struct brute_expect brute_nearest(const struct scene *s, const struct ray *r)
     struct brute_expect x = {{.t = INFINITY, .prim = HIT_NONE}, false};
     double o[3], d[3];
     for (int k = 0; k < 3; k++) {
-        o[k] = r->org[k];
-        d[k] = r->dir[k];
+        o[k] = (double)r->org[k];
+        d[k] = (double)r->dir[k];
     }
     double dl = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     if (!(dl > 0) || !isfinite(dl) || !isfinite(o[0] + o[1] + o[2]))
         return x; /* not a ray: a miss */
-    double tmin = r->tmin, tmax = r->tmax;
-    double t_def = INFINITY, t_def2 = INFINITY, t_pos = INFINITY, tol_def = 0;
+    double tmin = (double)r->tmin, tmax = (double)r->tmax;
+    double t_def = HUGE_VAL, t_def2 = HUGE_VAL, t_pos = HUGE_VAL, tol_def = 0;
     uint32_t p_def = HIT_NONE;
     bool possible = false;
     for (uint32_t i = 0; i < s->ntris; i++) {
@@ -64,7 +64,7 @@ struct brute_expect brute_nearest(const struct scene *s, const struct ray *r)
          * error scales with them, not with the coordinates. */
         double scale = 0;
         for (int k = 0; k < 3; k++) {
-            v0[k] = tri->v[0][k];
+            v0[k] = (double)tri->v[0][k];
             e1[k] = (double)tri->v[1][k] - v0[k];
             e2[k] = (double)tri->v[2][k] - v0[k];
             tv[k] = o[k] - v0[k];

@@ -292,12 +292,12 @@ void hardcases_inside_rays(const struct scene *s, const double centre[3], double
             unsigned j = procgen_rng_u32(&r) % 3;
             double u = i % 2 ? 0.0 : rng_double(&r);
             for (int k = 0; k < 3; k++) {
-                double a = t->v[j][k], b = t->v[(j + 1) % 3][k];
+                double a = (double)t->v[j][k], b = (double)t->v[(j + 1) % 3][k];
                 d[k] = a + u * (b - a) - (double)(float)o[k];
             }
         } else {
             vec3 u = procgen_rng_unit(&r);
-            d[0] = u.x, d[1] = u.y, d[2] = u.z;
+            d[0] = (double)u.x, d[1] = (double)u.y, d[2] = (double)u.z;
         }
         rays[i] = make_ray(o, d, INFINITY, RAY_PRIMARY);
     }
@@ -384,11 +384,12 @@ static struct hardcases_row row_begin(const char *family, const char *point, uns
     x.ours = ops->on_runtime;
     x.robust = c % 2 == 1;
     x.method = method_name(ops, x.robust);
-    x.distance = x.scale = x.eps = NAN;
+    x.distance = x.scale = x.eps = (double)NAN;
     x.offset = "";
     x.failure = x.failure2 = "";
     x.representable = true;
-    x.worst_chunk_ns_per_ray = x.control_ns_per_ray = x.control_worst_chunk_ns_per_ray = NAN;
+    x.worst_chunk_ns_per_ray = x.control_ns_per_ray = x.control_worst_chunk_ns_per_ray =
+        (double)NAN;
     x.triangles = s->ntris;
     for (uint32_t i = 0; i < s->ntris; i++)
         x.degenerate_triangles += brute_degenerate(&s->tris[i]);
@@ -586,7 +587,7 @@ static void shared_rays(const struct mesh *m, const struct target *t, uint32_t n
         uint32_t k = procgen_rng_u32(&r) % nt;
         double u = t[k].a == t[k].b ? 0.0 : rng_range(&r, 0.05, 0.95), p[3], o[3], d[3];
         for (int q = 0; q < 3; q++) {
-            double a = (float)m->v[t[k].a][q], b = (float)m->v[t[k].b][q];
+            double a = (double)(float)m->v[t[k].a][q], b = (double)(float)m->v[t[k].b][q];
             p[q] = a + u * (b - a);
         }
         double th = rng_range(&r, 0, 75 * M_PI / 180), ph = rng_range(&r, 0, 2 * M_PI);
@@ -734,7 +735,7 @@ static bool offset_secondary(const struct scene *s, const struct ray *pr, const 
     double pn[3], t1[3], t2[3], q[3], dir[3], o[3];
     plane_basis(offset_normal, pn, t1, t2);
     plane_point(c, t1, t2, pn, rng_range(r, -0.4, 0.4), rng_range(r, -0.4, 0.4), HARDCASES_SLAB_GAP, q);
-    o[0] = org.x, o[1] = org.y, o[2] = org.z;
+    o[0] = (double)org.x, o[1] = (double)org.y, o[2] = (double)org.z;
     for (int k = 0; k < 3; k++)
         dir[k] = q[k] - o[k];
     *out = make_ray(o, dir, INFINITY, RAY_REFRACT);
@@ -787,7 +788,7 @@ static enum err_status offset_point(struct hc_run *run, double dist, struct err 
             struct hardcases_row x = row_begin("offset", point, cf, s);
             x.distance = dist;
             x.offset = so.offset == OFFSET_FIXED ? "fixed" : "scaled";
-            x.eps = so.offset_eps;
+            x.eps = (double)so.offset_eps;
             x.failure = "acne";
             x.failure2 = "leaks";
             st = trace_chunks(run, ops, t, s, sec, hs, run->nrays, CHUNK, &x.ns_per_ray, NULL,
@@ -864,7 +865,8 @@ void hardcases_extreme_rays(uint64_t seed, struct ray *rays, bool *in_plane, uin
             v[procgen_rng_u32(&r) % 3] = bad[procgen_rng_u32(&r) % 3];
         }
         /* make_ray rounds through double exactly: -0, denormals, NaN and Inf stay. */
-        const double od[3] = {o[0], o[1], o[2]}, dd[3] = {d[0], d[1], d[2]};
+        const double od[3] = {(double)o[0], (double)o[1], (double)o[2]},
+                     dd[3] = {(double)d[0], (double)d[1], (double)d[2]};
         rays[i] = make_ray(od, dd, INFINITY, i % 7 == 6 ? RAY_SHADOW : RAY_PRIMARY);
         if (in_plane)
             in_plane[i] = plane;
@@ -880,7 +882,7 @@ static void ordinary_rays(struct ray *rays, uint32_t n, uint64_t seed)
         for (int k = 0; k < 3; k++)
             o[k] = rng_range(&r, -0.9, 0.9);
         vec3 u = procgen_rng_unit(&r);
-        d[0] = u.x, d[1] = u.y, d[2] = u.z;
+        d[0] = (double)u.x, d[1] = (double)u.y, d[2] = (double)u.z;
         rays[i] = make_ray(o, d, INFINITY, RAY_PRIMARY);
     }
 }
@@ -1131,6 +1133,7 @@ static const struct col hardcases_cols[] = {
     HC("point", COL_TEXT, point),
     HC("tracer", COL_TEXT, tracer),
     HC("method", COL_TEXT, method),
+    HC("ours", COL_BOOL, ours),
     HC("robust", COL_BOOL, robust),
     HC("distance", COL_NUM, distance),
     HC("scale", COL_NUM, scale),

@@ -21,6 +21,7 @@
 
 #include "cell/err.h"
 #include "harness/cli.h"
+#include "tracers/build_threads.h"
 
 #define CMD_TRACING (CMD_RENDER | CMD_VERIFY | CMD_BENCH | CMD_TILES)
 /* The tracers' switches: also for the baseline suite, whose scenes, sizes and
@@ -86,6 +87,10 @@
       1000000, HGRID_DEFAULT_THRESHOLD, 1, "hgrid: triangles above which a cell holds a sub-grid") \
     X(BIH_LEAF, "bih-leaf", "N", CMD_SWITCHES, UINT, desc.bih_leaf_size, 1, 1024,                  \
       BIH_DEFAULT_LEAF_SIZE, 1, "bih: triangles per leaf")                                       \
+    X(BUILD_THREADS, "build-threads", "N", CMD_SWITCHES, UINT, desc.build_threads, 1,             \
+      BUILD_MAX_THREADS, 0, 1,                                                                   \
+      "host threads of the build: grid and hgrid (default 1, as the paper's PPU; the same "     \
+      "structure for any N), Embree (default: its own choice)")                                  \
     X(NO_PIN, "no-pin", NULL, CMD_TRACING | CMD_FIGURES, FLAG, render.spe.no_pin, 0, 0, 0, 1,     \
       "do not pin worker threads to CPUs (pinned when each worker gets its own)")               \
     X(MAX_ROUNDS, "max-rounds", "N", CMD_FIGURES, UINT, max_rounds, 2, 1000, 0, 0,               \

@@ -2117,3 +2117,54 @@ Test(grid_image, tile_too_big_for_local_store)
     grid_tracer.destroy(t);
     scene_free(s);
 }
+
+/* Two grids are the same structure: cells (count, box, first packet), the
+ * packets byte for byte, and the bit arrays. */
+static void expect_same_grid(const struct grid *a, const struct grid *b, const char *what)
+{
+    cr_assert_eq(a->p.ncells, b->p.ncells, "%s: cells", what);
+    cr_assert_eq(a->npackets, b->npackets, "%s: packets", what);
+    cr_assert_eq(a->refs, b->refs, "%s: references", what);
+    cr_assert(!memcmp(a->packets, b->packets, a->npackets * sizeof *a->packets),
+              "%s: packets differ", what);
+    cr_assert(!memcmp(a->bits, b->bits, a->p.bits_bytes), "%s: bits differ", what);
+    cr_assert(!memcmp(a->bbits, b->bbits, a->p.bbits_bytes), "%s: block bits differ", what);
+    for (uint32_t c = 0; c < a->p.ncells; c++) {
+        const struct grid_cell *x = &a->cells[c], *y = &b->cells[c];
+        cr_assert_eq(x->ntris, y->ntris, "%s: cell %u holds %u and %u", what, c, x->ntris,
+                     y->ntris);
+        cr_assert_eq(x->box, y->box, "%s: cell %u's box", what, c);
+        if (x->ntris)
+            cr_assert_eq((const struct grid_packet *)ea_host_ptr(x->packets) - a->packets,
+                         (const struct grid_packet *)ea_host_ptr(y->packets) - b->packets,
+                         "%s: cell %u's first packet", what, c);
+    }
+}
+
+/* --build-threads changes how fast the grid is built, never what is built:
+ * 2, 3 and 7 threads give the grid one thread gives, byte for byte, with
+ * each triangle test (the threads split the triangles, and their parts are
+ * combined in thread order). */
+Test(grid, builds_are_the_same_for_any_thread_count, .timeout = 120)
+{
+    struct err e = {0};
+    struct scene *s = NULL;
+    cr_assert_eq(scene_load("forest:tris=60000", NULL, &s, &e), ERR_OK, "%s", e.msg);
+    for (int wt = 0; wt < 2; wt++) {
+        struct tracer_desc d1 = {.build_threads = 1, .watertight = wt};
+        struct grid one;
+        cr_assert_eq(grid_build(s, &d1, &one, NULL, &e), ERR_OK, "%s", e.msg);
+        static const unsigned threads[] = {2, 3, 7};
+        for (size_t k = 0; k < sizeof threads / sizeof threads[0]; k++) {
+            struct tracer_desc dk = {.build_threads = threads[k], .watertight = wt};
+            struct grid many;
+            cr_assert_eq(grid_build(s, &dk, &many, NULL, &e), ERR_OK, "%s", e.msg);
+            char what[64];
+            snprintf(what, sizeof what, "%u threads%s", threads[k], wt ? ", watertight" : "");
+            expect_same_grid(&one, &many, what);
+            grid_free(&many);
+        }
+        grid_free(&one);
+    }
+    scene_free(s);
+}

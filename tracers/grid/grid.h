@@ -140,6 +140,23 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
  * (Akenine-Möller 2001): true if they overlap. */
 int grid_tri_box_overlap(const float *centre, const float *half, const float (*tri)[3]);
 
+/* A grid's cells as insertion sees them: origin, cell size and its
+ * inverse, cells per axis, and the padding of a cell (grid_cell_pad). The
+ * top grid and an hgrid sub-grid (8x8x8 cells, padded as its top cell)
+ * insert through it alike. */
+struct grid_space {
+    float lo[3], cs[3], inv[3], pad[3];
+    int32_t res[3];
+};
+
+/* The cells of g that triangle v overlaps: the cells of its padded bounds,
+ * and where those are more than one, each tested by grid_tri_box_overlap.
+ * Writes up to cap cell indices (x + res x (y + res y z)) to out, in that
+ * order, and returns how many there are (more than cap: call again with
+ * room for them). */
+uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_t *out,
+                        uint32_t cap);
+
 /* Writes triangle t of s into lane k of packet p (v0 and edges, or the
  * three vertices for the watertight test). */
 void grid_pack(struct grid_packet *p, int k, const struct scene *s, uint32_t t, bool watertight);

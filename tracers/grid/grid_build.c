@@ -17,6 +17,7 @@
 #include "scenes/vec3.h"
 #include "tracers/grid/grid.h"
 #include "cell/host_alloc.h"
+#include "tracers/build_threads.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 
@@ -29,27 +30,48 @@
 /* No axis of the grid box is thinner than this fraction of the largest. */
 #define THIN 1e-3
 
+/* One build thread's part of the insertion: the (cell, triangle) pairs of
+ * its range of triangles, in triangle order, and how many each cell got
+ * (then, for the scatter, the next lane of the part in each cell). */
 struct ref {
     uint32_t cell, tri;
 };
 
-struct refs {
+struct part {
     struct ref *r;
     size_t n, cap;
+    uint32_t *count; /* ncells */
+    bool failed;     /* out of memory */
 };
 
-static int refs_push(struct refs *v, uint32_t cell, uint32_t tri)
+static bool part_push(struct part *p, uint32_t cell, uint32_t tri)
 {
-    if (v->n == v->cap) {
-        size_t cap = v->cap ? 2 * v->cap : 1u << 16;
-        struct ref *p = realloc(v->r, cap * sizeof *p);
-        if (!p)
-            return 0;
-        v->r = p;
-        v->cap = cap;
+    if (p->n == p->cap) {
+        size_t cap = p->cap ? 2 * p->cap : 1u << 16;
+        struct ref *r = realloc(p->r, cap * sizeof *r);
+        if (!r)
+            return false;
+        p->r = r;
+        p->cap = cap;
     }
-    v->r[v->n++] = (struct ref){cell, tri};
-    return 1;
+    p->r[p->n++] = (struct ref){cell, tri};
+    p->count[cell]++;
+    return true;
+}
+
+/* min and max of three floats, inline (libm's fminf and fmaxf are calls
+ * under this build's flags, 10 % of a build). A NaN, which only an
+ * overflow could make, compares false below: the triangle is kept. */
+static inline float min3f(float a, float b, float c)
+{
+    float m = b < a ? b : a;
+    return c < m ? c : m;
+}
+
+static inline float max3f(float a, float b, float c)
+{
+    float m = b > a ? b : a;
+    return c > m ? c : m;
 }
 
 /* Separating-axis test of a triangle against a box given by its centre and
@@ -66,7 +88,7 @@ int grid_tri_box_overlap(const float *centre_p, const float *half_p, const float
     /* Box face normals: the triangle's extent against the box's. */
     for (int a = 0; a < 3; a++) {
         float p0 = v3_get(v[0], a), p1 = v3_get(v[1], a), p2 = v3_get(v[2], a);
-        if (fminf(p0, fminf(p1, p2)) > h[a] || fmaxf(p0, fmaxf(p1, p2)) < -h[a])
+        if (min3f(p0, p1, p2) > h[a] || max3f(p0, p1, p2) < -h[a])
             return 0;
     }
     vec3 e[3] = {v3_sub(v[1], v[0]), v3_sub(v[2], v[1]), v3_sub(v[0], v[2])};
@@ -84,11 +106,45 @@ int grid_tri_box_overlap(const float *centre_p, const float *half_p, const float
                                  : v3(-e[i].y, e[i].x, 0);
             float p0 = v3_dot(axis, v[0]), p1 = v3_dot(axis, v[1]), p2 = v3_dot(axis, v[2]);
             float rad = h[0] * fabsf(axis.x) + h[1] * fabsf(axis.y) + h[2] * fabsf(axis.z);
-            if (fminf(p0, fminf(p1, p2)) > rad || fmaxf(p0, fmaxf(p1, p2)) < -rad)
+            if (min3f(p0, p1, p2) > rad || max3f(p0, p1, p2) < -rad)
                 return 0;
         }
     }
     return 1;
+}
+
+uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_t *out,
+                        uint32_t cap)
+{
+    int32_t c0[3], c1[3];
+    for (int a = 0; a < 3; a++) {
+        float tlo = min3f(v[0][a], v[1][a], v[2][a]) - g->pad[a];
+        float thi = max3f(v[0][a], v[1][a], v[2][a]) + g->pad[a];
+        int32_t i0 = (int32_t)floorf((tlo - g->lo[a]) * g->inv[a]);
+        int32_t i1 = (int32_t)floorf((thi - g->lo[a]) * g->inv[a]);
+        c0[a] = i0 < 0 ? 0 : i0 >= g->res[a] ? g->res[a] - 1 : i0;
+        c1[a] = i1 < 0 ? 0 : i1 >= g->res[a] ? g->res[a] - 1 : i1;
+    }
+    /* Within one cell's padded bounds: that cell, no test needed. */
+    bool single = c0[0] == c1[0] && c0[1] == c1[1] && c0[2] == c1[2];
+    float half[3];
+    for (int a = 0; a < 3; a++)
+        half[a] = 0.5f * g->cs[a] + g->pad[a];
+    uint32_t n = 0;
+    for (int32_t z = c0[2]; z <= c1[2]; z++)
+        for (int32_t y = c0[1]; y <= c1[1]; y++)
+            for (int32_t x = c0[0]; x <= c1[0]; x++) {
+                float centre[3] = {g->lo[0] + ((float)x + 0.5f) * g->cs[0],
+                                   g->lo[1] + ((float)y + 0.5f) * g->cs[1],
+                                   g->lo[2] + ((float)z + 0.5f) * g->cs[2]};
+                if (!single && !grid_tri_box_overlap(centre, half, v))
+                    continue;
+                if (n < cap)
+                    out[n] = (uint32_t)x +
+                             (uint32_t)g->res[0] * ((uint32_t)y + (uint32_t)g->res[1] * (uint32_t)z);
+                n++;
+            }
+    return n;
 }
 
 /* Chooses the resolution: k = cbrt(lambda N / V) cells per unit length,
@@ -302,6 +358,184 @@ static enum err_status grid_box(const struct scene *s, struct grid_params *p, st
     return ERR_OK;
 }
 
+/* A build's shared state: what the threads read, and their parts. */
+struct build_job {
+    const struct scene *s;
+    struct grid *g;
+    bool watertight;
+    unsigned nthreads;
+    struct grid_space space;
+    float pad_floor;
+    struct part part[BUILD_MAX_THREADS];
+};
+
+/* The cells triangle t of s overlaps, into *cells (grown from buf as
+ * needed; NULL on running out of memory); returns their number. A triangle
+ * of exactly zero area is in none: it can never be hit (nor is it by
+ * Embree), and left in, the watertight test's edge functions on it are
+ * rounding noise and report hits. */
+static uint32_t triangle_cells(const struct build_job *j, uint64_t t, uint32_t **cells,
+                               uint32_t *cap, uint32_t *buf)
+{
+    const struct scene_tri *tri = &j->s->tris[t];
+    vec3 a = v3_load(tri->v[0]), b = v3_load(tri->v[1]), c = v3_load(tri->v[2]);
+    vec3 nrm = v3_cross(v3_sub(b, a), v3_sub(c, a));
+    if (nrm.x == 0.0f && nrm.y == 0.0f && nrm.z == 0.0f)
+        return 0;
+    uint32_t m = grid_tri_cells(tri->v, &j->space, *cells, *cap);
+    if (m > *cap) { /* a big triangle: room for all its cells */
+        uint32_t *more = malloc((size_t)m * sizeof *more);
+        if (*cells != buf)
+            free(*cells);
+        *cells = more;
+        *cap = more ? m : 0;
+        if (!more)
+            return 0;
+        grid_tri_cells(tri->v, &j->space, *cells, *cap);
+    }
+    return m;
+}
+
+/* Thread k's part of the insertion: the pairs of its range of triangles. */
+static void insert_range(void *arg, unsigned k, unsigned n)
+{
+    struct build_job *j = arg;
+    struct part *p = &j->part[k];
+    uint64_t lo, hi;
+    build_range(j->s->ntris, k, n, &lo, &hi);
+    uint32_t buf[256], *cells = buf, cap = 256;
+    for (uint64_t t = lo; t < hi && !p->failed; t++) {
+        uint32_t m = triangle_cells(j, t, &cells, &cap, buf);
+        if (!cells) {
+            p->failed = true;
+            return;
+        }
+        for (uint32_t i = 0; i < m && !p->failed; i++)
+            p->failed = !part_push(p, cells[i], (uint32_t)t);
+    }
+    if (cells != buf)
+        free(cells);
+}
+
+/* Thread k's part of the scatter: its pairs packed at the lanes its part's
+ * offsets give. Cells keep their triangles in index order, as the parts
+ * are ranges in order and offset in thread order: the grid is the same for
+ * any thread count. */
+static void scatter_range(void *arg, unsigned k, unsigned n)
+{
+    (void)n;
+    struct build_job *j = arg;
+    struct part *p = &j->part[k];
+    for (size_t i = 0; i < p->n; i++) {
+        uint32_t lane = p->count[p->r[i].cell]++;
+        grid_pack(&j->g->packets[lane / 4], (int)(lane % 4), j->s, p->r[i].tri, j->watertight);
+    }
+}
+
+/* Thread k's cells' box codes. */
+static void boxes_range(void *arg, unsigned k, unsigned n)
+{
+    struct build_job *j = arg;
+    struct grid *g = j->g;
+    uint64_t lo, hi;
+    build_range(g->p.ncells, k, n, &lo, &hi);
+    for (uint64_t c = lo; c < hi; c++) {
+        if (!g->cells[c].ntris)
+            continue;
+        uint32_t xyz[3];
+        cell_xyz((uint32_t)c, g->p.res, xyz);
+        float clo[3];
+        for (int a = 0; a < 3; a++)
+            clo[a] = g->p.lo[a] + (float)xyz[a] * g->p.cell_size[a];
+        g->cells[c].box = grid_box_code(ea_host_ptr(g->cells[c].packets),
+                                        grid_cell_npackets(&g->cells[c]), j->watertight, clo,
+                                        g->p.cell_size, j->pad_floor);
+    }
+}
+
+/* Every (cell, triangle) pair whose padded boxes overlap and whose plane
+ * crosses the cell, on the job's threads; then the cells laid out (counts,
+ * packets, bits) in one pass, the triangles packed, and the cells' boxes. */
+static enum err_status build_cells(struct build_job *j, struct build_stats *stats,
+                                   double *phase_t0, struct err *e)
+{
+    struct grid *g = j->g;
+    const uint32_t ncells = g->p.ncells;
+    for (unsigned k = 0; k < j->nthreads; k++) {
+        j->part[k].count = calloc(ncells, sizeof *j->part[k].count);
+        if (!j->part[k].count)
+            return err_set(e, ERR_NOMEM, "grid build: out of memory for %u cells", ncells);
+    }
+    build_parallel(j->nthreads, insert_range, j);
+    size_t nrefs = 0;
+    for (unsigned k = 0; k < j->nthreads; k++) {
+        if (j->part[k].failed)
+            return err_set(e, ERR_NOMEM, "grid build: out of memory for triangle references");
+        nrefs += j->part[k].n;
+    }
+    build_phase_end(stats, "grid: insert triangles into the cells they overlap", phase_t0,
+                    clock_now_ms());
+    /* Whole 128-byte lines: the line load of the last cells reads the full line. */
+    g->cells = host_alloc_zeroed((size_t)ncells * sizeof *g->cells, 128);
+    g->bits = host_alloc_zeroed(g->p.bits_bytes, 128);
+    g->bbits = host_alloc_zeroed(g->p.bbits_bytes, 128);
+    if (!g->cells || !g->bits || !g->bbits)
+        return err_set(e, ERR_NOMEM, "grid build: out of memory for %u cells", ncells);
+    uint64_t npackets = 0;
+    for (uint32_t c = 0; c < ncells; c++) {
+        uint32_t n = 0;
+        for (unsigned k = 0; k < j->nthreads; k++)
+            n += j->part[k].count[c];
+        npackets += (n + 3) / 4;
+        g->cells[c].ntris = n;
+    }
+    if (npackets > UINT32_MAX / 4) /* lanes are numbered in 32 bits below */
+        return err_set(e, ERR_LIMIT,
+                       "grid build: %llu triangle packets (%zu references), more than this "
+                       "build numbers; lower --grid-lambda",
+                       (unsigned long long)npackets, nrefs);
+    g->packets = host_alloc((size_t)npackets * sizeof *g->packets, 128);
+    if (!g->packets)
+        return err_set(e, ERR_NOMEM, "grid build: out of memory for %llu triangle packets",
+                       (unsigned long long)npackets);
+    uint64_t next = 0;
+    for (uint32_t c = 0; c < ncells; c++) {
+        uint32_t n = g->cells[c].ntris, np = (n + 3) / 4;
+        g->cells[c].packets = n ? ea_from_ptr(&g->packets[next]) : 0;
+        /* Each part's first lane in the cell: after the parts before it. */
+        uint32_t lane = (uint32_t)(next * 4);
+        for (unsigned k = 0; k < j->nthreads; k++) {
+            uint32_t here = j->part[k].count[c];
+            j->part[k].count[c] = lane;
+            lane += here;
+        }
+        if (n) {
+            g->bits[c >> 3] |= (uint8_t)(1u << (c & 7));
+            uint32_t xyz[3];
+            cell_xyz(c, g->p.res, xyz);
+            uint32_t b = xyz[0] / GRID_BLOCK +
+                         (uint32_t)g->p.bres[0] *
+                             (xyz[1] / GRID_BLOCK + (uint32_t)g->p.bres[1] * (xyz[2] / GRID_BLOCK));
+            g->bbits[b >> 3] |= (uint8_t)(1u << (b & 7));
+            g->nonempty++;
+            if (n > g->max_tris)
+                g->max_tris = n;
+            /* The padding lanes of the cell's last packet. */
+            for (uint32_t l = n; l < np * 4; l++)
+                grid_pad_lane(&g->packets[next + l / 4], (int)(l % 4), &g->p);
+        }
+        next += np;
+    }
+    g->npackets = npackets;
+    g->refs = nrefs;
+    build_phase_end(stats, "grid: count and lay out cells", phase_t0, clock_now_ms());
+    build_parallel(j->nthreads, scatter_range, j);
+    build_phase_end(stats, "grid: pack triangles into 4-wide packets", phase_t0,
+                    clock_now_ms());
+    build_parallel(j->nthreads, boxes_range, j);
+    return ERR_OK;
+}
+
 enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc, struct grid *g,
                            struct build_stats *stats, struct err *e)
 {
@@ -336,139 +570,29 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     g->p.watertight = watertight;
 
     build_phase_end(stats, "grid: scene box and resolution", &phase_t0, clock_now_ms());
-    /* Every (cell, triangle) pair whose boxes overlap and whose plane crosses the cell. */
-    struct refs refs = {0};
-    vec3 cs = v3_load(g->p.cell_size);
+    struct build_job job = {.s = s, .g = g, .watertight = watertight,
+                            .nthreads = build_thread_count(desc->build_threads)};
     const float pad_floor = grid_pad_floor(&g->p);
-    vec3 cell_pad = v3(grid_cell_pad(cs.x, pad_floor), grid_cell_pad(cs.y, pad_floor),
-                       grid_cell_pad(cs.z, pad_floor));
-    vec3 half = v3_add(v3_scale(cs, 0.5f), cell_pad);
-    for (uint32_t t = 0; t < s->ntris; t++) {
-        const struct scene_tri *tri = &s->tris[t];
-        vec3 a = v3_load(tri->v[0]), b = v3_load(tri->v[1]), c = v3_load(tri->v[2]);
-        /* A triangle of exactly zero area can never be hit (nor is it by
-         * Embree); left in, the watertight test's edge functions on it are
-         * rounding noise and report hits. */
-        vec3 n = v3_cross(v3_sub(b, a), v3_sub(c, a));
-        if (n.x == 0.0f && n.y == 0.0f && n.z == 0.0f)
-            continue;
-        vec3 tlo = v3_sub(v3_min(a, v3_min(b, c)), cell_pad);
-        vec3 thi = v3_add(v3_max(a, v3_max(b, c)), cell_pad);
-        int32_t c0[3], c1[3];
-        for (int k = 0; k < 3; k++) {
-            float inv = g->p.inv_cell_size[k], l0 = g->p.lo[k];
-            int32_t i0 = (int32_t)floorf((v3_get(tlo, k) - l0) * inv);
-            int32_t i1 = (int32_t)floorf((v3_get(thi, k) - l0) * inv);
-            c0[k] = i0 < 0 ? 0 : i0 >= res[k] ? res[k] - 1 : i0;
-            c1[k] = i1 < 0 ? 0 : i1 >= res[k] ? res[k] - 1 : i1;
-        }
-        int single = c0[0] == c1[0] && c0[1] == c1[1] && c0[2] == c1[2];
-        for (int32_t z = c0[2]; z <= c1[2]; z++)
-            for (int32_t y = c0[1]; y <= c1[1]; y++)
-                for (int32_t x = c0[0]; x <= c1[0]; x++) {
-                    float centre[3] = {g->p.lo[0] + ((float)x + 0.5f) * cs.x,
-                                       g->p.lo[1] + ((float)y + 0.5f) * cs.y,
-                                       g->p.lo[2] + ((float)z + 0.5f) * cs.z};
-                    float h[3] = {half.x, half.y, half.z};
-                    if (!single && !grid_tri_box_overlap(centre, h, tri->v))
-                        continue;
-                    uint32_t cell = (uint32_t)x + (uint32_t)res[0] * ((uint32_t)y + (uint32_t)res[1] * (uint32_t)z);
-                    if (!refs_push(&refs, cell, t)) {
-                        free(refs.r);
-                        return err_set(e, ERR_NOMEM, "grid build: out of memory for %zu "
-                                       "triangle references", refs.n);
-                    }
-                }
+    for (int a = 0; a < 3; a++) {
+        job.space.lo[a] = g->p.lo[a];
+        job.space.cs[a] = g->p.cell_size[a];
+        job.space.inv[a] = g->p.inv_cell_size[a];
+        job.space.res[a] = res[a];
+        job.space.pad[a] = grid_cell_pad(g->p.cell_size[a], pad_floor);
     }
-
-    build_phase_end(stats, "grid: insert triangles into the cells they overlap", &phase_t0,
-                    clock_now_ms());
-    /* Counting sort by cell keeps each cell's triangles in index order. */
-    uint32_t *count = calloc(ncells + 1, sizeof *count);
-    /* Whole 128-byte lines: the line load of the last cells reads the full line. */
-    g->cells = host_alloc_zeroed((size_t)ncells * sizeof *g->cells, 128);
-    g->bits = host_alloc_zeroed(g->p.bits_bytes, 128);
-    g->bbits = host_alloc_zeroed(g->p.bbits_bytes, 128);
-    if (!count || !g->cells || !g->bits || !g->bbits) {
-        free(count);
-        free(refs.r);
+    job.pad_floor = pad_floor;
+    enum err_status st = build_cells(&job, stats, &phase_t0, e);
+    for (unsigned k = 0; k < BUILD_MAX_THREADS; k++) {
+        free(job.part[k].r);
+        free(job.part[k].count);
+    }
+    if (st != ERR_OK) {
         grid_free(g);
-        return err_set(e, ERR_NOMEM, "grid build: out of memory for %u cells", ncells);
+        return st;
     }
-    for (size_t i = 0; i < refs.n; i++)
-        count[refs.r[i].cell]++;
-    uint64_t npackets = 0;
-    for (uint32_t c = 0; c < ncells; c++)
-        npackets += (count[c] + 3) / 4;
-    if (npackets > UINT32_MAX / 4) { /* lanes are numbered in 32 bits below */
-        free(count);
-        free(refs.r);
-        grid_free(g);
-        return err_set(e, ERR_LIMIT,
-                       "grid build: %llu triangle packets (%zu references), more than this "
-                       "build numbers; lower --grid-lambda",
-                       (unsigned long long)npackets, refs.n);
-    }
-    g->packets = host_alloc((size_t)npackets * sizeof *g->packets, 128);
-    uint32_t *fill = calloc(ncells + 1, sizeof *fill);
-    if (!g->packets || !fill) {
-        free(count);
-        free(fill);
-        free(refs.r);
-        grid_free(g);
-        return err_set(e, ERR_NOMEM, "grid build: out of memory for %llu triangle packets",
-                       (unsigned long long)npackets);
-    }
-    uint64_t next = 0;
-    for (uint32_t c = 0; c < ncells; c++) {
-        uint32_t n = count[c], np = (n + 3) / 4;
-        g->cells[c] = (struct grid_cell){.ntris = n,
-                                         .packets = n ? ea_from_ptr(&g->packets[next]) : 0};
-        fill[c] = (uint32_t)(next * 4); /* first lane of the cell's packets */
-        if (n) {
-            g->bits[c >> 3] |= (uint8_t)(1u << (c & 7));
-            uint32_t xyz[3];
-            cell_xyz(c, res, xyz);
-            uint32_t b = xyz[0] / GRID_BLOCK +
-                         (uint32_t)g->p.bres[0] *
-                             (xyz[1] / GRID_BLOCK + (uint32_t)g->p.bres[1] * (xyz[2] / GRID_BLOCK));
-            g->bbits[b >> 3] |= (uint8_t)(1u << (b & 7));
-            g->nonempty++;
-            if (n > g->max_tris)
-                g->max_tris = n;
-            /* The padding lanes of the cell's last packet. */
-            for (uint32_t k = n; k < np * 4; k++)
-                grid_pad_lane(&g->packets[next + k / 4], (int)(k % 4), &g->p);
-        }
-        next += np;
-    }
-    build_phase_end(stats, "grid: count and lay out cells", &phase_t0, clock_now_ms());
-    for (size_t i = 0; i < refs.n; i++) {
-        uint32_t lane = fill[refs.r[i].cell]++;
-        grid_pack(&g->packets[lane / 4], (int)(lane % 4), s, refs.r[i].tri, watertight);
-    }
-    build_phase_end(stats, "grid: pack triangles into 4-wide packets", &phase_t0,
-                    clock_now_ms());
-    for (uint32_t c = 0; c < ncells; c++) {
-        if (!count[c])
-            continue;
-        uint32_t xyz[3];
-        cell_xyz(c, res, xyz);
-        float size[3] = {cs.x, cs.y, cs.z}, clo[3];
-        for (int a = 0; a < 3; a++)
-            clo[a] = g->p.lo[a] + (float)xyz[a] * size[a];
-        g->cells[c].box = grid_box_code(ea_host_ptr(g->cells[c].packets),
-                                        grid_cell_npackets(&g->cells[c]), watertight, clo, size,
-                                        pad_floor);
-    }
-    g->npackets = npackets;
-    g->refs = refs.n;
     g->nblocks = nblocks;
     for (uint32_t b = 0; b < nblocks; b++)
         g->nonempty_blocks += (g->bbits[b >> 3] >> (b & 7)) & 1u;
-    free(count);
-    free(fill);
-    free(refs.r);
     build_phase_end(stats, "grid: cell boxes", &phase_t0, clock_now_ms());
     g->p.cells = ea_from_ptr(g->cells);
     g->p.bits = ea_from_ptr(g->bits);

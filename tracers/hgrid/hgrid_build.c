@@ -64,50 +64,33 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
     /* Sub-cells are padded by the top cell's padding (not an eighth of it):
      * every triangle that reached the top cell through its padding reaches
      * a sub-cell too. */
-    float pad[3], pad_floor = grid_pad_floor(gp);
-    for (int a = 0; a < 3; a++)
-        pad[a] = grid_cell_pad(gp->cell_size[a], pad_floor);
+    float pad_floor = grid_pad_floor(gp);
     uint32_t rx = (uint32_t)gp->res[0], ry = (uint32_t)gp->res[1];
-    uint32_t cx = c % rx, cy = (c / rx) % ry, cz = c / (rx * ry);
-    float lo[3], cs[3];
-    uint32_t cc[3] = {cx, cy, cz};
+    uint32_t cc[3] = {c % rx, (c / rx) % ry, c / (rx * ry)};
+    struct grid_space sub;
     for (int a = 0; a < 3; a++) {
-        cs[a] = gp->cell_size[a] / HGRID_SUB;
-        lo[a] = gp->lo[a] + (float)cc[a] * gp->cell_size[a];
+        sub.cs[a] = gp->cell_size[a] / HGRID_SUB;
+        sub.inv[a] = 1.0f / sub.cs[a];
+        sub.lo[a] = gp->lo[a] + (float)cc[a] * gp->cell_size[a];
+        sub.res[a] = HGRID_SUB;
+        sub.pad[a] = grid_cell_pad(gp->cell_size[a], pad_floor);
     }
+    const float *lo = sub.lo, *cs = sub.cs;
     b->nrefs = 0;
     memset(count, 0, HGRID_SUBCELLS * sizeof *count);
+    uint32_t cells[HGRID_SUBCELLS];
     for (uint32_t i = 0; i < n; i++) {
-        const struct scene_tri *t = &s->tris[prims[i]];
-        int32_t k0[3], k1[3];
-        for (int a = 0; a < 3; a++) {
-            float tlo = fminf(t->v[0][a], fminf(t->v[1][a], t->v[2][a])) - pad[a];
-            float thi = fmaxf(t->v[0][a], fmaxf(t->v[1][a], t->v[2][a])) + pad[a];
-            int32_t i0 = (int32_t)floorf((tlo - lo[a]) / cs[a]);
-            int32_t i1 = (int32_t)floorf((thi - lo[a]) / cs[a]);
-            k0[a] = i0 < 0 ? 0 : i0 > HGRID_SUB - 1 ? HGRID_SUB - 1 : i0;
-            k1[a] = i1 < 0 ? 0 : i1 > HGRID_SUB - 1 ? HGRID_SUB - 1 : i1;
+        uint32_t m = grid_tri_cells((const float(*)[3])s->tris[prims[i]].v, &sub, cells,
+                                    HGRID_SUBCELLS); /* at most every sub-cell: it fits */
+        if (!grow((void **)&b->sub_of, &b->cap_sub, b->nrefs + m, sizeof *b->sub_of) ||
+            !grow((void **)&b->tri_of, &b->cap_tri, b->nrefs + m, sizeof *b->tri_of))
+            return 0;
+        for (uint32_t k = 0; k < m; k++) {
+            b->sub_of[b->nrefs] = cells[k];
+            b->tri_of[b->nrefs] = prims[i];
+            b->nrefs++;
+            count[cells[k]]++;
         }
-        for (int32_t z = k0[2]; z <= k1[2]; z++)
-            for (int32_t y = k0[1]; y <= k1[1]; y++)
-                for (int32_t x = k0[0]; x <= k1[0]; x++) {
-                    float centre[3] = {lo[0] + ((float)x + 0.5f) * cs[0],
-                                       lo[1] + ((float)y + 0.5f) * cs[1],
-                                       lo[2] + ((float)z + 0.5f) * cs[2]};
-                    float half[3];
-                    for (int a = 0; a < 3; a++)
-                        half[a] = 0.5f * cs[a] + pad[a];
-                    if (!grid_tri_box_overlap(centre, half, t->v))
-                        continue;
-                    if (!grow((void **)&b->sub_of, &b->cap_sub, b->nrefs + 1, sizeof *b->sub_of) ||
-                        !grow((void **)&b->tri_of, &b->cap_tri, b->nrefs + 1, sizeof *b->tri_of))
-                        return 0;
-                    uint32_t k = (uint32_t)x + HGRID_SUB * ((uint32_t)y + HGRID_SUB * (uint32_t)z);
-                    b->sub_of[b->nrefs] = k;
-                    b->tri_of[b->nrefs] = prims[i];
-                    b->nrefs++;
-                    count[k]++;
-                }
     }
     /* Records of the non-empty sub-cells in sub-cell order; their packets follow. */
     memset(rec, 0, sizeof *rec);

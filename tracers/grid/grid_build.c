@@ -8,6 +8,7 @@
  * on a cell wall is in both cells and no cell holds triangles that miss it.
  * Each cell's triangles become packets of four (§3.6). */
 #include <float.h>
+#include <stdatomic.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,9 +31,13 @@
 /* No axis of the grid box is thinner than this fraction of the largest. */
 #define THIN 1e-3
 
-/* One build thread's part of the insertion: the (cell, triangle) pairs of
- * its range of triangles, in triangle order, and how many each cell got
- * (then, for the scatter, the next lane of the part in each cell). */
+/* The insertion works in chunks of this many triangles, which threads
+ * take in turn: a faster core does more of them (equal halves waited for
+ * the slower one). */
+#define INSERT_CHUNK 8192u
+
+/* One chunk of the insertion: the (cell, triangle) pairs of its
+ * triangles, in triangle order. */
 struct ref {
     uint32_t cell, tri;
 };
@@ -40,14 +45,13 @@ struct ref {
 struct part {
     struct ref *r;
     size_t n, cap;
-    uint32_t *count; /* ncells */
-    bool failed;     /* out of memory */
+    bool failed; /* out of memory */
 };
 
 static bool part_push(struct part *p, uint32_t cell, uint32_t tri)
 {
     if (p->n == p->cap) {
-        size_t cap = p->cap ? 2 * p->cap : 1u << 16;
+        size_t cap = p->cap ? 2 * p->cap : 1u << 12;
         struct ref *r = realloc(p->r, cap * sizeof *r);
         if (!r)
             return false;
@@ -55,7 +59,6 @@ static bool part_push(struct part *p, uint32_t cell, uint32_t tri)
         p->cap = cap;
     }
     p->r[p->n++] = (struct ref){cell, tri};
-    p->count[cell]++;
     return true;
 }
 
@@ -358,7 +361,8 @@ static enum err_status grid_box(const struct scene *s, struct grid_params *p, st
     return ERR_OK;
 }
 
-/* A build's shared state: what the threads read, and their parts. */
+/* A build's shared state: what the threads read, the chunks, and the
+ * next chunk to take. */
 struct build_job {
     const struct scene *s;
     struct grid *g;
@@ -366,7 +370,10 @@ struct build_job {
     unsigned nthreads;
     struct grid_space space;
     float pad_floor;
-    struct part part[BUILD_MAX_THREADS];
+    struct part *chunks;
+    uint32_t nchunks;
+    _Atomic uint32_t next_chunk;
+    uint32_t *next_lane; /* ncells: the next free lane of each cell */
 };
 
 /* The cells triangle t of s overlaps, into *cells (grown from buf as
@@ -396,39 +403,52 @@ static uint32_t triangle_cells(const struct build_job *j, uint64_t t, uint32_t *
     return m;
 }
 
-/* Thread k's part of the insertion: the pairs of its range of triangles. */
+/* The insertion on one thread: chunks taken in turn until none is left. */
 static void insert_range(void *arg, unsigned k, unsigned n)
 {
+    (void)k, (void)n;
     struct build_job *j = arg;
-    struct part *p = &j->part[k];
-    uint64_t lo, hi;
-    build_range(j->s->ntris, k, n, &lo, &hi);
     uint32_t buf[256], *cells = buf, cap = 256;
-    for (uint64_t t = lo; t < hi && !p->failed; t++) {
-        uint32_t m = triangle_cells(j, t, &cells, &cap, buf);
-        if (!cells) {
-            p->failed = true;
-            return;
+    for (;;) {
+        uint32_t c = atomic_fetch_add(&j->next_chunk, 1);
+        if (c >= j->nchunks)
+            break;
+        struct part *p = &j->chunks[c];
+        uint64_t lo = (uint64_t)c * INSERT_CHUNK, hi = lo + INSERT_CHUNK;
+        if (hi > j->s->ntris)
+            hi = j->s->ntris;
+        for (uint64_t t = lo; t < hi && !p->failed; t++) {
+            uint32_t m = triangle_cells(j, t, &cells, &cap, buf);
+            if (!cells) {
+                p->failed = true;
+                return;
+            }
+            for (uint32_t i = 0; i < m && !p->failed; i++)
+                p->failed = !part_push(p, cells[i], (uint32_t)t);
         }
-        for (uint32_t i = 0; i < m && !p->failed; i++)
-            p->failed = !part_push(p, cells[i], (uint32_t)t);
     }
     if (cells != buf)
         free(cells);
 }
 
-/* Thread k's part of the scatter: its pairs packed at the lanes its part's
- * offsets give. Cells keep their triangles in index order, as the parts
- * are ranges in order and offset in thread order: the grid is the same for
- * any thread count. */
+/* Thread k's part of the packing: the pairs of its range of cells, read
+ * from every chunk in chunk order, so each cell keeps its triangles in
+ * index order and the grid is the same for any thread count. */
 static void scatter_range(void *arg, unsigned k, unsigned n)
 {
-    (void)n;
     struct build_job *j = arg;
-    struct part *p = &j->part[k];
-    for (size_t i = 0; i < p->n; i++) {
-        uint32_t lane = p->count[p->r[i].cell]++;
-        grid_pack(&j->g->packets[lane / 4], (int)(lane % 4), j->s, p->r[i].tri, j->watertight);
+    uint64_t lo, hi;
+    build_range(j->g->p.ncells, k, n, &lo, &hi);
+    for (uint32_t c = 0; c < j->nchunks; c++) {
+        const struct part *p = &j->chunks[c];
+        for (size_t i = 0; i < p->n; i++) {
+            uint32_t cell = p->r[i].cell;
+            if (cell < lo || cell >= hi)
+                continue;
+            uint32_t lane = j->next_lane[cell]++;
+            grid_pack(&j->g->packets[lane / 4], (int)(lane % 4), j->s, p->r[i].tri,
+                      j->watertight);
+        }
     }
 }
 
@@ -461,17 +481,18 @@ static enum err_status build_cells(struct build_job *j, struct build_stats *stat
 {
     struct grid *g = j->g;
     const uint32_t ncells = g->p.ncells;
-    for (unsigned k = 0; k < j->nthreads; k++) {
-        j->part[k].count = calloc(ncells, sizeof *j->part[k].count);
-        if (!j->part[k].count)
-            return err_set(e, ERR_NOMEM, "grid build: out of memory for %u cells", ncells);
-    }
+    j->nchunks = (uint32_t)((j->s->ntris + INSERT_CHUNK - 1) / INSERT_CHUNK);
+    j->chunks = calloc(j->nchunks ? j->nchunks : 1, sizeof *j->chunks);
+    j->next_lane = malloc((size_t)ncells * sizeof *j->next_lane);
+    if (!j->chunks || !j->next_lane)
+        return err_set(e, ERR_NOMEM, "grid build: out of memory for %u cells", ncells);
+    atomic_init(&j->next_chunk, 0);
     build_parallel(j->nthreads, insert_range, j);
     size_t nrefs = 0;
-    for (unsigned k = 0; k < j->nthreads; k++) {
-        if (j->part[k].failed)
+    for (uint32_t c = 0; c < j->nchunks; c++) {
+        if (j->chunks[c].failed)
             return err_set(e, ERR_NOMEM, "grid build: out of memory for triangle references");
-        nrefs += j->part[k].n;
+        nrefs += j->chunks[c].n;
     }
     build_phase_end(stats, "grid: insert triangles into the cells they overlap", phase_t0,
                     clock_now_ms());
@@ -481,14 +502,12 @@ static enum err_status build_cells(struct build_job *j, struct build_stats *stat
     g->bbits = host_alloc_zeroed(g->p.bbits_bytes, 128);
     if (!g->cells || !g->bits || !g->bbits)
         return err_set(e, ERR_NOMEM, "grid build: out of memory for %u cells", ncells);
+    for (uint32_t c = 0; c < j->nchunks; c++)
+        for (size_t i = 0; i < j->chunks[c].n; i++)
+            g->cells[j->chunks[c].r[i].cell].ntris++;
     uint64_t npackets = 0;
-    for (uint32_t c = 0; c < ncells; c++) {
-        uint32_t n = 0;
-        for (unsigned k = 0; k < j->nthreads; k++)
-            n += j->part[k].count[c];
-        npackets += (n + 3) / 4;
-        g->cells[c].ntris = n;
-    }
+    for (uint32_t c = 0; c < ncells; c++)
+        npackets += (g->cells[c].ntris + 3) / 4;
     if (npackets > UINT32_MAX / 4) /* lanes are numbered in 32 bits below */
         return err_set(e, ERR_LIMIT,
                        "grid build: %llu triangle packets (%zu references), more than this "
@@ -502,13 +521,7 @@ static enum err_status build_cells(struct build_job *j, struct build_stats *stat
     for (uint32_t c = 0; c < ncells; c++) {
         uint32_t n = g->cells[c].ntris, np = (n + 3) / 4;
         g->cells[c].packets = n ? ea_from_ptr(&g->packets[next]) : 0;
-        /* Each part's first lane in the cell: after the parts before it. */
-        uint32_t lane = (uint32_t)(next * 4);
-        for (unsigned k = 0; k < j->nthreads; k++) {
-            uint32_t here = j->part[k].count[c];
-            j->part[k].count[c] = lane;
-            lane += here;
-        }
+        j->next_lane[c] = (uint32_t)(next * 4);
         if (n) {
             g->bits[c >> 3] |= (uint8_t)(1u << (c & 7));
             uint32_t xyz[3];
@@ -582,10 +595,10 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     }
     job.pad_floor = pad_floor;
     enum err_status st = build_cells(&job, stats, &phase_t0, e);
-    for (unsigned k = 0; k < BUILD_MAX_THREADS; k++) {
-        free(job.part[k].r);
-        free(job.part[k].count);
-    }
+    for (uint32_t c = 0; c < job.nchunks && job.chunks; c++)
+        free(job.chunks[c].r);
+    free(job.chunks);
+    free(job.next_lane);
     if (st != ERR_OK) {
         grid_free(g);
         return st;

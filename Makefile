@@ -177,8 +177,9 @@ asan:
 # collides with TSan's reservations, Criterion issue #274), so TSan runs a
 # plain multi-worker stress program over the runtime, rtbench renders
 # with several workers for every tracer that runs on the runtime (Embree's
-# TBB is not instrumented, so the host reference stays out of it), and the
-# ablations with pairs at once (two renders in one process at a time).
+# TBB is not instrumented, so the host reference stays out of it), the
+# grids built on three threads, and the ablations with pairs at once (two
+# renders in one process at a time).
 TSAN_TRACERS ?= grid hgrid bih
 tsan:
 	$(MAKE) BUILD=build/tsan SAN=thread OPT=-O1 build/tsan/rtbench build/tsan/stress_runtime
@@ -187,6 +188,11 @@ tsan:
 	  echo "== tsan: rtbench render --tracer $$t"; \
 	  TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench render --tracer $$t --scene spherebox:tris=5000 \
 	    --width 96 --height 64 --depth 4 --workers 4 --tile 8x8 || exit 1; \
+	done
+	@for t in grid hgrid; do \
+	  echo "== tsan: rtbench render --tracer $$t --build-threads 3 (the build on threads)"; \
+	  TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench render --tracer $$t --scene forest:tris=40000 \
+	    --width 32 --height 24 --workers 2 --build-threads 3 || exit 1; \
 	done
 	@echo "== tsan: rtbench figures --only ablations --pairs at-once (two renders at once)"; \
 	d=$$(mktemp -d); TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench figures --quick --only ablations \

@@ -2168,3 +2168,32 @@ Test(grid, builds_are_the_same_for_any_thread_count, .timeout = 120)
     }
     scene_free(s);
 }
+
+/* A scene large enough that the cube-root rule asks for more cells than
+ * the paper's local-store bit array holds (lambda 4 x 400 000 triangles =
+ * 1.6 M against 800 000): the resolution shrinks to the limit and not
+ * far under it (choose_resolution shrinks by 1 % steps), while at lambda
+ * 0.5 the same scene stays under the limit (the paper's §3.8: large scenes
+ * meet the bit array's limit). */
+Test(grid, a_large_scene_meets_the_cell_limit, .timeout = 120)
+{
+    struct err e = {0};
+    struct scene *s = NULL;
+    cr_assert_eq(scene_load("spherebox:tris=400000", NULL, &s, &e), ERR_OK, "%s", e.msg);
+    struct tracer_desc d = {0}, small = {.grid_lambda = 0.5f};
+    struct grid g, ample;
+    cr_assert_eq(grid_build(s, &d, &g, NULL, &e), ERR_OK, "%s", e.msg);
+    cr_assert_eq(grid_build(s, &small, &ample, NULL, &e), ERR_OK, "%s", e.msg);
+    cr_log_info("400 000 triangles: grid %dx%dx%d = %u cells (limit %u), %.2f refs a triangle, "
+                "at most %u in a cell; at lambda 0.5: %u cells, at most %u",
+                g.p.res[0], g.p.res[1], g.p.res[2], g.p.ncells, GRID_DEFAULT_MAX_CELLS,
+                (double)g.refs / s->ntris, g.max_tris, ample.p.ncells, ample.max_tris);
+    cr_assert_leq(g.p.ncells, GRID_DEFAULT_MAX_CELLS, "the limit holds");
+    cr_assert_geq(g.p.ncells, (uint32_t)(0.9 * GRID_DEFAULT_MAX_CELLS),
+                  "the resolution shrinks only as far as the limit needs: %u cells",
+                  g.p.ncells);
+    cr_assert_lt(ample.p.ncells, GRID_DEFAULT_MAX_CELLS, "lambda 0.5 stays under the limit");
+    grid_free(&g);
+    grid_free(&ample);
+    scene_free(s);
+}

@@ -371,6 +371,21 @@ static enum err_status trace_chunks(const struct hc_run *run, const struct trace
     return ERR_OK;
 }
 
+/* Builds configuration c over s, traces the run's rays into its hits
+ * once (*ns: the wall time a ray), and frees the tracer. */
+static enum err_status trace_config(const struct hc_run *run, unsigned c, const struct scene *s,
+                                    double *ns, struct err *e)
+{
+    const struct tracer_ops *ops;
+    struct tracer *t = NULL;
+    enum err_status st = config_build(c, s, &ops, &t, e);
+    if (st == ERR_OK)
+        st = trace_chunks(run, ops, t, s, run->rays, run->hits, run->nrays, CHUNK, ns, NULL, e);
+    if (t)
+        ops->destroy(t);
+    return st;
+}
+
 /* A row for configuration c of a point, its counts filled by the family. */
 static struct hardcases_row row_begin(const char *family, const char *point, unsigned c,
                                       const struct scene *s)
@@ -448,20 +463,13 @@ static enum err_status escape_point(struct hc_run *run, double dist, double scal
     char point[96];
     snprintf(point, sizeof point, "distance %g, scale %g", dist, scale);
     for (unsigned cf = 0; st == ERR_OK && cf < nconfigs(); cf++) {
-        const struct tracer_ops *ops;
-        struct tracer *t = NULL;
         struct hardcases_row x = row_begin("escape", point, cf, s);
         x.distance = dist;
         x.scale = scale;
         x.representable = scale >= HARDCASES_MIN_ULPS * float_spacing((float)big);
         x.failure = "escapes";
         x.failure2 = "escapes of random rays";
-        st = config_build(cf, s, &ops, &t, e);
-        if (st == ERR_OK)
-            st = trace_chunks(run, ops, t, s, run->rays, run->hits, run->nrays, CHUNK,
-                              &x.ns_per_ray, NULL, e);
-        if (t)
-            ops->destroy(t);
+        st = trace_config(run, cf, s, &x.ns_per_ray, e);
         x.rays = run->nrays;
         for (uint32_t i = 0; st == ERR_OK && i < run->nrays; i++) {
             bool escaped = run->hits[i].prim == HIT_NONE, aimed = inside_ray_aimed(i);
@@ -624,18 +632,11 @@ static enum err_status shared_point(struct hc_run *run, bool fan, double dist, s
     snprintf(point, sizeof point, "%s at distance %g", fan ? "fan of 64" : "mesh of 32x32x2",
              dist);
     for (unsigned cf = 0; st == ERR_OK && cf < nconfigs(); cf++) {
-        const struct tracer_ops *ops;
-        struct tracer *t = NULL;
         struct hardcases_row x = row_begin("shared", point, cf, s);
         x.distance = dist;
         x.failure = "misses";
         x.failure2 = "wrong owner";
-        st = config_build(cf, s, &ops, &t, e);
-        if (st == ERR_OK)
-            st = trace_chunks(run, ops, t, s, run->rays, run->hits, run->nrays, CHUNK,
-                              &x.ns_per_ray, NULL, e);
-        if (t)
-            ops->destroy(t);
+        st = trace_config(run, cf, s, &x.ns_per_ray, e);
         x.rays = run->nrays;
         for (uint32_t i = 0; st == ERR_OK && i < run->nrays; i++) {
             const struct target *k = &tg[which[i]];

@@ -251,6 +251,28 @@ Test(tracers, textures_smaller_than_a_line_are_read_inside_their_block, .timeout
     scene_free(s);
 }
 
+/* Traces the n rays (from inside a closed mesh s, which where says) with
+ * grid, hgrid and bih and each triangle test: every escape is logged, and
+ * with the watertight test none is allowed. */
+static void expect_no_watertight_escape(const struct scene *s, const struct ray *rays,
+                                        struct hit *h, uint32_t n, const char *where)
+{
+    static const char *const tracers[] = {"grid", "hgrid", "bih"};
+    for (int t = 0; t < 3; t++)
+        for (int wt = 0; wt < 2; wt++) {
+            struct tracer_desc desc = {.watertight = wt};
+            fixture_trace(registry_find(tracers[t]), s, &desc, rays, h, n, 2);
+            uint32_t escaped = 0;
+            for (uint32_t i = 0; i < n; i++)
+                escaped += h[i].prim == HIT_NONE;
+            cr_log_info("%s, %s, %s: %u of %u rays escape", where, tracers[t],
+                        wt ? "watertight" : "Moller-Trumbore", escaped, n);
+            if (wt)
+                cr_assert_eq(escaped, 0, "%s, watertight, %s: %u of %u rays escape", tracers[t],
+                             where, escaped, n);
+        }
+}
+
 /* Watertight through the one shared intersector: from inside a closed box
  * (8 shared vertices) no ray escapes, for grid, hgrid and BIH, at the
  * origin and 2.6e5 away (Embree's own verify suite checks a watertight
@@ -259,7 +281,6 @@ Test(tracers, textures_smaller_than_a_line_are_read_inside_their_block, .timeout
  * Möller-Trumbore may slip through (reported). */
 Test(tracers, watertight_rays_never_escape_a_closed_box_for_any_tracer, .timeout = 120)
 {
-    static const char *const tracers[] = {"grid", "hgrid", "bih"};
     static const float centre[2][3] = {{0.5f, 0.5f, 0.5f}, {148376.0f, 1234.0f, -223423.0f}};
     enum { N = 30000 };
     struct ray *rays = calloc(N, sizeof *rays);
@@ -291,21 +312,10 @@ Test(tracers, watertight_rays_never_escape_a_closed_box_for_any_tracer, .timeout
             }
             rays[i] = fixture_ray(o, d, 0, INFINITY, RAY_PRIMARY);
         }
-        for (int t = 0; t < 3; t++)
-            for (int wt = 0; wt < 2; wt++) {
-                struct tracer_desc desc = {.watertight = wt};
-                fixture_trace(registry_find(tracers[t]), s, &desc, rays, h, N, 2);
-                uint32_t escaped = 0;
-                for (uint32_t i = 0; i < N; i++)
-                    escaped += h[i].prim == HIT_NONE;
-                cr_log_info("%s, box at %g: %s: %u of %u rays escape", tracers[t],
-                            (double)centre[c][0], wt ? "watertight" : "Moller-Trumbore", escaped,
-                            (unsigned)N);
-                if (wt)
-                    cr_assert_eq(escaped, 0, "%s, watertight, box at (%g, %g, %g): %u escape",
-                                 tracers[t], (double)centre[c][0], (double)centre[c][1],
-                                 (double)centre[c][2], escaped);
-            }
+        char where[96];
+        snprintf(where, sizeof where, "box at (%g, %g, %g)", (double)centre[c][0],
+                 (double)centre[c][1], (double)centre[c][2]);
+        expect_no_watertight_escape(s, rays, h, N, where);
         scene_free(s);
     }
     free(rays);
@@ -322,7 +332,6 @@ Test(tracers, watertight_rays_never_escape_a_closed_box_for_any_tracer, .timeout
  * padding of grid_pad_floor (grid.h). Moller-Trumbore is logged. */
 Test(tracers, watertight_rays_never_escape_a_closed_geosphere, .timeout = 240)
 {
-    static const char *const tracers[] = {"grid", "hgrid", "bih"};
     static const double points[][2] = {{0, 1}, {100, 1e-3}, {1e4, 1}, {1.5e5, 1}, {1e6, 1e3}};
     enum { N = 20000 };
     struct ray *rays = calloc(N, sizeof *rays);
@@ -337,21 +346,9 @@ Test(tracers, watertight_rays_never_escape_a_closed_geosphere, .timeout = 240)
         struct scene *s = NULL;
         cr_assert_eq(hardcases_geosphere(c, points[p][1], 4, &s, &e), ERR_OK, "%s", e.msg);
         hardcases_inside_rays(s, c, points[p][1], 90 + p, rays, N);
-        for (int t = 0; t < 3; t++)
-            for (int wt = 0; wt < 2; wt++) {
-                struct tracer_desc desc = {.watertight = wt};
-                fixture_trace(registry_find(tracers[t]), s, &desc, rays, h, N, 2);
-                uint32_t escaped = 0;
-                for (uint32_t i = 0; i < N; i++)
-                    escaped += h[i].prim == HIT_NONE;
-                cr_log_info("geosphere at %g, radius %g, %s, %s: %u of %u escape", points[p][0],
-                            points[p][1], tracers[t], wt ? "watertight" : "Moller-Trumbore",
-                            escaped, (unsigned)N);
-                if (wt)
-                    cr_assert_eq(escaped, 0, "%s, watertight, geosphere at %g, radius %g: %u of "
-                                 "%u rays escape", tracers[t], points[p][0], points[p][1],
-                                 escaped, (unsigned)N);
-            }
+        char where[96];
+        snprintf(where, sizeof where, "geosphere at %g, radius %g", points[p][0], points[p][1]);
+        expect_no_watertight_escape(s, rays, h, N, where);
         scene_free(s);
     }
     free(rays);

@@ -479,6 +479,7 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
     uint32_t *sub = malloc((size_t)(g.max_tris + 1) * sizeof *sub);
     cr_assert(top && sub);
     uint32_t r = 0, nsubgrids = 0;
+    uint64_t plain_packets = 0;
     uint64_t nsubcells = 0;
     const struct grid_cell *next_sub = h.subcells;
     for (uint32_t c = 0; c < p->ncells; c++) {
@@ -522,6 +523,7 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
                 rec->npackets != grid_cell_npackets(&h.top.cells[c]) ||
                 rec->box != h.top.cells[c].box)
                 BFAIL("plain cell %u does not keep the top grid's packets and box", c);
+            plain_packets += rec->npackets;
             fail += check_list(&plain, s, desc->watertight, sub, what);
             for (uint32_t i = 0; i < n; i++)
                 if (!listed(top, n, sub[i]))
@@ -530,6 +532,8 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
         }
         seen->subgridded++;
         nsubgrids++;
+        if (h.top.cells[c].packets)
+            BFAIL("sub-grid cell %u keeps its top-level packets too", c);
         uint32_t bits = 0;
         for (int w = 0; w < 8; w++)
             bits += (uint32_t)__builtin_popcountll(rec->mask[w]);
@@ -569,6 +573,11 @@ static int check_build(const struct scene *s, const struct tracer_desc *desc, co
             }
         }
     }
+    /* Only the plain cells' packets stay: the dense cells' triangles are
+     * not held twice. */
+    if (h.nsubgrids && h.top.npackets != plain_packets)
+        BFAIL("the top grid keeps %llu packets, its plain cells have %llu",
+              (unsigned long long)h.top.npackets, (unsigned long long)plain_packets);
     if (r != h.nonempty || r != g.nonempty)
         BFAIL("%u set bits, %u records (%u non-empty cells in the grid)", r, h.nonempty,
               g.nonempty);
@@ -703,6 +712,76 @@ Test(hgrid_build, invariants_on_forest, .timeout = 60)
         int fail = check_build(s, &descs[i], label, &seen);
         cr_assert_eq(fail, 0, "%s: %d build invariants fail (see the log)", label, fail);
         cr_assert_gt(seen.subgridded, 0, "%s: forest must have sub-gridded cells", label);
+    }
+    scene_free(s);
+}
+
+/* Offset of packet address x in array base (records hold addresses). */
+static ptrdiff_t packet_at(ea_t x, const struct grid_packet *base)
+{
+    return x ? (const struct grid_packet *)ea_host_ptr(x) - base : -1;
+}
+
+/* --build-threads changes how fast the hierarchy is built, never what is
+ * built: 2, 3 and 7 threads give the records, sub-cells and packets one
+ * thread gives, byte for byte (addresses compared as positions in their
+ * arrays), with each triangle test. */
+Test(hgrid_build, builds_are_the_same_for_any_thread_count, .timeout = 120)
+{
+    struct scene *s = NULL;
+    struct err e = {0};
+    cr_assert_eq(scene_load("forest:tris=60000", NULL, &s, &e), ERR_OK, "%s", e.msg);
+    for (int wt = 0; wt < 2; wt++) {
+        struct tracer_desc d1 = {.build_threads = 1, .watertight = wt, .hgrid_threshold = 24};
+        struct hgrid one;
+        cr_assert_eq(hgrid_build(s, &d1, &one, NULL, &e), ERR_OK, "%s", e.msg);
+        cr_assert_gt(one.nsubgrids, 100, "the scene must give many sub-grids (%u)", one.nsubgrids);
+        static const unsigned threads[] = {2, 3, 7};
+        for (size_t k = 0; k < sizeof threads / sizeof threads[0]; k++) {
+            struct tracer_desc dk = d1;
+            dk.build_threads = threads[k];
+            struct hgrid many;
+            cr_assert_eq(hgrid_build(s, &dk, &many, NULL, &e), ERR_OK, "%s", e.msg);
+            const char *what = wt ? "watertight" : "Moller-Trumbore";
+            cr_assert_eq(one.nonempty, many.nonempty, "%u threads, %s: records", threads[k], what);
+            cr_assert_eq(one.nsubcells, many.nsubcells, "%u threads, %s: sub-cells", threads[k],
+                         what);
+            cr_assert_eq(one.nsubpackets, many.nsubpackets, "%u threads, %s", threads[k], what);
+            cr_assert_eq(one.top.npackets, many.top.npackets, "%u threads, %s", threads[k], what);
+            cr_assert(!memcmp(one.ranks, many.ranks, one.hp.rank_bytes), "%u threads: ranks",
+                      threads[k]);
+            cr_assert(!memcmp(one.subpackets, many.subpackets,
+                              one.nsubpackets * sizeof *one.subpackets),
+                      "%u threads, %s: sub-cell packets differ", threads[k], what);
+            cr_assert(!memcmp(one.top.packets, many.top.packets,
+                              one.top.npackets * sizeof *one.top.packets),
+                      "%u threads, %s: plain cells' packets differ", threads[k], what);
+            for (uint32_t r = 0; r < one.nonempty; r++) {
+                struct hgrid_record x = one.records[r], y = many.records[r];
+                cr_assert_eq(packet_at(x.packets, one.top.packets),
+                             packet_at(y.packets, many.top.packets), "record %u's packets", r);
+                cr_assert_eq(x.subcells ? (const struct grid_cell *)ea_host_ptr(x.subcells) -
+                                              one.subcells
+                                        : -1,
+                             y.subcells ? (const struct grid_cell *)ea_host_ptr(y.subcells) -
+                                              many.subcells
+                                        : -1,
+                             "record %u's sub-cells", r);
+                x.packets = y.packets = x.subcells = y.subcells = 0;
+                cr_assert(!memcmp(&x, &y, sizeof x), "%u threads, %s: record %u differs",
+                          threads[k], what, r);
+            }
+            for (uint64_t i = 0; i < one.nsubcells; i++) {
+                const struct grid_cell *x = &one.subcells[i], *y = &many.subcells[i];
+                cr_assert(x->ntris == y->ntris && x->box == y->box &&
+                              packet_at(x->packets, one.subpackets) ==
+                                  packet_at(y->packets, many.subpackets),
+                          "%u threads, %s: sub-cell %llu differs", threads[k], what,
+                          (unsigned long long)i);
+            }
+            hgrid_free(&many);
+        }
+        hgrid_free(&one);
     }
     scene_free(s);
 }
@@ -1127,6 +1206,11 @@ Test(hgrid_trace, secondary_rays_from_inside_dense_cells, .timeout = 60)
                                         {.grid_max_cells = 1, .hgrid_threshold = 1}};
     for (size_t di = 0; di < sizeof descs / sizeof descs[0]; di++) {
         struct hgrid h = build_hgrid(s, &descs[di]);
+        /* The dense cells' triangles, from the uniform grid of the same
+         * description (the hierarchy keeps packets for its plain cells only). */
+        struct grid g;
+        struct err e = {0};
+        cr_assert_eq(grid_build(s, &descs[di], &g, NULL, &e), ERR_OK, "grid_build: %s", e.msg);
         uint32_t *dense = malloc(h.top.p.ncells * sizeof *dense);
         cr_assert_not_null(dense);
         uint32_t ndense = dense_cells(&h, dense);
@@ -1138,7 +1222,7 @@ Test(hgrid_trace, secondary_rays_from_inside_dense_cells, .timeout = 60)
             float o[3], d[3];
             if (i % 3 == 0) {
                 /* on a triangle of a dense cell, just off its surface */
-                const struct grid_cell *gc = &h.top.cells[dense[rng_below(&r, ndense)]];
+                const struct grid_cell *gc = &g.cells[dense[rng_below(&r, ndense)]];
                 const struct grid_packet *pk = ea_host_ptr(gc->packets);
                 uint32_t l = rng_below(&r, gc->ntris);
                 const struct scene_tri *t = &s->tris[pk[l / 4].prim[l % 4]];
@@ -1176,6 +1260,7 @@ Test(hgrid_trace, secondary_rays_from_inside_dense_cells, .timeout = 60)
         check_rays(label, s, &descs[di], rays, N, 0.1);
         free(rays);
         free(dense);
+        grid_free(&g);
         hgrid_free(&h);
     }
     scene_free(s);

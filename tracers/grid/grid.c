@@ -44,9 +44,12 @@ static enum err_status build(const struct scene *s, const struct tracer_desc *de
         stats->bytes = hgrid_bytes(&t->h);
         snprintf(stats->detail, sizeof stats->detail,
                  "hgrid %dx%dx%d, %u of %u non-empty cells with 8x8x8 sub-grids (threshold %u), "
-                 "%llu sub-cells%s%s",
+                 "%llu sub-cells, %.2f sub-cell refs/triangle, %llu + %llu packets (plain + "
+                 "sub-cells)%s%s",
                  p->res[0], p->res[1], p->res[2], t->h.nsubgrids, t->h.nonempty,
                  t->h.hp.threshold, (unsigned long long)t->h.nsubcells,
+                 s->ntris ? (double)t->h.subrefs / s->ntris : 0.0,
+                 (unsigned long long)g->npackets, (unsigned long long)t->h.nsubpackets,
                  t->h.too_fine ? " (none: sub-cells would span too few float steps)" : "",
                  p->watertight ? ", watertight" : "");
     } else {

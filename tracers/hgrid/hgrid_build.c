@@ -1,43 +1,76 @@
 /* Host-side build of the hierarchical grid (paper §3.8): the top grid as in
  * grid_build.c, then an 8x8x8 sub-grid in every cell holding more than the
  * threshold of triangles, its triangles inserted into the sub-cells with the
- * same padded separating-axis test. See hgrid.h for the layout. */
+ * grid's own insertion (grid_tri_cells). See hgrid.h for the layout.
+ *
+ * The sub-grids are built in two passes over the dense cells, each on the
+ * build's threads, which take chunks of dense cells in turn:
+ *   sort  each dense cell's triangles into its sub-cells: its record's mask,
+ *         and per chunk the sub-cells' counts and triangles in sub-cell order;
+ *   pack  after the counts have laid out every sub-cell record and packet,
+ *         the packets and records written where they belong.
+ * Between them the top grid's packets shrink to those of the plain cells,
+ * so the dense cells' triangles are never held as packets twice. Arrays are
+ * allocated once at their final size; the result is the same for any
+ * thread count (positions follow the cell order, not the threads). */
 #include "tracers/hgrid/hgrid.h"
 
-#include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "scenes/scene.h"
 #include "cell/clock.h"
 #include "cell/host_alloc.h"
+#include "tracers/build_threads.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 
-/* Growable arrays of the sub-grids' records and packets, and a reference list. */
-struct build {
-    struct grid_cell *cells;
-    size_t ncells, cap_cells;
-    struct grid_packet *packets;
-    size_t npackets, cap_packets;
-    uint32_t *sub_of; /* per triangle reference: its sub-cell */
-    uint32_t *tri_of; /* per triangle reference: the triangle */
-    size_t nrefs, cap_sub, cap_tri;
+/* Dense cells per chunk of either pass. */
+#define SUBGRID_CHUNK 8u
+
+/* A top cell above the threshold. */
+struct dense {
+    uint32_t cell, rec;          /* its top cell and its record */
+    uint32_t nsub, npackets;     /* after the sort: its non-empty sub-cells and their packets */
+    uint64_t first_sub, first_packet; /* after the layout: where they go */
 };
 
-static int grow(void **p, size_t *cap, size_t need, size_t elem)
+/* What the sort leaves for the pack, per chunk: for each of its dense cells
+ * in order, for each non-empty sub-cell in sub-cell order, the count of its
+ * triangles (counts) and the triangles themselves (tris). */
+struct sorted {
+    uint32_t *counts, *tris;
+    size_t ncounts, ntris, cap_counts, cap_tris;
+};
+
+struct subgrid_job {
+    const struct scene *s;
+    struct hgrid *h;
+    bool watertight;
+    float pad_floor;
+    struct dense *dense;
+    uint32_t ndense;
+    struct sorted *chunks;
+    uint32_t nchunks;
+    _Atomic uint32_t next_chunk;
+    unsigned nthreads_asked;     /* desc->build_threads */
+    _Atomic bool failed;         /* out of memory */
+};
+
+static bool grow(void **p, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap)
-        return 1;
+        return true;
     size_t c = *cap ? *cap : 1024;
     while (c < need)
         c *= 2;
     void *q = realloc(*p, c * elem);
     if (!q)
-        return 0;
+        return false;
     *p = q;
     *cap = c;
-    return 1;
+    return true;
 }
 
 /* The triangles of top cell c, from the top grid's packets. */
@@ -53,18 +86,11 @@ static uint32_t cell_prims(const struct grid *g, uint32_t c, uint32_t *out)
     return n;
 }
 
-/* Builds the sub-grid of top cell c holding prims[0..n-1] into rec. Sub-cell
- * records go to b->cells (their packets' ea are fixed up at the end, when
- * the packet array has stopped moving). */
-static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c,
-                         const uint32_t *prims, uint32_t n, bool watertight, struct build *b,
-                         struct hgrid_record *rec, uint32_t *count)
+/* The sub-grid over top cell c. Sub-cells are padded by the top cell's
+ * padding (not an eighth of it): every triangle that reached the top cell
+ * through its padding reaches a sub-cell too. */
+static struct grid_space subgrid_space(const struct grid_params *gp, uint32_t c, float pad_floor)
 {
-    const struct grid_params *gp = &g->p;
-    /* Sub-cells are padded by the top cell's padding (not an eighth of it):
-     * every triangle that reached the top cell through its padding reaches
-     * a sub-cell too. */
-    float pad_floor = grid_pad_floor(gp);
     uint32_t rx = (uint32_t)gp->res[0], ry = (uint32_t)gp->res[1];
     uint32_t cc[3] = {c % rx, (c / rx) % ry, c / (rx * ry)};
     struct grid_space sub;
@@ -75,63 +101,7 @@ static int build_subgrid(const struct scene *s, const struct grid *g, uint32_t c
         sub.res[a] = HGRID_SUB;
         sub.pad[a] = grid_cell_pad(gp->cell_size[a], pad_floor);
     }
-    const float *lo = sub.lo, *cs = sub.cs;
-    b->nrefs = 0;
-    memset(count, 0, HGRID_SUBCELLS * sizeof *count);
-    uint32_t cells[HGRID_SUBCELLS];
-    for (uint32_t i = 0; i < n; i++) {
-        uint32_t m = grid_tri_cells((const float(*)[3])s->tris[prims[i]].v, &sub, cells,
-                                    HGRID_SUBCELLS); /* at most every sub-cell: it fits */
-        if (!grow((void **)&b->sub_of, &b->cap_sub, b->nrefs + m, sizeof *b->sub_of) ||
-            !grow((void **)&b->tri_of, &b->cap_tri, b->nrefs + m, sizeof *b->tri_of))
-            return 0;
-        for (uint32_t k = 0; k < m; k++) {
-            b->sub_of[b->nrefs] = cells[k];
-            b->tri_of[b->nrefs] = prims[i];
-            b->nrefs++;
-            count[cells[k]]++;
-        }
-    }
-    /* Records of the non-empty sub-cells in sub-cell order; their packets follow. */
-    memset(rec, 0, sizeof *rec);
-    rec->ntris = n;
-    rec->subcells = (ea_t)b->ncells; /* an index until the array is final */
-    uint64_t first_packet[HGRID_SUBCELLS];
-    uint32_t lane_of[HGRID_SUBCELLS];
-    size_t record_of[HGRID_SUBCELLS];
-    for (uint32_t k = 0; k < HGRID_SUBCELLS; k++) {
-        if (!count[k])
-            continue;
-        rec->mask[k / 64] |= 1ull << (k % 64);
-        rec->nsub++;
-        uint32_t np = (count[k] + 3) / 4;
-        if (!grow((void **)&b->cells, &b->cap_cells, b->ncells + 1, sizeof *b->cells) ||
-            !grow((void **)&b->packets, &b->cap_packets, b->npackets + np, sizeof *b->packets))
-            return 0;
-        record_of[k] = b->ncells;
-        b->cells[b->ncells++] = (struct grid_cell){.ntris = count[k], .packets = (ea_t)b->npackets};
-        first_packet[k] = b->npackets;
-        lane_of[k] = 0;
-        for (uint32_t l = count[k]; l < np * 4; l++)
-            grid_pad_lane(&b->packets[b->npackets + l / 4], (int)(l % 4), gp);
-        b->npackets += np;
-    }
-    for (size_t r = 0; r < b->nrefs; r++) {
-        uint32_t k = b->sub_of[r], l = lane_of[k]++;
-        grid_pack(&b->packets[first_packet[k] + l / 4], (int)(l % 4), s, b->tri_of[r], watertight);
-    }
-    for (uint32_t k = 0; k < HGRID_SUBCELLS; k++) {
-        if (!count[k])
-            continue;
-        uint32_t kc[3] = {k % HGRID_SUB, (k / HGRID_SUB) % HGRID_SUB, k / (HGRID_SUB * HGRID_SUB)};
-        float slo[3];
-        for (int a = 0; a < 3; a++)
-            slo[a] = lo[a] + (float)kc[a] * cs[a];
-        struct grid_cell *sc = &b->cells[record_of[k]];
-        sc->box = grid_box_code(&b->packets[first_packet[k]], grid_cell_npackets(sc), watertight,
-                                slo, cs, pad_floor);
-    }
-    return 1;
+    return sub;
 }
 
 /* The record of a top cell without a sub-grid: the top grid's list. */
@@ -142,6 +112,227 @@ static void plain_record(struct hgrid_record *rec, const struct grid_cell *gc)
     rec->ntris = gc->ntris;
     rec->npackets = grid_cell_npackets(gc);
     rec->box = gc->box;
+}
+
+/* A thread's scratch for the sort: a cell's triangles and their
+ * (sub-cell, triangle) pairs. */
+struct sub_ref {
+    uint32_t sub, tri;
+};
+
+struct sort_scratch {
+    uint32_t *prims;
+    struct sub_ref *refs;
+    size_t cap_refs;
+};
+
+/* Sorts dense cell d's triangles into its sub-cells: the record's mask,
+ * d's counts, and the chunk's counts and triangles. */
+static bool sort_cell(struct subgrid_job *j, struct dense *d, struct sort_scratch *w,
+                      struct sorted *out)
+{
+    const struct grid *g = &j->h->top;
+    struct grid_space sub = subgrid_space(&g->p, d->cell, j->pad_floor);
+    uint32_t n = cell_prims(g, d->cell, w->prims);
+    uint32_t count[HGRID_SUBCELLS] = {0}, cells[HGRID_SUBCELLS];
+    size_t nrefs = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        uint32_t m = grid_tri_cells((const float(*)[3])j->s->tris[w->prims[i]].v, &sub, cells,
+                                    HGRID_SUBCELLS); /* at most every sub-cell: it fits */
+        if (!grow((void **)&w->refs, &w->cap_refs, nrefs + m, sizeof *w->refs))
+            return false;
+        for (uint32_t k = 0; k < m; k++) {
+            w->refs[nrefs++] = (struct sub_ref){cells[k], w->prims[i]};
+            count[cells[k]]++;
+        }
+    }
+    struct hgrid_record *rec = &j->h->records[d->rec];
+    memset(rec, 0, sizeof *rec);
+    rec->ntris = n;
+    uint32_t start[HGRID_SUBCELLS], next = 0;
+    for (uint32_t k = 0; k < HGRID_SUBCELLS; k++) {
+        start[k] = next;
+        next += count[k];
+        if (!count[k])
+            continue;
+        rec->mask[k / 64] |= 1ull << (k % 64);
+        d->nsub++;
+        d->npackets += (count[k] + 3) / 4;
+    }
+    rec->nsub = d->nsub;
+    if (!d->nsub) {
+        /* No sub-cell holds a triangle (they only graze the cell): a
+         * sub-grid would give the walk nothing to visit; keep the list. */
+        plain_record(rec, &g->cells[d->cell]);
+        return true;
+    }
+    if (!grow((void **)&out->counts, &out->cap_counts, out->ncounts + d->nsub,
+              sizeof *out->counts) ||
+        !grow((void **)&out->tris, &out->cap_tris, out->ntris + nrefs, sizeof *out->tris))
+        return false;
+    for (uint32_t k = 0; k < HGRID_SUBCELLS; k++)
+        if (count[k])
+            out->counts[out->ncounts++] = count[k];
+    /* In sub-cell order, each sub-cell's triangles in the top cell's order. */
+    uint32_t *tris = out->tris + out->ntris;
+    for (size_t r = 0; r < nrefs; r++)
+        tris[start[w->refs[r].sub]++] = w->refs[r].tri;
+    out->ntris += nrefs;
+    return true;
+}
+
+/* The next chunk of dense cells for this thread, or false when none is
+ * left (or a thread ran out of memory). */
+static bool take_chunk(struct subgrid_job *j, uint32_t *c, uint32_t *lo, uint32_t *hi)
+{
+    if (atomic_load(&j->failed))
+        return false;
+    *c = atomic_fetch_add(&j->next_chunk, 1);
+    if (*c >= j->nchunks)
+        return false;
+    *lo = *c * SUBGRID_CHUNK;
+    *hi = *lo + SUBGRID_CHUNK < j->ndense ? *lo + SUBGRID_CHUNK : j->ndense;
+    return true;
+}
+
+/* The sort on one thread. */
+static void sort_range(void *arg, unsigned k, unsigned n)
+{
+    (void)k, (void)n;
+    struct subgrid_job *j = arg;
+    struct sort_scratch w = {
+        .prims = malloc((size_t)(j->h->top.max_tris ? j->h->top.max_tris : 1) * sizeof *w.prims)};
+    bool ok = w.prims != NULL;
+    uint32_t c, lo, hi;
+    while (ok && take_chunk(j, &c, &lo, &hi))
+        for (uint32_t d = lo; ok && d < hi; d++)
+            ok = sort_cell(j, &j->dense[d], &w, &j->chunks[c]);
+    if (!ok)
+        atomic_store(&j->failed, true);
+    free(w.prims);
+    free(w.refs);
+}
+
+/* Writes dense cell d's sub-cell records and packets from the sort's
+ * counts and triangles (*counts and *tris advance past them). */
+static void pack_cell(const struct subgrid_job *j, const struct dense *d, const uint32_t **counts,
+                      const uint32_t **tris)
+{
+    struct hgrid *h = j->h;
+    const struct grid_params *gp = &h->top.p;
+    struct hgrid_record *rec = &h->records[d->rec];
+    struct grid_space sub = subgrid_space(gp, d->cell, j->pad_floor);
+    struct grid_cell *sc = &h->subcells[d->first_sub];
+    struct grid_packet *pk = &h->subpackets[d->first_packet];
+    for (uint32_t k = 0; k < HGRID_SUBCELLS; k++) {
+        if (!(rec->mask[k / 64] >> (k % 64) & 1u))
+            continue;
+        uint32_t n = *(*counts)++, np = (n + 3) / 4;
+        for (uint32_t l = 0; l < n; l++)
+            grid_pack(&pk[l / 4], (int)(l % 4), j->s, (*tris)[l], j->watertight);
+        for (uint32_t l = n; l < np * 4; l++)
+            grid_pad_lane(&pk[l / 4], (int)(l % 4), gp);
+        *tris += n;
+        uint32_t kc[3] = {k % HGRID_SUB, (k / HGRID_SUB) % HGRID_SUB, k / (HGRID_SUB * HGRID_SUB)};
+        float slo[3];
+        for (int a = 0; a < 3; a++)
+            slo[a] = sub.lo[a] + (float)kc[a] * sub.cs[a];
+        *sc = (struct grid_cell){.ntris = n, .packets = ea_from_ptr(pk)};
+        sc->box = grid_box_code(pk, np, j->watertight, slo, sub.cs, j->pad_floor);
+        sc++;
+        pk += np;
+    }
+    rec->subcells = ea_from_ptr(&h->subcells[d->first_sub]);
+    rec->box = h->top.cells[d->cell].box;
+}
+
+/* The pack on one thread. */
+static void pack_range(void *arg, unsigned k, unsigned n)
+{
+    (void)k, (void)n;
+    struct subgrid_job *j = arg;
+    uint32_t c, lo, hi;
+    while (take_chunk(j, &c, &lo, &hi)) {
+        const uint32_t *counts = j->chunks[c].counts, *tris = j->chunks[c].tris;
+        for (uint32_t d = lo; d < hi; d++)
+            if (j->dense[d].nsub)
+                pack_cell(j, &j->dense[d], &counts, &tris);
+    }
+}
+
+/* The top grid's packets cut down to the plain cells' (in cell order),
+ * their records and the top grid's cells pointed at them; a sub-gridded
+ * cell keeps its count and box but no packets. */
+static bool keep_plain_packets(struct hgrid *h)
+{
+    struct grid *g = &h->top;
+    uint64_t npackets = 0;
+    for (uint32_t r = 0; r < h->nonempty; r++)
+        npackets += h->records[r].nsub ? 0 : h->records[r].npackets;
+    struct grid_packet *packets = host_alloc((size_t)npackets * sizeof *packets, 128);
+    if (!packets)
+        return false;
+    uint64_t next = 0;
+    uint32_t r = 0;
+    for (uint32_t c = 0; c < g->p.ncells; c++) {
+        struct grid_cell *gc = &g->cells[c];
+        if (!gc->ntris)
+            continue;
+        struct hgrid_record *rec = &h->records[r++];
+        if (rec->nsub) {
+            gc->packets = 0;
+            continue;
+        }
+        memcpy(&packets[next], ea_host_ptr(gc->packets), rec->npackets * sizeof *packets);
+        gc->packets = rec->packets = ea_from_ptr(&packets[next]);
+        next += rec->npackets;
+    }
+    free(g->packets);
+    g->packets = packets;
+    g->npackets = npackets;
+    return true;
+}
+
+/* The sub-grids of the dense cells (see the top of this file). */
+static enum err_status build_subgrids(struct subgrid_job *j, struct err *e)
+{
+    struct hgrid *h = j->h;
+    unsigned nthreads = build_thread_count(j->nthreads_asked);
+    j->nchunks = (j->ndense + SUBGRID_CHUNK - 1) / SUBGRID_CHUNK;
+    j->chunks = calloc(j->nchunks ? j->nchunks : 1, sizeof *j->chunks);
+    if (!j->chunks)
+        return err_set(e, ERR_NOMEM, "hgrid build: out of memory");
+    atomic_init(&j->failed, false);
+    atomic_init(&j->next_chunk, 0);
+    build_parallel(nthreads, sort_range, j);
+    if (atomic_load(&j->failed))
+        return err_set(e, ERR_NOMEM, "hgrid build: out of memory sorting %u dense cells",
+                       j->ndense);
+    uint64_t nsub = 0, npackets = 0;
+    for (uint32_t d = 0; d < j->ndense; d++) {
+        j->dense[d].first_sub = nsub;
+        j->dense[d].first_packet = npackets;
+        nsub += j->dense[d].nsub;
+        npackets += j->dense[d].npackets;
+        h->nsubgrids += j->dense[d].nsub > 0;
+    }
+    for (uint32_t c = 0; c < j->nchunks; c++)
+        h->subrefs += j->chunks[c].ntris;
+    if (h->nsubgrids && !keep_plain_packets(h))
+        return err_set(e, ERR_NOMEM, "hgrid build: out of memory for the plain cells' packets");
+    size_t packet_bytes = (size_t)npackets * sizeof *h->subpackets;
+    h->subcells = host_alloc_zeroed((size_t)nsub * sizeof *h->subcells, 128);
+    h->subpackets = host_alloc(packet_bytes, 128);
+    if (!h->subcells || !h->subpackets)
+        return err_set(e, ERR_NOMEM, "hgrid build: out of memory for %llu sub-cells",
+                       (unsigned long long)nsub);
+    /* The packets are written whole below; the rest of their last line is not. */
+    memset((char *)h->subpackets + packet_bytes, 0, host_alloc_size(packet_bytes, 128) - packet_bytes);
+    h->nsubcells = nsub;
+    h->nsubpackets = npackets;
+    atomic_store(&j->next_chunk, 0);
+    build_parallel(nthreads, pack_range, j);
+    return ERR_OK;
 }
 
 enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *desc,
@@ -159,10 +350,13 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
     h->hp.rank_bytes = (nblocks * 4 + 15) & ~15u;
     h->ranks = host_alloc_zeroed(h->hp.rank_bytes, 128);
     h->records = host_alloc_zeroed((size_t)g->nonempty * sizeof *h->records, 128);
-    uint32_t *prims = malloc((size_t)(g->max_tris ? g->max_tris : 1) * sizeof *prims);
-    uint32_t *count = malloc(HGRID_SUBCELLS * sizeof *count);
-    struct build b = {0};
-    int ok = h->ranks && h->records && prims && count;
+    struct subgrid_job j = {.s = s, .h = h, .watertight = desc->watertight,
+                            .pad_floor = grid_pad_floor(&g->p),
+                            .nthreads_asked = desc->build_threads};
+    j.dense = malloc((size_t)(g->nonempty ? g->nonempty : 1) * sizeof *j.dense);
+    st = h->ranks && h->records && j.dense
+             ? ERR_OK
+             : err_set(e, ERR_NOMEM, "hgrid build: out of memory for %u records", g->nonempty);
     /* Sub-cells narrower than the top grid's own floor (GRID_MIN_CELL_STEPS
      * float steps, grid.h) would round onto each other: then no cell gets
      * a sub-grid. */
@@ -172,62 +366,32 @@ enum err_status hgrid_build(const struct scene *s, const struct tracer_desc *des
         subgrids &= (double)g->p.cell_size[a] / HGRID_SUB >= GRID_MIN_CELL_STEPS * step;
     h->too_fine = !subgrids;
     uint32_t r = 0;
-    for (uint32_t c = 0; ok && c < ncells; c++) {
+    for (uint32_t c = 0; st == ERR_OK && c < ncells; c++) {
         if (c % HGRID_RANK_BLOCK == 0)
             h->ranks[c / HGRID_RANK_BLOCK] = r;
         const struct grid_cell *gc = &g->cells[c];
         if (!gc->ntris)
             continue;
-        struct hgrid_record *rec = &h->records[r++];
-        if (gc->ntris <= threshold || !subgrids) {
-            plain_record(rec, gc);
-            continue;
-        }
-        uint32_t n = cell_prims(g, c, prims);
-        size_t cells_before = b.ncells, packets_before = b.npackets;
-        ok = build_subgrid(s, g, c, prims, n, desc->watertight, &b, rec, count);
-        if (ok && rec->nsub == 0) {
-            /* No sub-cell holds a triangle (they only graze the cell): a
-             * sub-grid would give the walk nothing to visit; keep the list. */
-            b.ncells = cells_before;
-            b.npackets = packets_before;
-            plain_record(rec, gc);
-            continue;
-        }
-        rec->box = gc->box;
-        h->nsubgrids++;
-        h->subrefs += b.nrefs;
-    }
-    if (ok) {
-        h->subcells = host_alloc_zeroed(b.ncells * sizeof *h->subcells, 128);
-        h->subpackets = host_alloc_zeroed(b.npackets * sizeof *h->subpackets, 128);
-        ok = h->subcells && h->subpackets;
-    }
-    if (ok) {
-        if (b.npackets) /* with no packets b.packets may be NULL */
-            memcpy(h->subpackets, b.packets, b.npackets * sizeof *b.packets);
-        for (size_t i = 0; i < b.ncells; i++) {
-            h->subcells[i] = b.cells[i];
-            h->subcells[i].packets = ea_from_ptr(&h->subpackets[b.cells[i].packets]);
-        }
-        for (uint32_t i = 0; i < r; i++)
-            if (h->records[i].nsub)
-                h->records[i].subcells = ea_from_ptr(&h->subcells[h->records[i].subcells]);
-        h->nsubcells = b.ncells;
-        h->nsubpackets = b.npackets;
-    }
-    build_phase_end(stats, "hgrid: sub-grids of the dense cells", &phase_t0, clock_now_ms());
-    free(b.cells);
-    free(b.packets);
-    free(b.sub_of);
-    free(b.tri_of);
-    free(prims);
-    free(count);
-    if (!ok) {
-        hgrid_free(h);
-        return err_set(e, ERR_NOMEM, "hgrid build: out of memory");
+        if (gc->ntris > threshold && subgrids)
+            j.dense[j.ndense++] = (struct dense){.cell = c, .rec = r};
+        else
+            plain_record(&h->records[r], gc);
+        r++;
     }
     h->nonempty = r;
+    if (st == ERR_OK)
+        st = build_subgrids(&j, e);
+    build_phase_end(stats, "hgrid: sub-grids of the dense cells", &phase_t0, clock_now_ms());
+    for (uint32_t c = 0; c < j.nchunks && j.chunks; c++) {
+        free(j.chunks[c].counts);
+        free(j.chunks[c].tris);
+    }
+    free(j.chunks);
+    free(j.dense);
+    if (st != ERR_OK) {
+        hgrid_free(h);
+        return st;
+    }
     h->hp.records = ea_from_ptr(h->records);
     h->hp.ranks = ea_from_ptr(h->ranks);
     return ERR_OK;

@@ -89,6 +89,10 @@ static void print_render(const struct run_setup *s, const struct render_opts *o,
                (double)im->peak_rss_bytes / 1048576.0);
     printf("  build          %10.2f ms  (%s; %.1f MB)\n", s->build.build_ms, s->build.detail,
            (double)s->build.bytes / 1e6);
+    if (s->build.peak_bytes >= 0 && s->build.kernel_ms >= 0)
+        printf("  build memory   %10.1f MB  peak added by the build; %.1f ms of its time in "
+               "the kernel\n",
+               (double)s->build.peak_bytes / 1e6, s->build.kernel_ms);
     printf("  render         %10.2f ms  (%.2f Mrays/s)\n", r->render_ms,
            r->render_ms > 0 ? (double)c->rays / r->render_ms / 1e3 : 0.0);
     printf("  time-to-image  %10.2f ms\n", s->build.build_ms + r->render_ms);

@@ -10,6 +10,7 @@
 #include "harness/embree_scene.h"
 #include "harness/img.h"
 #include "harness/options.h"
+#include "harness/procstat.h"
 #include "harness/provenance.h"
 #include "harness/registry.h"
 #include "harness/results.h"
@@ -24,7 +25,11 @@ static enum err_status build_tracer(struct run_setup *out, const char *tracer_na
     if (!out->ops)
         return err_set(e, ERR_USAGE, "unknown tracer '%s'", tracer_name);
     memset(&out->build, 0, sizeof out->build);
+    struct proc_mark mark;
+    proc_mark_begin(&mark);
     enum err_status st = out->ops->build(out->scene, desc, &out->tracer, &out->build, e);
+    out->build.kernel_ms = proc_stretch_kernel_ms(&mark);
+    out->build.peak_bytes = proc_stretch_peak(&mark);
     if (st != ERR_OK)
         err_prefix(e, "building %s over '%s': ", tracer_name, out->scene->name);
     return st;
@@ -238,6 +243,8 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
     cJSON_AddItemToObject(j, "effects", run_effects_json(s->scene->effects & ~opts->shade.effects_off));
     cJSON_AddItemToObject(j, "import", run_import_json(s->scene));
     cJSON_AddNumberToObject(j, "build_ms", s->build.build_ms);
+    results_json_number_or_null(j, "build_kernel_ms", s->build.kernel_ms);
+    results_json_number_or_null(j, "build_peak_bytes", (double)s->build.peak_bytes);
     cJSON_AddNumberToObject(j, "render_ms", r->render_ms);
     cJSON_AddNumberToObject(j, "tti_ms", s->build.build_ms + r->render_ms);
     cJSON_AddNumberToObject(j, "rays", (double)c->rays);

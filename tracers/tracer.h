@@ -68,6 +68,12 @@ struct build_stats {
     unsigned nphases;
     struct build_phase phases[BUILD_MAX_PHASES]; /* in build order; they add up to about
                                                     build_ms */
+    /* Filled by the harness around the build (harness/procstat.h), -1 where
+     * unknown: the kernel's CPU time for the process during the build
+     * (mostly fresh pages provided and cleared), and the most bytes the
+     * build added to the process (its structure and temporaries). */
+    double kernel_ms;
+    int64_t peak_bytes;
 };
 
 /* Ends phase `name` of a build at now_ms; *since_ms is when it began and

@@ -261,7 +261,6 @@ static const struct {
     {OPT_GRID_LAMBDA, "grid hgrid"},     {OPT_GRID_MAX_CELLS, "grid hgrid"},
     {OPT_HGRID_THRESHOLD, "hgrid"},      {OPT_BIH_LEAF, "bih"},
     {OPT_WATERTIGHT, "grid hgrid bih embree embree16"},
-    {OPT_BUILD_THREADS, "grid hgrid embree embree16"},
 };
 
 /* Whether c gives option id a value other than its default. */

@@ -614,3 +614,40 @@ Test(bih, counts_repeat_across_builds)
     bih_destroy(t0);
     scene_free(s);
 }
+
+/* --build-threads changes how fast the BIH is built, never what is built:
+ * 2, 3 and 7 threads give the node and triangle lines one thread gives,
+ * byte for byte, with each triangle test (the subtrees the threads build
+ * are fixed by the triangle count, and joined in order). */
+Test(bih, builds_are_the_same_for_any_thread_count, .timeout = 60)
+{
+    struct scene *s = load("forest:tris=60000");
+    for (int wt = 0; wt < 2; wt++) {
+        struct tracer_desc d1 = {.build_threads = 1, .watertight = wt};
+        struct tracer *one;
+        struct build_stats bs;
+        struct err e = {0};
+        cr_assert_eq(bih_build(s, &d1, &one, &bs, &e), ERR_OK, "%s", e.msg);
+        cr_assert_eq(bih_validate(one, s, &e), ERR_OK, "%s", e.msg);
+        cr_assert_not_null(strstr(bs.detail, "subtrees on 1 build thread"), "%s", bs.detail);
+        static const unsigned threads[] = {2, 3, 7};
+        for (size_t k = 0; k < sizeof threads / sizeof threads[0]; k++) {
+            struct tracer_desc dk = d1;
+            dk.build_threads = threads[k];
+            struct tracer *many;
+            cr_assert_eq(bih_build(s, &dk, &many, &bs, &e), ERR_OK, "%s", e.msg);
+            cr_assert_eq(one->nlines, many->nlines, "%u threads: node lines", threads[k]);
+            cr_assert_eq(one->ntri_lines, many->ntri_lines, "%u threads", threads[k]);
+            cr_assert(!memcmp(one->lines, many->lines, one->nlines * sizeof *one->lines),
+                      "%u threads%s: the node lines differ", threads[k], wt ? ", watertight" : "");
+            cr_assert(!memcmp(one->tris, many->tris, one->ntri_lines * sizeof *one->tris),
+                      "%u threads%s: the triangle lines differ", threads[k],
+                      wt ? ", watertight" : "");
+            cr_assert_eq(one->depth, many->depth);
+            cr_assert_eq(one->leaves, many->leaves);
+            bih_destroy(many);
+        }
+        bih_destroy(one);
+    }
+    scene_free(s);
+}

@@ -17,8 +17,17 @@
  * Every partition is one branchless pass over the node's objects (between
  * two buffers) that also gathers each side's object bounds and centre
  * bounds, so a retry that the centre bounds already decide costs no pass:
- * the build is O(N log N), O(N) per level. It runs on one host thread. */
+ * the build is O(N log N), O(N) per level.
+ *
+ * On threads (ours, --build-threads): the top of the tree is built on one
+ * thread down to the subtrees of at most BIH_TASK_SHARE of the triangles
+ * (and at least BIH_TASK_MIN), which the threads then take in turn, each
+ * into its own node array; the arrays are joined in subtree order. Where a
+ * subtree starts does not depend on the thread count, and the node layout
+ * (relayout) follows the tree, not the arrays: the BIH is the same, byte
+ * for byte, for any thread count, and the same as the one-thread build. */
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +36,7 @@
 #include "scenes/scene.h"
 #include "tracers/bih_packet/bih.h"
 #include "cell/host_alloc.h"
+#include "tracers/build_threads.h"
 
 /* A one-sided node is made when the objects leave more than this fraction of
  * the node's extent on the split axis empty (dimensionless). */
@@ -40,6 +50,11 @@
 
 /* Nodes reserved per triangle at the start (the array grows as needed). */
 #define BIH_NODES_PER_TRI_GUESS 1u
+
+/* A subtree of at most 1/BIH_TASK_SHARE of the triangles, and of at least
+ * BIH_TASK_MIN, is built as one task (a thread's unit of work). */
+#define BIH_TASK_SHARE 64u
+#define BIH_TASK_MIN 4096u
 
 struct box {
     float lo[3], hi[3];
@@ -60,6 +75,19 @@ struct bounds {
     v4f olo, ohi, clo, chi;
 };
 
+/* A subtree left for a task: its slot in the top of the tree and
+ * subdivide()'s arguments. */
+struct task {
+    uint32_t slot, begin, end;
+    struct box node, cand;
+    struct bounds have;
+    unsigned depth;
+    bool in_other;
+};
+
+/* A build of the top of the tree (tasks set: subtrees of at most
+ * task_prims are left to tasks) or of one task's subtree (into its own
+ * nodes, its root at 0 and 1 unused, as the whole tree's). */
 struct build {
     struct prim *prims;  /* the final order: a leaf is a range of them */
     struct prim *other;  /* the second buffer partitions write into */
@@ -68,6 +96,8 @@ struct build {
     uint32_t leaf_size;
     bool failed;         /* out of memory or too many nodes */
     uint32_t leaves, empty_leaves, one_sided, depth, largest_leaf;
+    struct task *tasks;  /* the top's build: the subtrees left */
+    uint32_t ntasks, cap_tasks, task_prims;
 };
 
 
@@ -179,6 +209,22 @@ static uint32_t partition(const struct prim *src, struct prim *dst, uint32_t beg
     return lo;
 }
 
+/* Leaves subtree t to a task. */
+static void leave_task(struct build *b, struct task t)
+{
+    if (b->ntasks == b->cap_tasks) {
+        uint32_t cap = b->cap_tasks ? 2 * b->cap_tasks : 256;
+        struct task *p = realloc(b->tasks, (size_t)cap * sizeof *p);
+        if (!p) {
+            b->failed = true;
+            return;
+        }
+        b->tasks = p;
+        b->cap_tasks = cap;
+    }
+    b->tasks[b->ntasks++] = t;
+}
+
 /* Builds the subtree of prims[begin, end) into node slot. node is the region
  * the clip planes above leave this node, cand its candidate box, have the
  * bounds of its objects. Recurses on left children, iterates on right ones. */
@@ -190,6 +236,10 @@ static void subdivide(struct build *b, uint32_t slot, uint32_t begin, uint32_t e
         uint32_t n = end - begin;
         if (b->failed)
             return;
+        if (b->task_prims && n <= b->task_prims && n > b->leaf_size && depth < BIH_MAX_DEPTH) {
+            leave_task(b, (struct task){slot, begin, end, node, cand, have, depth, in_other});
+            return;
+        }
         if (n <= b->leaf_size || depth >= BIH_MAX_DEPTH) {
             make_leaf(b, slot, begin, n, depth, in_other);
             return;
@@ -269,6 +319,83 @@ static void subdivide(struct build *b, uint32_t slot, uint32_t begin, uint32_t e
     }
 }
 
+/* The tasks' subtrees, each into its own build, taken in turn. */
+struct task_job {
+    const struct build *top;
+    struct build *sub; /* one per task */
+    _Atomic uint32_t next;
+};
+
+static void run_tasks(void *arg, unsigned k, unsigned n)
+{
+    (void)k, (void)n;
+    struct task_job *j = arg;
+    for (;;) {
+        uint32_t i = atomic_fetch_add(&j->next, 1);
+        if (i >= j->top->ntasks)
+            return;
+        const struct task *t = &j->top->tasks[i];
+        struct build *b = &j->sub[i];
+        *b = (struct build){.prims = j->top->prims, .other = j->top->other,
+                            .leaf_size = j->top->leaf_size,
+                            .cap = (t->end - t->begin) * BIH_NODES_PER_TRI_GUESS + 16};
+        b->nodes = malloc((size_t)b->cap * sizeof *b->nodes);
+        if (!b->nodes) {
+            b->failed = true;
+            continue;
+        }
+        b->nnodes = 2; /* the root at 0; 1 is not used, and dropped in the join */
+        b->nodes[1] = (struct bih_node){0};
+        subdivide(b, 0, t->begin, t->end, t->node, t->cand, t->have, t->depth, t->in_other);
+    }
+}
+
+/* Node n of a task's array as it reads once the array sits at base. */
+static struct bih_node rebase(struct bih_node n, uint32_t base)
+{
+    if (n.word >> BIH_INDEX_BITS != BIH_AXIS_LEAF)
+        n.word = (n.word & ~BIH_INDEX_MASK) | ((n.word & BIH_INDEX_MASK) - 2 + base);
+    return n;
+}
+
+/* Appends each task's nodes to the top's, in task order, and puts its root
+ * in its slot; frees them. False when out of memory or node indices. */
+static bool join_tasks(struct build *top, struct build *sub)
+{
+    uint64_t total = top->nnodes;
+    bool ok = !top->failed;
+    for (uint32_t i = 0; i < top->ntasks; i++) {
+        ok &= !sub[i].failed;
+        total += sub[i].nnodes >= 2 ? sub[i].nnodes - 2 : 0;
+    }
+    ok &= total <= BIH_INDEX_MASK + 1ull;
+    struct bih_node *nodes = ok ? realloc(top->nodes, (size_t)total * sizeof *nodes) : NULL;
+    if (nodes) {
+        top->nodes = nodes;
+        top->cap = (uint32_t)total;
+    }
+    for (uint32_t i = 0; i < top->ntasks; i++) {
+        struct build *b = &sub[i];
+        if (nodes) {
+            uint32_t base = top->nnodes; /* even: both arrays hold whole pairs */
+            for (uint32_t k = 2; k < b->nnodes; k++)
+                nodes[base + k - 2] = rebase(b->nodes[k], base);
+            nodes[top->tasks[i].slot] = rebase(b->nodes[0], base);
+            top->nnodes += b->nnodes - 2;
+            top->leaves += b->leaves;
+            top->empty_leaves += b->empty_leaves;
+            top->one_sided += b->one_sided;
+            top->depth = b->depth > top->depth ? b->depth : top->depth;
+            top->largest_leaf = b->largest_leaf > top->largest_leaf ? b->largest_leaf
+                                                                    : top->largest_leaf;
+        }
+        free(b->nodes);
+    }
+    if (!nodes)
+        top->failed = true;
+    return nodes != NULL;
+}
+
 void bih_destroy(struct tracer *t)
 {
     if (!t)
@@ -283,6 +410,7 @@ static void build_free(struct build *b)
     free(b->prims);
     free(b->other);
     free(b->nodes);
+    free(b->tasks);
 }
 
 #define PAIRS_PER_LINE (BIH_NODES_PER_LINE / 2)
@@ -340,9 +468,54 @@ static bool relayout(struct build *b)
     return true;
 }
 
+/* The packing's shared state: thread k writes its range of node lines
+ * and of triangle lines. */
+struct pack_job {
+    struct tracer *t;
+    const struct build *b;
+    const struct scene *s;
+    bool watertight;
+};
+
+static void pack_range(void *arg, unsigned k, unsigned n)
+{
+    const struct pack_job *j = arg;
+    struct tracer *t = j->t;
+    const struct build *b = j->b;
+    uint64_t lo, hi;
+    /* Padding and unused slots are zero, so the arrays' bytes are deterministic. */
+    build_range(t->nlines, k, n, &lo, &hi);
+    for (uint64_t l = lo; l < hi; l++) {
+        struct bih_node_line *L = &t->lines[l];
+        L->pad[0] = L->pad[1] = 0;
+        for (uint32_t m = 0; m < BIH_NODES_PER_LINE; m++) {
+            uint64_t i = l * BIH_NODES_PER_LINE + m;
+            L->n[m] = i < b->nnodes ? b->nodes[i] : (struct bih_node){0};
+        }
+    }
+    build_range(t->ntri_lines, k, n, &lo, &hi);
+    for (uint64_t l = lo; l < hi; l++) {
+        struct bih_tri_line *L = &t->tris[l];
+        memset(L, 0, sizeof *L);
+        for (uint32_t m = 0; m < BIH_TRIS_PER_LINE; m++) {
+            uint64_t i = l * BIH_TRIS_PER_LINE + m;
+            if (i >= j->s->ntris)
+                break;
+            const struct scene_tri *st = &j->s->tris[b->prims[i].id];
+            struct bih_tri *r = &L->t[m];
+            for (int a = 0; a < 3; a++) {
+                r->v0[a] = st->v[0][a];
+                r->e1[a] = j->watertight ? st->v[1][a] : st->v[1][a] - st->v[0][a];
+                r->e2[a] = j->watertight ? st->v[2][a] : st->v[2][a] - st->v[0][a];
+            }
+            r->prim = b->prims[i].id;
+        }
+    }
+}
+
 /* Lays the nodes out in lines and the triangles in leaf order. */
 static enum err_status pack(struct tracer *t, const struct build *b, const struct scene *s,
-                            bool watertight, struct err *e)
+                            bool watertight, unsigned nthreads, struct err *e)
 {
     t->nlines = (b->nnodes + BIH_NODES_PER_LINE - 1) / BIH_NODES_PER_LINE;
     t->ntri_lines = (s->ntris + BIH_TRIS_PER_LINE - 1) / BIH_TRIS_PER_LINE;
@@ -353,29 +526,39 @@ static enum err_status pack(struct tracer *t, const struct build *b, const struc
     if (!t->lines || !t->tris)
         return err_set(e, ERR_NOMEM, "bih: out of memory for %u nodes and %u triangles",
                        b->nnodes, s->ntris);
-    /* Padding and unused slots are zero, so the arrays' bytes are deterministic. */
-    for (uint32_t l = 0; l < t->nlines; l++) {
-        struct bih_node_line *L = &t->lines[l];
-        L->pad[0] = L->pad[1] = 0;
-        for (uint32_t k = 0; k < BIH_NODES_PER_LINE; k++) {
-            uint32_t i = l * BIH_NODES_PER_LINE + k;
-            L->n[k] = i < b->nnodes ? b->nodes[i] : (struct bih_node){0};
-        }
-    }
-    memset(&t->tris[tbytes / sizeof *t->tris - 1], 0, sizeof *t->tris);
-    for (uint32_t l = 0; l < t->ntri_lines; l++)
-        t->tris[l].pad[0] = t->tris[l].pad[1] = 0;
-    for (uint32_t i = 0; i < s->ntris; i++) {
-        const struct scene_tri *st = &s->tris[b->prims[i].id];
-        struct bih_tri *r = &t->tris[i / BIH_TRIS_PER_LINE].t[i % BIH_TRIS_PER_LINE];
-        for (int a = 0; a < 3; a++) {
-            r->v0[a] = st->v[0][a];
-            r->e1[a] = watertight ? st->v[1][a] : st->v[1][a] - st->v[0][a];
-            r->e2[a] = watertight ? st->v[2][a] : st->v[2][a] - st->v[0][a];
-        }
-        r->prim = b->prims[i].id;
-    }
+    if (!t->ntri_lines)
+        memset(t->tris, 0, sizeof *t->tris);
+    struct pack_job j = {t, b, s, watertight};
+    build_parallel(nthreads, pack_range, &j);
     return ERR_OK;
+}
+
+/* The triangles' boxes; thread k's part of them, and their bounds. */
+struct boxes_job {
+    const struct scene *s;
+    struct prim *prims;
+    struct bounds part[BUILD_MAX_THREADS];
+};
+
+static void boxes_range(void *arg, unsigned k, unsigned n)
+{
+    struct boxes_job *j = arg;
+    uint64_t lo, hi;
+    build_range(j->s->ntris, k, n, &lo, &hi);
+    bounds_empty(&j->part[k]);
+    for (uint64_t i = lo; i < hi; i++) {
+        const struct scene_tri *st = &j->s->tris[i];
+        struct prim *p = &j->prims[i];
+        for (int a = 0; a < 3; a++) {
+            float v0 = st->v[0][a], v1 = st->v[1][a], v2 = st->v[2][a];
+            float l = v0 < v1 ? v0 : v1, h = v0 > v1 ? v0 : v1;
+            p->lo[a] = l < v2 ? l : v2;
+            p->hi[a] = h > v2 ? h : v2;
+        }
+        p->id = (uint32_t)i;
+        p->pad = 0.0f;
+        bounds_add(&j->part[k], p);
+    }
 }
 
 enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
@@ -405,21 +588,24 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
         free(t);
         return err_set(e, ERR_NOMEM, "bih: out of memory for the build of %u triangles", n);
     }
-    struct bounds all;
-    bounds_empty(&all);
-    for (uint32_t i = 0; i < n; i++) {
-        const struct scene_tri *st = &s->tris[i];
-        struct prim *p = &b.prims[i];
-        for (int a = 0; a < 3; a++) {
-            float v0 = st->v[0][a], v1 = st->v[1][a], v2 = st->v[2][a];
-            float lo = v0 < v1 ? v0 : v1, hi = v0 > v1 ? v0 : v1;
-            p->lo[a] = lo < v2 ? lo : v2;
-            p->hi[a] = hi > v2 ? hi : v2;
-        }
-        p->id = i;
-        p->pad = 0.0f;
-        bounds_add(&all, p);
+    const unsigned nthreads = build_thread_count(desc->build_threads);
+    struct boxes_job *bj = malloc(sizeof *bj);
+    if (!bj) {
+        build_free(&b);
+        free(t);
+        return err_set(e, ERR_NOMEM, "bih: out of memory");
     }
+    bj->s = s;
+    bj->prims = b.prims;
+    build_parallel(nthreads, boxes_range, bj);
+    struct bounds all = bj->part[0];
+    for (unsigned k = 1; k < nthreads; k++) {
+        all.olo = v4f_min(all.olo, bj->part[k].olo);
+        all.ohi = v4f_max(all.ohi, bj->part[k].ohi);
+        all.clo = v4f_min(all.clo, bj->part[k].clo);
+        all.chi = v4f_max(all.chi, bj->part[k].chi);
+    }
+    free(bj);
     double phase_t0 = t0;
     build_phase_end(stats, "bih: triangle boxes", &phase_t0, clock_now_ms());
     struct box root;
@@ -431,11 +617,24 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
     b.nnodes = 2;
     make_leaf(&b, 1, 0, 0, 0, false);
     b.leaves = b.empty_leaves = 0;
+    b.task_prims = n / BIH_TASK_SHARE > BIH_TASK_MIN ? n / BIH_TASK_SHARE : BIH_TASK_MIN;
     if (n == 0)
         make_leaf(&b, 0, 0, 0, 0, false);
     else
         subdivide(&b, 0, 0, n, root, root, all, 0, false);
-    build_phase_end(stats, "bih: subdivide by box centres", &phase_t0, clock_now_ms());
+    build_phase_end(stats, "bih: subdivide the top of the tree (one thread)", &phase_t0,
+                    clock_now_ms());
+    struct task_job tj = {.top = &b, .sub = calloc(b.ntasks ? b.ntasks : 1, sizeof *tj.sub)};
+    if (tj.sub) {
+        atomic_init(&tj.next, 0);
+        build_parallel(nthreads, run_tasks, &tj);
+        join_tasks(&b, tj.sub);
+    } else
+        b.failed = true;
+    const uint32_t ntasks = b.ntasks;
+    free(tj.sub);
+    build_phase_end(stats, "bih: subdivide its subtrees (the build's threads)", &phase_t0,
+                    clock_now_ms());
     enum err_status st = ERR_OK;
     if (b.failed)
         st = err_set(e, ERR_LIMIT,
@@ -445,14 +644,16 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
     if (st == ERR_OK && !relayout(&b))
         st = err_set(e, ERR_NOMEM, "bih: out of memory laying out %u nodes", b.nnodes);
     if (st == ERR_OK)
-        st = pack(t, &b, s, desc->watertight, e);
+        build_phase_end(stats, "bih: lay out nodes in lines (one thread)", &phase_t0,
+                        clock_now_ms());
+    if (st == ERR_OK)
+        st = pack(t, &b, s, desc->watertight, nthreads, e);
     if (st != ERR_OK) {
         build_free(&b);
         bih_destroy(t);
         return st;
     }
-    build_phase_end(stats, "bih: lay out and pack nodes and triangles", &phase_t0,
-                    clock_now_ms());
+    build_phase_end(stats, "bih: pack nodes and triangles", &phase_t0, clock_now_ms());
     t->leaf_size = b.leaf_size;
     t->leaves = b.leaves;
     t->empty_leaves = b.empty_leaves;
@@ -476,11 +677,12 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
                    (uint64_t)t->ntri_lines * sizeof *t->tris;
     snprintf(stats->detail, sizeof stats->detail,
              "BIH %u nodes (%u leaves, %u empty, %u one-sided), depth %u, leaf size %u, "
-             "largest leaf %u, %.2f triangles per non-empty leaf, 1 build thread%s",
+             "largest leaf %u, %.2f triangles per non-empty leaf, %u subtrees on %u build "
+             "thread%s%s",
              nnodes, t->leaves, t->empty_leaves, t->one_sided, t->depth, t->leaf_size,
              t->largest_leaf,
              t->leaves > t->empty_leaves ? (double)n / (t->leaves - t->empty_leaves) : 0.0,
-             desc->watertight ? ", watertight" : "");
+             ntasks, nthreads, nthreads == 1 ? "" : "s", desc->watertight ? ", watertight" : "");
     *out = t;
     return ERR_OK;
 }

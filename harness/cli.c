@@ -5,6 +5,7 @@
 
 #include <string.h>
 
+#include "cell/spe.h"
 #include "harness/options.h"
 #include "harness/registry.h"
 
@@ -91,6 +92,13 @@ enum err_status cli_parse(int argc, char **argv, struct cli *c, struct err *e)
         }
         if (options_apply(c, o, v, e) != ERR_OK)
             return e->status;
+    }
+    /* The builds default to as many threads as the render has workers:
+     * the cores the run was given (1 is the paper's PPU, asked for with
+     * --build-threads 1). Every result then records the number used. */
+    if (!c->desc.build_threads) {
+        unsigned w = c->render.spe.workers ? c->render.spe.workers : spe_default_workers();
+        c->desc.build_threads = w < BUILD_MAX_THREADS ? w : BUILD_MAX_THREADS;
     }
     return ERR_OK;
 }

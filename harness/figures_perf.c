@@ -368,6 +368,7 @@ enum { FIG6_ROWS = FIGURES_NSCENES * FIGURES_NTRACERS };
 
 struct fig6 {
     struct point_set ps; /* row i: render point i, build point FIG6_ROWS + i */
+    struct tracer_desc ppu; /* the builds' description: one thread, as the paper's PPU */
     struct run_setup su[FIG6_ROWS];
     struct fig6_row rows[FIG6_ROWS];
     char phases[FIG6_ROWS][512];
@@ -539,8 +540,8 @@ static enum err_status fig6_report(struct figures_ctx *f, const struct fig6 *s,
                  "does not state it; 9 is Fig. 7 and 8's deepest). Each round builds every "
                  "acceleration structure afresh over the loaded scene and renders with every "
                  "tracer, in alternating order, so build and render ratios pair round by "
-                 "round; Embree builds with all cores, the other builds run on one thread as "
-                 "the paper's PPU builds did.\n\n",
+                 "round. Every build runs on one thread, as the paper's PPU builds did, "
+                 "Embree's too (the scaling section has the threaded builds, ours).\n\n",
             PERF_DEPTH);
     report_image(&r, "fig6_build_render_tti.png", "Fig. 6");
     fig6_table(&r, s);
@@ -548,10 +549,10 @@ static enum err_status fig6_report(struct figures_ctx *f, const struct fig6 *s,
     figures_cat(&why, "Render-time claims are judged twice: measured on this CPU and modelled "
                       "for the Cell (grid, hgrid, bih only). ");
     if (falls_short(&c[0]) || falls_short(&c[1]))
-        figures_cat(&why, "The builds do not order as on the PPU, and the cause is our code: "
-                          "the grid build tests each triangle against every cell its box "
-                          "overlaps on one thread (its phases are listed above), while the BIH "
-                          "build only sorts box centres. ");
+        figures_cat(&why, "The builds do not order as on the PPU. Each build's phases and "
+                          "the kernel's share of its time (fresh pages provided and cleared) "
+                          "are listed above; the scaling section follows both over scene "
+                          "size. ");
     if (falls_short(&c[2]) && verdict_is(&c[7], REPORT_HOLDS))
         figures_cat(&why, "On spherebox the cost model, which charges the Cell's DMA and atomic "
                           "latencies, keeps the grids ahead of BIH, but on this CPU the packet "
@@ -568,6 +569,8 @@ static enum err_status fig6_report(struct figures_ctx *f, const struct fig6 *s,
 static enum err_status fig6_points(struct figures_ctx *f, struct fig6 *s, struct err *e)
 {
     enum err_status st = points_alloc(&s->ps, 2 * FIG6_ROWS, e);
+    s->ppu = f->cli->desc;
+    s->ppu.build_threads = 1;
     for (unsigned sc = 0; st == ERR_OK && sc < FIGURES_NSCENES; sc++)
         for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
             unsigned i = sc * FIGURES_NTRACERS + t;
@@ -589,7 +592,7 @@ static enum err_status fig6_points(struct figures_ctx *f, struct fig6 *s, struct
                      figures_tracers[t], figures_scenes[sc]);
             build->setup = base;
             build->build_tracer = figures_tracers[t];
-            build->build_desc = &f->cli->desc;
+            build->build_desc = &s->ppu;
         }
     return st;
 }

@@ -89,8 +89,8 @@
       BIH_DEFAULT_LEAF_SIZE, 1, "bih: triangles per leaf")                                       \
     X(BUILD_THREADS, "build-threads", "N", CMD_SWITCHES, UINT, desc.build_threads, 1,             \
       BUILD_MAX_THREADS, 0, 1,                                                                   \
-      "host threads of the build: grid and hgrid (default 1, as the paper's PPU; the same "     \
-      "structure for any N), Embree (default: its own choice)")                                  \
+      "host threads of every tracer's build (default: the worker count; 1 is the paper's "      \
+      "PPU); grid, hgrid and bih build the same structure for any N")                            \
     X(NO_PIN, "no-pin", NULL, CMD_TRACING | CMD_FIGURES, FLAG, render.spe.no_pin, 0, 0, 0, 1,     \
       "do not pin worker threads to CPUs (pinned when each worker gets its own)")               \
     X(MAX_ROUNDS, "max-rounds", "N", CMD_FIGURES, UINT, max_rounds, 2, 1000, 0, 0,               \

@@ -194,6 +194,9 @@ void run_build_phases_text(const struct build_stats *b, char *out, size_t size)
             break;
         n += (size_t)k;
     }
+    if (b->kernel_ms >= 0.0 && n < size)
+        snprintf(out + n, size - n, "%s(of the whole, %.0f ms in the kernel)", n ? "; " : "",
+                 b->kernel_ms);
 }
 
 cJSON *run_import_json(const struct scene *s)
@@ -245,6 +248,10 @@ cJSON *run_render_json(const struct run_setup *s, const struct render_opts *opts
     cJSON_AddNumberToObject(j, "build_ms", s->build.build_ms);
     results_json_number_or_null(j, "build_kernel_ms", s->build.kernel_ms);
     results_json_number_or_null(j, "build_peak_bytes", (double)s->build.peak_bytes);
+    cJSON_AddNumberToObject(j, "build_cells", (double)s->build.cells);
+    cJSON_AddNumberToObject(j, "build_nonempty", (double)s->build.nonempty);
+    cJSON_AddNumberToObject(j, "build_refs", (double)s->build.refs);
+    cJSON_AddBoolToObject(j, "build_cell_limited", s->build.cell_limited);
     cJSON_AddNumberToObject(j, "render_ms", r->render_ms);
     cJSON_AddNumberToObject(j, "tti_ms", s->build.build_ms + r->render_ms);
     cJSON_AddNumberToObject(j, "rays", (double)c->rays);

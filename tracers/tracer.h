@@ -74,6 +74,14 @@ struct build_stats {
      * build added to the process (its structure and temporaries). */
     double kernel_ms;
     int64_t peak_bytes;
+    /* The structure's shape, where the tracer has one (0 otherwise): grid
+     * and hgrid cells (hgrid: top cells and sub-cells), BIH nodes; the
+     * non-empty ones (cells, or leaves); the triangle references they hold
+     * (a traversal's view: hgrid's sub-gridded cells count their
+     * sub-cells'); whether the grid's resolution was cut to the cell limit
+     * of the local-store bit array (paper §3.8). */
+    uint64_t cells, nonempty, refs;
+    bool cell_limited;
 };
 
 /* Ends phase `name` of a build at now_ms; *since_ms is when it began and

@@ -675,6 +675,9 @@ enum err_status bih_build(const struct scene *s, const struct tracer_desc *desc,
     stats->build_ms = clock_now_ms() - t0;
     stats->bytes = (uint64_t)t->nlines * sizeof *t->lines +
                    (uint64_t)t->ntri_lines * sizeof *t->tris;
+    stats->cells = nnodes;
+    stats->nonempty = t->leaves - t->empty_leaves;
+    stats->refs = n;
     snprintf(stats->detail, sizeof stats->detail,
              "BIH %u nodes (%u leaves, %u empty, %u one-sided), depth %u, leaf size %u, "
              "largest leaf %u, %.2f triangles per non-empty leaf, %u subtrees on %u build "

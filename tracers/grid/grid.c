@@ -40,8 +40,14 @@ static enum err_status build(const struct scene *s, const struct tracer_desc *de
     }
     const struct grid *g = &t->h.top;
     const struct grid_params *p = &g->p;
+    stats->cell_limited = g->cell_limited;
     if (hier) {
         stats->bytes = hgrid_bytes(&t->h);
+        stats->cells = p->ncells + t->h.nsubcells;
+        stats->nonempty = t->h.nonempty - t->h.nsubgrids + t->h.nsubcells;
+        stats->refs = t->h.subrefs;
+        for (uint32_t r = 0; r < t->h.nonempty; r++)
+            stats->refs += t->h.records[r].nsub ? 0 : t->h.records[r].ntris;
         snprintf(stats->detail, sizeof stats->detail,
                  "hgrid %dx%dx%d, %u of %u non-empty cells with 8x8x8 sub-grids (threshold %u), "
                  "%llu sub-cells, %.2f sub-cell refs/triangle, %llu + %llu packets (plain + "
@@ -54,6 +60,9 @@ static enum err_status build(const struct scene *s, const struct tracer_desc *de
                  p->watertight ? ", watertight" : "");
     } else {
         stats->bytes = grid_bytes(g);
+        stats->cells = p->ncells;
+        stats->nonempty = g->nonempty;
+        stats->refs = g->refs;
         snprintf(stats->detail, sizeof stats->detail,
                  "grid %dx%dx%d (%u cells, %.1f%% non-empty; %.0f%% of 8^3 blocks empty), "
                  "%.2f refs/triangle, max %u per cell%s",

@@ -108,6 +108,7 @@ struct grid {
     uint32_t nonempty;              /* non-empty cells */
     uint32_t nblocks, nonempty_blocks;
     uint32_t max_tris;              /* most triangles in one cell */
+    bool cell_limited;              /* the cube-root rule asked for more cells than the limit */
 };
 
 /* The float32 spacing at the largest coordinate of p's box (its lo, hi):

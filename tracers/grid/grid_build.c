@@ -151,10 +151,10 @@ uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_
 }
 
 /* Chooses the resolution: k = cbrt(lambda N / V) cells per unit length,
- * shrunk until the cell count fits the limit. No axis gets cells narrower
+ * shrunk until the cell count fits the limit (returns whether it had to). No axis gets cells narrower
  * than GRID_MIN_CELL_STEPS float steps (step: grid_coord_step): the DDA's cell walls would round onto each other (a small
  * object far from the origin let watertight rays escape through them). */
-static void choose_resolution(vec3 ext, double step, uint32_t ntris, float lambda,
+static bool choose_resolution(vec3 ext, double step, uint32_t ntris, float lambda,
                               uint32_t max_cells, int32_t res[3])
 {
     double vol = (double)ext.x * (double)ext.y * (double)ext.z;
@@ -168,10 +168,11 @@ static void choose_resolution(vec3 ext, double step, uint32_t ntris, float lambd
             cells *= (uint64_t)res[a];
         }
         if (cells <= max_cells)
-            return;
+            return iter > 0; /* shrunk: the limit binds */
         k *= 0.99;
     }
     res[0] = res[1] = res[2] = 1;
+    return true;
 }
 
 double grid_coord_step(const struct grid_params *p)
@@ -563,7 +564,8 @@ enum err_status grid_build(const struct scene *s, const struct tracer_desc *desc
     vec3 lo = v3_load(g->p.lo), hi = v3_load(g->p.hi);
     vec3 ext = v3_sub(hi, lo);
     int32_t res[3];
-    choose_resolution(ext, grid_coord_step(&g->p), s->ntris, lambda, max_cells, res);
+    g->cell_limited = choose_resolution(ext, grid_coord_step(&g->p), s->ntris, lambda,
+                                        max_cells, res);
     uint32_t ncells = (uint32_t)res[0] * (uint32_t)res[1] * (uint32_t)res[2];
     for (int a = 0; a < 3; a++) {
         g->p.res[a] = res[a];

@@ -120,6 +120,7 @@ uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_
                         uint32_t cap)
 {
     int32_t c0[3], c1[3];
+    bool clamped = false;
     for (int a = 0; a < 3; a++) {
         float tlo = min3f(v[0][a], v[1][a], v[2][a]) - g->pad[a];
         float thi = max3f(v[0][a], v[1][a], v[2][a]) + g->pad[a];
@@ -127,12 +128,39 @@ uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_
         int32_t i1 = (int32_t)floorf((thi - g->lo[a]) * g->inv[a]);
         c0[a] = i0 < 0 ? 0 : i0 >= g->res[a] ? g->res[a] - 1 : i0;
         c1[a] = i1 < 0 ? 0 : i1 >= g->res[a] ? g->res[a] - 1 : i1;
+        clamped |= c0[a] != i0 || c1[a] != i1;
     }
-    /* Within one cell's padded bounds: that cell, no test needed. */
-    bool single = c0[0] == c1[0] && c0[1] == c1[1] && c0[2] == c1[2];
+    /* The padded bounds decide when they span more than one cell along one
+     * axis at most: the triangle's extent along that axis is an interval
+     * (it is convex), so it reaches every cell of the row, and it lies
+     * within the row's one cell along the others; unless they reach out of
+     * the grid (a sub-grid's triangles do), where that cell is the clamp's. */
+    int spans = (c1[0] > c0[0]) + (c1[1] > c0[1]) + (c1[2] > c0[2]);
+    bool test = spans > 1 || (spans == 1 && clamped);
     float half[3];
     for (int a = 0; a < 3; a++)
         half[a] = 0.5f * g->cs[a] + g->pad[a];
+    /* Before the full test, the cells clearly off the triangle's plane go,
+     * by their centre's distance from it: a cell stays unless that exceeds
+     * its half-extent along the normal by a margin far above the full
+     * test's rounding, so the test decides every cell it would keep. */
+    double nrm[3] = {0, 0, 0}, reach = 0, slack = 0;
+    if (test) {
+        double e1[3], e2[3], ext = 0;
+        for (int a = 0; a < 3; a++) {
+            e1[a] = (double)v[1][a] - (double)v[0][a];
+            e2[a] = (double)v[2][a] - (double)v[0][a];
+            ext += (double)(max3f(v[0][a], v[1][a], v[2][a]) - min3f(v[0][a], v[1][a], v[2][a])) +
+                   2.0 * (double)half[a];
+        }
+        nrm[0] = e1[1] * e2[2] - e1[2] * e2[1];
+        nrm[1] = e1[2] * e2[0] - e1[0] * e2[2];
+        nrm[2] = e1[0] * e2[1] - e1[1] * e2[0];
+        double nabs = fabs(nrm[0]) + fabs(nrm[1]) + fabs(nrm[2]);
+        for (int a = 0; a < 3; a++)
+            reach += (double)half[a] * fabs(nrm[a]);
+        slack = 1e-3 * reach + 1e-4 * nabs * ext;
+    }
     uint32_t n = 0;
     for (int32_t z = c0[2]; z <= c1[2]; z++)
         for (int32_t y = c0[1]; y <= c1[1]; y++)
@@ -140,8 +168,13 @@ uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_
                 float centre[3] = {g->lo[0] + ((float)x + 0.5f) * g->cs[0],
                                    g->lo[1] + ((float)y + 0.5f) * g->cs[1],
                                    g->lo[2] + ((float)z + 0.5f) * g->cs[2]};
-                if (!single && !grid_tri_box_overlap(centre, half, v))
-                    continue;
+                if (test) {
+                    double off = 0;
+                    for (int a = 0; a < 3; a++)
+                        off += nrm[a] * ((double)centre[a] - (double)v[0][a]);
+                    if (fabs(off) > reach + slack || !grid_tri_box_overlap(centre, half, v))
+                        continue;
+                }
                 if (n < cap)
                     out[n] = (uint32_t)x +
                              (uint32_t)g->res[0] * ((uint32_t)y + (uint32_t)g->res[1] * (uint32_t)z);

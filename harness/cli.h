@@ -32,6 +32,8 @@ enum cli_command {
 /* The most arguments that are not options a command takes (compare: 2,
  * track: its result files). */
 #define CLI_MAX_ARGS 64
+/* Most sizes --scaling-sizes takes. */
+#define CLI_MAX_SCALING_SIZES 8
 
 /* How figures times the two configurations of an ablation claim: back to
  * back (the default), or at once, one per core (ours). */
@@ -51,6 +53,8 @@ struct cli {
     const char *vs;           /* --vs: bench opponent (default "embree") */
     const char *only;         /* --only: figures to run */
     const char *tiles;        /* --tiles: tile shapes rtbench tiles sweeps (default the paper's) */
+    uint32_t scaling_sizes[CLI_MAX_SCALING_SIZES]; /* --scaling-sizes, increasing */
+    unsigned nscaling_sizes;  /* 0: the figure's default */
     const char *worst;        /* --worst: where verify writes its worst rays */
     unsigned repeats;         /* --repeats (bench, figures) */
     unsigned warmup;          /* --warmup */

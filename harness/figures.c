@@ -67,6 +67,8 @@ static const struct figure figures[] = {
      figures_accuracy, 48, 160},
     {"hardcases", "Hard cases: escapes, shared edges, offsets, extreme rays, degenerate geometry",
      figures_hardcases, 14, 220},
+    {"scaling", "Scaling over scene size: build, render, bytes and the grid's cell limit",
+     figures_scaling, 90, 420},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 

@@ -241,5 +241,6 @@ enum err_status figures_table1(struct figures_ctx *f, struct err *e);
 enum err_status figures_ablations(struct figures_ctx *f, struct err *e);
 enum err_status figures_accuracy(struct figures_ctx *f, struct err *e);
 enum err_status figures_hardcases(struct figures_ctx *f, struct err *e);
+enum err_status figures_scaling(struct figures_ctx *f, struct err *e);
 
 #endif

@@ -1607,3 +1607,365 @@ unsigned judge_hardcases(const struct hardcases_row *rows, unsigned n, struct re
     hc_none_fail(x, rows, n, "degenerate", -1, false);
     return k;
 }
+
+/* ---- Scaling over scene size (ours) ---- */
+
+static const struct scaling_row *scaling_find(const struct scaling_row *rows, unsigned n,
+                                              const char *scene, const char *tracer,
+                                              uint32_t tris)
+{
+    for (unsigned i = 0; i < n; i++)
+        if (!strcmp(rows[i].scene, scene) && !strcmp(rows[i].tracer, tracer) &&
+            rows[i].tris == tris)
+            return &rows[i];
+    return NULL;
+}
+
+/* The scenes of rows (at most 4), in first-seen order, and each one's
+ * sizes in increasing order (at most 16). */
+struct scaling_axes {
+    const char *scene[4];
+    uint32_t size[4][16];
+    unsigned nscenes, nsizes[4];
+};
+
+static struct scaling_axes scaling_axes(const struct scaling_row *rows, unsigned n)
+{
+    struct scaling_axes a = {0};
+    for (unsigned i = 0; i < n; i++) {
+        unsigned s = 0;
+        while (s < a.nscenes && strcmp(a.scene[s], rows[i].scene))
+            s++;
+        if (s == a.nscenes) {
+            if (a.nscenes == 4)
+                continue;
+            a.scene[a.nscenes++] = rows[i].scene;
+        }
+        unsigned k = 0;
+        while (k < a.nsizes[s] && a.size[s][k] < rows[i].tris)
+            k++;
+        if ((k < a.nsizes[s] && a.size[s][k] == rows[i].tris) || a.nsizes[s] == 16)
+            continue;
+        memmove(&a.size[s][k + 1], &a.size[s][k], (a.nsizes[s] - k) * sizeof a.size[s][0]);
+        a.size[s][k] = rows[i].tris;
+        a.nsizes[s]++;
+    }
+    return a;
+}
+
+/* Appends to a claim's measured text. */
+static void say_more(char *out, size_t size, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void say_more(char *out, size_t size, const char *fmt, ...)
+{
+    size_t m = strlen(out);
+    if (m + 1 >= size)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(out + m, size - m, fmt, ap);
+    va_end(ap);
+}
+
+/* A ratio of two per-round ratios measured in different rounds (a / b):
+ * its interval is bracketed by those of its terms. */
+static struct estimate est_quotient(struct estimate a, struct estimate b)
+{
+    return (struct estimate){a.n < b.n ? a.n : b.n, a.median / b.median, a.lo / b.hi,
+                             a.hi / b.lo, fmin(a.coverage, b.coverage)};
+}
+
+static const char *const scaling_ours[3] = {"grid", "hgrid", "bih"};
+
+unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report_claim *c)
+{
+    unsigned k = 0;
+    const struct scaling_axes ax = scaling_axes(rows, n);
+    struct test all, any;
+    uint64_t points;
+    unsigned seen; /* tests added since SC_RESET */
+#define SC_RESET()                                                                         \
+    do {                                                                                   \
+        all = (struct test){TRI_TRUE, exact((double)INFINITY), 1.0};                       \
+        any = (struct test){TRI_FALSE, exact(-(double)INFINITY), 1.0};                     \
+        points = 0;                                                                        \
+        seen = 0;                                                                          \
+    } while (0)
+#define SC_ADD(t)                                                                          \
+    do {                                                                                   \
+        struct test t_ = (t);                                                              \
+        all = and_test(all, t_);                                                           \
+        any = or_test(any, t_);                                                            \
+        seen++;                                                                            \
+    } while (0)
+
+    /* 1. The paper's: the grids build faster than BIH, one thread, every size. */
+    struct report_claim *x = claim(
+        c, &k, "build: both grids build faster than BIH at every size (§4.2, one thread)",
+        "t(bih build) / t(grid build) >= 1 and the same for hgrid, one build thread each as the "
+        "paper's PPU, a round each, at every scene and size: holds if all hold; partly if some "
+        "do");
+    SC_RESET();
+    for (unsigned s = 0; s < ax.nscenes; s++)
+        for (unsigned z = 0; z < ax.nsizes[s]; z++) {
+            const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", ax.size[s][z]),
+                                     *h = scaling_find(rows, n, ax.scene[s], "hgrid", ax.size[s][z]),
+                                     *b = scaling_find(rows, n, ax.scene[s], "bih", ax.size[s][z]);
+            if (!g || !h || !b)
+                continue;
+            struct estimate rg = judge_ratio(&g->build1, &b->build1),
+                            rh = judge_ratio(&h->build1, &b->build1);
+            SC_ADD(at_least(rg, 1.0));
+            SC_ADD(at_least(rh, 1.0));
+            points |= bit(g->point_build1) | bit(h->point_build1) | bit(b->point_build1);
+            say_more(x->measured, sizeof x->measured, "%s%s %u k: bih/grid %.2f, bih/hgrid %.2f",
+                     *x->measured ? "; " : "", ax.scene[s], ax.size[s][z] / 1000, rg.median,
+                     rh.median);
+        }
+    if (!seen)
+        unmeasured(x, "no size has grid, hgrid and bih builds");
+    else
+        decide(x, all, any, true, points);
+    if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
+        say(x->mechanism, sizeof x->mechanism,
+            "the table's cold builds give the kernel's part of a fresh build (pages provided "
+            "and cleared): where it is large, the bytes a build touches decide the order");
+
+    /* 2. Ours: build time linear in the triangles. */
+    x = claim(c, &k, "build time grows linearly with the triangles (grid, hgrid, bih; one thread)",
+              "median build ms per triangle varies by at most %.1fx across the sizes, for each of "
+              "our tracers on each scene: holds if all do; partly if some do (medians of the "
+              "rounds: the sizes are timed in different rounds)",
+              SCALING_LINEAR);
+    bool have = false, every = true, some = false;
+    for (unsigned s = 0; s < ax.nscenes; s++)
+        for (unsigned t = 0; t < 3; t++) {
+            double lo = (double)INFINITY, hi = 0.0;
+            unsigned m = 0;
+            for (unsigned z = 0; z < ax.nsizes[s]; z++) {
+                const struct scaling_row *r =
+                    scaling_find(rows, n, ax.scene[s], scaling_ours[t], ax.size[s][z]);
+                if (!r || !r->build1.n)
+                    continue;
+                double per = est_of(&r->build1).median / r->tris;
+                lo = fmin(lo, per);
+                hi = fmax(hi, per);
+                m++;
+            }
+            if (m < 2)
+                continue;
+            have = true;
+            every &= hi / lo <= SCALING_LINEAR;
+            some |= hi / lo <= SCALING_LINEAR;
+            say_more(x->measured, sizeof x->measured, "%s%s %s %.2fx", *x->measured ? "; " : "",
+                     ax.scene[s], scaling_ours[t], hi / lo);
+        }
+    if (!have)
+        unmeasured(x, "fewer than two sizes");
+    else
+        decide(x, exact_test(every), exact_test(some), false, 0);
+    if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
+        say(x->mechanism, sizeof x->mechanism,
+            "per-triangle cost falls where fixed costs (threads, the cell array of up to the "
+            "cell limit) are spread over more triangles, and rises where the kernel's page "
+            "work or the hierarchy's sub-cells grow faster than the triangles (see the table)");
+
+    /* 3. The paper's §3.8: the cell limit binds on large scenes. */
+    x = claim(c, &k, "the local-store bit array's cell limit binds on large scenes (§3.8)",
+              "the grid's resolution is cut to the cell limit at the largest size of every "
+              "scene: holds if on all; partly if on some (exact)");
+    have = false, every = true, some = false;
+    for (unsigned s = 0; s < ax.nscenes; s++) {
+        if (ax.nsizes[s] < 2)
+            continue;
+        uint32_t top = ax.size[s][ax.nsizes[s] - 1];
+        const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", top);
+        if (!g)
+            continue;
+        have = true;
+        every &= g->cell_limited;
+        some |= g->cell_limited;
+        say_more(x->measured, sizeof x->measured, "%s%s:", *x->measured ? "; " : "", ax.scene[s]);
+        for (unsigned z = 0; z < ax.nsizes[s]; z++) {
+            const struct scaling_row *r = scaling_find(rows, n, ax.scene[s], "grid", ax.size[s][z]);
+            if (r)
+                say_more(x->measured, sizeof x->measured, " %u k %llu cells%s, %.1f tris/cell",
+                         r->tris / 1000, (unsigned long long)r->cells,
+                         r->cell_limited ? " (limit)" : "", r->tris_per_cell);
+        }
+    }
+    if (!have)
+        unmeasured(x, "fewer than two sizes");
+    else
+        decide(x, exact_test(every), exact_test(some), false, 0);
+
+    /* 4. §3.8: once the limit binds the grid's render time grows, hgrid's much less. */
+    x = claim(c, &k,
+              "once the limit binds, the grid's render time grows and hgrid's much less (§3.8)",
+              "from the last size under the limit (or the smallest) to the largest, the grid's "
+              "render time grows >= %.2fx more than hgrid's: (grid/hgrid at the largest) / "
+              "(grid/hgrid at the first), each a round each, at depth 0 and 9 on every scene "
+              "whose limit binds: holds if all; partly if some",
+              SCALING_RECOVERS);
+    SC_RESET();
+    have = false;
+    for (unsigned s = 0; s < ax.nscenes; s++) {
+        if (ax.nsizes[s] < 2)
+            continue;
+        uint32_t top = ax.size[s][ax.nsizes[s] - 1], first = ax.size[s][0];
+        const struct scaling_row *gt = scaling_find(rows, n, ax.scene[s], "grid", top),
+                                 *ht = scaling_find(rows, n, ax.scene[s], "hgrid", top);
+        if (!gt || !ht || !gt->cell_limited)
+            continue;
+        for (unsigned z = 0; z + 1 < ax.nsizes[s]; z++) {
+            const struct scaling_row *r = scaling_find(rows, n, ax.scene[s], "grid", ax.size[s][z]);
+            if (r && !r->cell_limited)
+                first = ax.size[s][z];
+        }
+        const struct scaling_row *gf = scaling_find(rows, n, ax.scene[s], "grid", first),
+                                 *hf = scaling_find(rows, n, ax.scene[s], "hgrid", first);
+        if (!gf || !hf)
+            continue;
+        have = true;
+        for (int d = 0; d < 2; d++) {
+            struct estimate at_top = judge_ratio(d ? &ht->render9 : &ht->render0,
+                                                 d ? &gt->render9 : &gt->render0),
+                            at_first = judge_ratio(d ? &hf->render9 : &hf->render0,
+                                                   d ? &gf->render9 : &gf->render0);
+            struct estimate q = est_quotient(at_top, at_first);
+            SC_ADD(at_least(q, SCALING_RECOVERS));
+            say_more(x->measured, sizeof x->measured,
+                     "%s%s depth %d, %u k -> %u k: grid/hgrid %.2f -> %.2f (%.2fx)",
+                     *x->measured ? "; " : "", ax.scene[s], d ? 9 : 0, first / 1000, top / 1000,
+                     at_first.median, at_top.median, q.median);
+        }
+    }
+    if (!have)
+        unmeasured(x, "the cell limit does not bind at the largest size of any scene measured");
+    else
+        decide(x, all, any, true, 0);
+
+    /* 5. The paper's: hgrid recovers where the limit binds. */
+    x = claim(c, &k, "where the limit binds, hgrid renders faster than the grid (§3.8)",
+              "t(grid) / t(hgrid) >= 1 at the largest size of every scene whose limit binds, "
+              "at depth 0 and at depth 9, a round each: holds if all; partly if some");
+    SC_RESET();
+    for (unsigned s = 0; s < ax.nscenes; s++) {
+        uint32_t top = ax.nsizes[s] ? ax.size[s][ax.nsizes[s] - 1] : 0;
+        const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", top),
+                                 *h = scaling_find(rows, n, ax.scene[s], "hgrid", top);
+        if (!g || !h || !g->cell_limited)
+            continue;
+        struct estimate r0 = judge_ratio(&h->render0, &g->render0),
+                        r9 = judge_ratio(&h->render9, &g->render9);
+        SC_ADD(at_least(r0, 1.0));
+        SC_ADD(at_least(r9, 1.0));
+        points |= bit(g->point_render0) | bit(h->point_render0) | bit(g->point_render9) |
+                  bit(h->point_render9);
+        say_more(x->measured, sizeof x->measured, "%s%s %u k: grid/hgrid %.2f (depth 0), %.2f "
+                 "(depth 9)", *x->measured ? "; " : "", ax.scene[s], top / 1000, r0.median,
+                 r9.median);
+    }
+    if (!seen)
+        unmeasured(x, "the cell limit does not bind at the largest size of any scene measured");
+    else
+        decide(x, all, any, true, points);
+
+    /* 6. Ours: threaded builds. */
+    unsigned nthreads = n ? rows[0].build_threads : 1;
+    x = claim(c, &k, "ours: builds on the run's threads are faster than on one",
+              "t(1 thread) / t(%u threads) >= %.1f for grid, hgrid and bih at the largest size "
+              "of every scene, a round each: holds if all; partly if all are >= 1.1",
+              nthreads, SCALING_THREADS);
+    SC_RESET();
+    struct test partly_all = {TRI_TRUE, exact((double)INFINITY), 1.1};
+    for (unsigned s = 0; s < ax.nscenes && nthreads > 1; s++) {
+        uint32_t top = ax.nsizes[s] ? ax.size[s][ax.nsizes[s] - 1] : 0;
+        for (unsigned t = 0; t < 3; t++) {
+            const struct scaling_row *r = scaling_find(rows, n, ax.scene[s], scaling_ours[t], top);
+            if (!r)
+                continue;
+            struct estimate q = judge_ratio(&r->buildn, &r->build1);
+            SC_ADD(at_least(q, SCALING_THREADS));
+            partly_all = and_test(partly_all, at_least(q, 1.1));
+            points |= bit(r->point_build1) | bit(r->point_buildn);
+            say_more(x->measured, sizeof x->measured, "%s%s %u k %s %.2fx",
+                     *x->measured ? "; " : "", ax.scene[s], top / 1000, scaling_ours[t], q.median);
+        }
+    }
+    if (nthreads <= 1)
+        unmeasured(x, "the run had one build thread");
+    else if (!seen)
+        unmeasured(x, "no threaded builds");
+    else
+        decide(x, all, partly_all, true, points);
+    if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
+        say(x->mechanism, sizeof x->mechanism,
+            "the serial parts (the grid's count and layout, the BIH's top levels and node "
+            "layout) and the kernel's page work, which threads share, bound the gain");
+
+    /* 7. Ours: hgrid's memory. */
+    x = claim(c, &k, "ours: hgrid's structure stays within 1.5x the grid's bytes",
+              "bytes(hgrid) / bytes(grid) <= %.1f at the largest size of every scene: holds if "
+              "all; partly if some (exact)",
+              SCALING_HGRID_BYTES);
+    have = false, every = true, some = false;
+    const char *detail = "";
+    for (unsigned s = 0; s < ax.nscenes; s++) {
+        uint32_t top = ax.nsizes[s] ? ax.size[s][ax.nsizes[s] - 1] : 0;
+        const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", top),
+                                 *h = scaling_find(rows, n, ax.scene[s], "hgrid", top);
+        if (!g || !h || !g->bytes)
+            continue;
+        have = true;
+        double q = (double)h->bytes / (double)g->bytes;
+        every &= q <= SCALING_HGRID_BYTES;
+        some |= q <= SCALING_HGRID_BYTES;
+        if (q > SCALING_HGRID_BYTES)
+            detail = h->build_detail ? h->build_detail : "";
+        say_more(x->measured, sizeof x->measured, "%s%s %u k: %.1f / %.1f MB = %.2fx",
+                 *x->measured ? "; " : "", ax.scene[s], top / 1000, (double)h->bytes / 1e6,
+                 (double)g->bytes / 1e6, q);
+    }
+    if (!have)
+        unmeasured(x, "no size has grid and hgrid");
+    else
+        decide(x, exact_test(every), exact_test(some), false, 0);
+    if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
+        say(x->mechanism, sizeof x->mechanism,
+            "a sub-grid holds each triangle in every sub-cell it crosses, each sub-cell's "
+            "triangles in whole 4-wide packets (the paper's layout): %s", detail);
+
+    /* 8. Ours (the goals): grid build against BIH's and Embree's. */
+    x = claim(c, &k, "ours: the grid builds in a third of BIH's time and half of Embree's",
+              "t(bih build) / t(grid build) >= %.0f and t(embree build) / t(grid build) >= %.0f, "
+              "one thread each, a round each, at every scene and size: holds if all; partly if "
+              "the grid is faster than both at every size",
+              SCALING_GRID_VS_BIH, SCALING_GRID_VS_EMBREE);
+    SC_RESET();
+    partly_all = (struct test){TRI_TRUE, exact((double)INFINITY), 1.0};
+    for (unsigned s = 0; s < ax.nscenes; s++)
+        for (unsigned z = 0; z < ax.nsizes[s]; z++) {
+            const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", ax.size[s][z]),
+                                     *b = scaling_find(rows, n, ax.scene[s], "bih", ax.size[s][z]),
+                                     *m = scaling_find(rows, n, ax.scene[s], "embree", ax.size[s][z]);
+            if (!g || !b || !m)
+                continue;
+            struct estimate rb = judge_ratio(&g->build1, &b->build1),
+                            rm = judge_ratio(&g->build1, &m->build1);
+            SC_ADD(and_test(at_least(rb, SCALING_GRID_VS_BIH),
+                            at_least(rm, SCALING_GRID_VS_EMBREE)));
+            partly_all = and_test(partly_all, and_test(at_least(rb, 1.0), at_least(rm, 1.0)));
+            points |= bit(g->point_build1) | bit(b->point_build1) | bit(m->point_build1);
+            say_more(x->measured, sizeof x->measured, "%s%s %u k: bih/grid %.2f, embree/grid %.2f",
+                     *x->measured ? "; " : "", ax.scene[s], ax.size[s][z] / 1000, rb.median,
+                     rm.median);
+        }
+    if (!seen)
+        unmeasured(x, "no size has grid, bih and embree builds");
+    else
+        decide(x, all, partly_all, true, points);
+    (void)any;
+#undef SC_RESET
+#undef SC_ADD
+    return k;
+}

@@ -205,4 +205,44 @@ unsigned judge_accuracy(const struct accuracy_row *rows, unsigned n, struct repo
  * against a bound HARDCASES_TIME_BOUND times the ordinary rays' time. */
 unsigned judge_hardcases(const struct hardcases_row *rows, unsigned n, struct report_claim *c);
 
+/* ---- Scaling over scene size (ours) ---- */
+
+struct scaling_row {
+    const char *scene, *tracer;
+    uint32_t tris;                   /* the scene's triangles */
+    unsigned scene_index, tracer_index, size_index; /* places in the plots */
+    bool ours;                       /* grid, hgrid, bih: our builds */
+    unsigned build_threads;          /* of the threaded builds */
+    struct samples build1, buildn;   /* fresh builds on one thread and on build_threads, ms,
+                                        a round each */
+    struct samples render0, render9; /* render ms at depth 0 and depth 9, a round each */
+    struct samples tti9;             /* threaded build + depth-9 render of each round */
+    /* A one-thread build in a fresh process (once; harness/procstat.h):
+     * its ms, the kernel's part of them, and the most bytes it added (NaN:
+     * unknown). In-process builds reuse memory earlier builds freed. */
+    double cold_ms, cold_kernel_ms, cold_peak_bytes;
+    uint64_t bytes;                  /* the structure */
+    double bytes_per_tri, build1_us_per_tri;
+    uint64_t cells, nonempty, refs;  /* struct build_stats's */
+    bool cell_limited;
+    double tris_per_cell;            /* refs / non-empty cells (0 if none) */
+    const char *build_detail;
+    int point_build1, point_buildn, point_render0, point_render9;
+};
+/* Build ms per triangle may vary by at most this factor over the sizes. */
+#define SCALING_LINEAR 1.5
+/* t(1 thread) / t(N threads) at least, at the largest size. */
+#define SCALING_THREADS 1.7
+/* hgrid's bytes over the grid's at most, at the largest size. */
+#define SCALING_HGRID_BYTES 1.5
+/* The grid's render growth over hgrid's at least, once the limit binds. */
+#define SCALING_RECOVERS 1.25
+/* t(bih build) / t(grid build) at least (the goal: a third). */
+#define SCALING_GRID_VS_BIH 3.0
+/* t(Embree build) / t(grid build) at least, on the same cores. */
+#define SCALING_GRID_VS_EMBREE 2.0
+/* rows: scene x size x tracer, any order; a judge of one size's rows
+ * decides what that size alone decides (the rest comes out unmeasured). */
+unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report_claim *c);
+
 #endif

@@ -159,6 +159,33 @@ static enum err_status parse_effects(const char *v, unsigned *bits, struct err *
 }
 
 /* The CUSTOM options' readers. */
+/* --scaling-sizes: triangle counts as the scenes take them (tris=N),
+ * strictly increasing. */
+static enum err_status parse_sizes(const char *v, struct cli *c, struct err *e)
+{
+    c->nscaling_sizes = 0;
+    const char *p = v;
+    for (;;) {
+        char *end;
+        errno = 0;
+        unsigned long long x = strtoull(p, &end, 10);
+        if (end == p || errno || (*end && *end != ',') || *p == '-' || x < 100 || x > 50000000)
+            return err_set(e, ERR_USAGE,
+                           "--scaling-sizes: '%s' is not a list of triangle counts from 100 to "
+                           "50000000, e.g. 50000,200000",
+                           v);
+        if (c->nscaling_sizes == CLI_MAX_SCALING_SIZES)
+            return err_set(e, ERR_USAGE, "--scaling-sizes: more than %d sizes in '%s'",
+                           CLI_MAX_SCALING_SIZES, v);
+        if (c->nscaling_sizes && x <= c->scaling_sizes[c->nscaling_sizes - 1])
+            return err_set(e, ERR_USAGE, "--scaling-sizes: '%s' does not increase", v);
+        c->scaling_sizes[c->nscaling_sizes++] = (uint32_t)x;
+        if (!*end)
+            return ERR_OK;
+        p = end + 1;
+    }
+}
+
 static enum err_status apply_custom(struct cli *c, enum opt_id id, const char *v, struct err *e)
 {
     struct render_opts *r = &c->render;
@@ -220,6 +247,7 @@ static enum err_status apply_custom(struct cli *c, enum opt_id id, const char *v
         else
             return err_set(e, ERR_USAGE, "--pairs: unknown mode '%s' (at-once, back-to-back)", v);
         return ERR_OK;
+    case OPT_SCALING_SIZES: return parse_sizes(v, c, e);
     case OPT_IMPORT_TIMEOUT:
         if (parse_double(opts[id].name, v, 0.1, 86400.0, &x, e) != ERR_OK)
             return e->status;

@@ -109,6 +109,9 @@
       "smaller images and fewer repeats")                                                        \
     X(ONLY, "only", "LIST", CMD_FIGURES, TEXT, only, 0, 0, 0, 0,                                  \
       "figures to run, e.g. fig3,fig8 (default: all)")                                           \
+    X(SCALING_SIZES, "scaling-sizes", "LIST", CMD_FIGURES, CUSTOM, scaling_sizes, 0, 0, 0, 0,     \
+      "scaling: the triangle counts to measure, e.g. 50000,200000 (default 50000 to 3200000, "  \
+      "4x apart; --quick: to 800000)")                                                           \
     X(TILES, "tiles", "LIST", CMD_TILES, TEXT, tiles, 0, 0, 0, 0,                                 \
       "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)")            \
     X(VS, "vs", "NAME", CMD_BENCH, CUSTOM, vs, 0, 0, 0, 0,                                        \

@@ -1,9 +1,17 @@
 /* The kernel's share of a stretch of work: see procstat.h. */
 #include "harness/procstat.h"
 
+#include <cjson/cJSON.h>
+#include <limits.h>
+#include <spawn.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
 
 static double sys_ms_now(void)
 {
@@ -50,4 +58,80 @@ int64_t proc_stretch_peak(const struct proc_mark *m)
 {
     int64_t peak = m->peak_reset && m->rss_bytes >= 0 ? status_bytes("VmHWM") : -1;
     return peak < 0 ? -1 : peak > m->rss_bytes ? peak - m->rss_bytes : 0;
+}
+
+/* The number at key of j, or fallback when absent or null. */
+static double json_number(const cJSON *j, const char *key, double fallback)
+{
+    const cJSON *x = cJSON_GetObjectItemCaseSensitive(j, key);
+    return cJSON_IsNumber(x) ? x->valuedouble : fallback;
+}
+
+enum err_status proc_cold_build(const char *scene_spec, const char *tracer, unsigned threads,
+                                struct cold_build *out, struct err *e)
+{
+    char exe[PATH_MAX], nthreads[16];
+    ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (len <= 0)
+        return err_set(e, ERR_IO, "cold build: cannot find rtbench itself (/proc/self/exe)");
+    exe[len] = '\0';
+    snprintf(nthreads, sizeof nthreads, "%u", threads);
+    char *argv[] = {exe, "render", "--scene", (char *)scene_spec, "--tracer", (char *)tracer,
+                    "--build-threads", nthreads, "--workers", "1", "--width", "8", "--height",
+                    "8", "--json", NULL};
+    int fd[2];
+    if (pipe(fd) != 0)
+        return err_set(e, ERR_IO, "cold build: no pipe");
+    posix_spawn_file_actions_t actions;
+    pid_t pid = -1;
+    int rc = posix_spawn_file_actions_init(&actions);
+    if (rc == 0) {
+        rc = posix_spawn_file_actions_adddup2(&actions, fd[1], STDOUT_FILENO);
+        if (rc == 0)
+            rc = posix_spawn_file_actions_addclose(&actions, fd[0]);
+        if (rc == 0)
+            rc = posix_spawn(&pid, exe, &actions, NULL, argv, environ);
+        posix_spawn_file_actions_destroy(&actions);
+    }
+    close(fd[1]);
+    if (rc != 0) {
+        close(fd[0]);
+        return err_set(e, ERR_IO, "cold build: cannot start %s", exe);
+    }
+    size_t n = 0, cap = 1 << 16;
+    char *text = malloc(cap);
+    for (ssize_t got; text && (got = read(fd[0], text + n, cap - n - 1)) > 0;) {
+        n += (size_t)got;
+        if (n + 1 == cap) {
+            char *more = realloc(text, 2 * cap);
+            if (!more) {
+                free(text);
+                text = NULL;
+                break;
+            }
+            text = more;
+            cap *= 2;
+        }
+    }
+    close(fd[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        ;
+    if (!text)
+        return err_set(e, ERR_NOMEM, "cold build: out of memory");
+    text[n] = '\0';
+    cJSON *j = WIFEXITED(status) && WEXITSTATUS(status) == 0 ? cJSON_Parse(text) : NULL;
+    free(text);
+    if (!j)
+        return err_set(e, ERR_IO, "cold build of %s over '%s' in a fresh process failed (%s)",
+                       tracer, scene_spec,
+                       WIFEXITED(status) ? "its output is not the JSON of render --json"
+                                         : "it was killed by a signal");
+    out->build_ms = json_number(j, "build_ms", -1.0);
+    out->kernel_ms = json_number(j, "build_kernel_ms", -1.0);
+    out->peak_bytes = json_number(j, "build_peak_bytes", -1.0);
+    cJSON_Delete(j);
+    return out->build_ms >= 0 ? ERR_OK
+                              : err_set(e, ERR_IO, "cold build of %s: no build_ms in its JSON",
+                                        tracer);
 }

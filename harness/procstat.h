@@ -8,6 +8,8 @@
 
 #include <stdint.h>
 
+#include "cell/err.h"
+
 struct proc_mark {
     double sys_ms;      /* the process's kernel CPU time so far (all threads) */
     int64_t rss_bytes;  /* resident bytes at the mark, or -1 */
@@ -24,5 +26,19 @@ double proc_stretch_kernel_ms(const struct proc_mark *m);
 /* The most bytes resident during the stretch beyond those at the mark, or
  * -1 if the peak could not be reset or read. */
 int64_t proc_stretch_peak(const struct proc_mark *m);
+
+/* A build in a fresh process, as a user's first build meets the machine:
+ * rtbench itself (/proc/self/exe) renders a tiny image of scene_spec with
+ * tracer on `threads` build threads and reports its build. */
+struct cold_build {
+    double build_ms;   /* the build's wall time */
+    double kernel_ms;  /* the kernel's part of it; -1 if unknown */
+    double peak_bytes; /* the most bytes it added to the fresh process; -1 if unknown */
+};
+
+/* Runs the cold build; an error names what failed (the child's exit, its
+ * output). */
+enum err_status proc_cold_build(const char *scene_spec, const char *tracer, unsigned threads,
+                                struct cold_build *out, struct err *e);
 
 #endif

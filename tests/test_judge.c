@@ -2540,3 +2540,124 @@ Test(judge_hardcases, unrepresentable_points_are_left_out_and_no_rows_are_unmeas
     for (unsigned i = 0; i < nc; i++)
         VERDICT(&c[i], REPORT_UNMEASURED);
 }
+
+/* ---- scaling ---- */
+
+/* A scaling table where every claim holds: 2 scenes x 3 sizes x 5 tracers.
+ * Builds are linear (ms = per-triangle cost x triangles), the grid three
+ * and a half times faster than BIH and Embree, threads halve each build,
+ * the grid's cell limit binds at the largest size, where its render time
+ * triples while hgrid's stays. */
+static const uint32_t sc_sizes[3] = {50000, 200000, 800000};
+static const char *const sc_tracers[5] = {"grid", "hgrid", "bih", "embree", "embree16"};
+
+static unsigned sc_table(struct scaling_row *rows)
+{
+    static const double us_per_tri[5] = {0.2, 0.3, 0.7, 0.7, 0.7}; /* build, 1 thread */
+    unsigned n = 0;
+    for (unsigned s = 0; s < 2; s++)
+        for (unsigned z = 0; z < 3; z++)
+            for (unsigned t = 0; t < 5; t++) {
+                struct scaling_row *r = &rows[n++];
+                double b = us_per_tri[t] * sc_sizes[z] / 1e3;
+                double render = t == 0 && z == 2 ? 30.0 : 10.0;
+                *r = (struct scaling_row){.scene = s ? "forest" : "spherebox",
+                                          .tracer = sc_tracers[t], .tris = sc_sizes[z],
+                                          .scene_index = s, .tracer_index = t, .size_index = z,
+                                          .ours = t < 3, .build_threads = 2,
+                                          .build1 = noisy(b), .buildn = noisy(b / 2),
+                                          .render0 = noisy(render), .render9 = noisy(2 * render),
+                                          .bytes = t == 1 ? 120000000u : 100000000u,
+                                          .cells = t < 2 ? 4 * sc_sizes[z] : 0,
+                                          .nonempty = sc_sizes[z] / 2, .refs = sc_sizes[z],
+                                          .cell_limited = t < 2 && z == 2, .tris_per_cell = 2,
+                                          .build_detail = "a detail with sub-cell refs",
+                                          .point_build1 = -1, .point_buildn = -1,
+                                          .point_render0 = -1, .point_render9 = -1};
+            }
+    return n;
+}
+
+static struct scaling_row *sc_row(struct scaling_row *rows, unsigned n, unsigned scene,
+                                  const char *tracer, uint32_t tris)
+{
+    for (unsigned i = 0; i < n; i++)
+        if (rows[i].scene_index == scene && !strcmp(rows[i].tracer, tracer) &&
+            rows[i].tris == tris)
+            return &rows[i];
+    cr_assert_fail("no row %u %s %u", scene, tracer, tris);
+    return NULL;
+}
+
+static const char *const sc_words[8] = {"faster than BIH at every size", "linearly",
+                                        "cell limit binds", "grows and hgrid's much less",
+                                        "hgrid renders faster", "threads are faster",
+                                        "1.5x the grid's bytes", "third of BIH's"};
+
+Test(judge_scaling, linear_builds_a_binding_limit_and_hgrid_recovering_hold)
+{
+    pool_reset();
+    struct scaling_row rows[30];
+    unsigned n = sc_table(rows);
+    struct report_claim c[ROOM];
+    unsigned nc = judge_scaling(rows, n, c);
+    cr_assert_eq(nc, 8);
+    for (unsigned i = 0; i < 8; i++)
+        DECIDED(pick(c, nc, i, sc_words[i]), REPORT_HOLDS);
+}
+
+Test(judge_scaling, a_slow_size_a_missing_limit_and_fat_subgrids_fail_their_claims)
+{
+    pool_reset();
+    struct scaling_row rows[30];
+    unsigned n = sc_table(rows);
+    /* forest at 200 k: the grid builds slower than BIH; its time per triangle
+     * triples there (not linear) */
+    sc_row(rows, n, 1, "grid", 200000)->build1 = noisy(0.21 * 200000 * 5 / 1e3);
+    /* spherebox: the limit never binds */
+    for (unsigned z = 0; z < 3; z++)
+        sc_row(rows, n, 0, "grid", sc_sizes[z])->cell_limited = false;
+    /* hgrid three times the grid's bytes on forest */
+    sc_row(rows, n, 1, "hgrid", 800000)->bytes = 300000000u;
+    struct report_claim c[ROOM];
+    unsigned nc = judge_scaling(rows, n, c);
+    DECIDED(pick(c, nc, 0, sc_words[0]), REPORT_PARTLY);
+    DECIDED(pick(c, nc, 1, sc_words[1]), REPORT_PARTLY);
+    DECIDED(pick(c, nc, 2, sc_words[2]), REPORT_PARTLY);
+    /* the limit binds on forest only: judged there, and holds */
+    DECIDED(pick(c, nc, 3, sc_words[3]), REPORT_HOLDS);
+    cr_assert(!strstr(c[3].measured, "spherebox"), "%s", c[3].measured);
+    DECIDED(pick(c, nc, 4, sc_words[4]), REPORT_HOLDS);
+    const struct report_claim *mem = pick(c, nc, 6, sc_words[6]);
+    DECIDED(mem, REPORT_PARTLY);
+    cr_assert(strstr(mem->mechanism, "sub-cell"), "%s", mem->mechanism);
+    DECIDED(pick(c, nc, 7, sc_words[7]), REPORT_NOT);
+}
+
+Test(judge_scaling, one_size_one_thread_or_no_limit_leaves_claims_unmeasured)
+{
+    pool_reset();
+    struct scaling_row rows[30];
+    unsigned n = sc_table(rows);
+    /* One size (as the figure judges each size's rounds): only its own claims. */
+    struct scaling_row one[10];
+    unsigned m = 0;
+    for (unsigned i = 0; i < n; i++)
+        if (rows[i].tris == 200000) {
+            one[m] = rows[i];
+            one[m].build_threads = 1;
+            m++;
+        }
+    struct report_claim c[ROOM];
+    unsigned nc = judge_scaling(one, m, c);
+    DECIDED(pick(c, nc, 0, sc_words[0]), REPORT_HOLDS);
+    for (unsigned i = 1; i < 4; i++)
+        VERDICT(pick(c, nc, i, sc_words[i]), REPORT_UNMEASURED);
+    /* 200 k is under the limit: nothing to recover from */
+    VERDICT(pick(c, nc, 4, sc_words[4]), REPORT_UNMEASURED);
+    VERDICT(pick(c, nc, 5, sc_words[5]), REPORT_UNMEASURED);
+    cr_assert(strstr(c[5].measured, "one build thread"), "%s", c[5].measured);
+    nc = judge_scaling(rows, 0, c);
+    for (unsigned i = 0; i < nc; i++)
+        VERDICT(&c[i], REPORT_UNMEASURED);
+}

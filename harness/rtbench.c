@@ -206,9 +206,14 @@ int main(int argc, char **argv)
      * then 28-33). Fixing the threshold low instead (every big block a
      * fresh mapping) made renders 10 % slower, each paying for its
      * buffers' pages and unmapping. So the threshold and the trim
-     * threshold are set where glibc's own adjustment would take them. */
+     * threshold are set where glibc's own adjustment would take them.
+     * One arena for every thread: a build thread's memory otherwise came
+     * from an arena of its own, fresh from the kernel on every build (BIH
+     * at 800 k triangles built in 299-306 ms on two threads against
+     * 138-186 ms on one; with one arena 119-146 ms; renders unchanged). */
     if (mallopt(M_MMAP_THRESHOLD, RTBENCH_MMAP_THRESHOLD) != 1 ||
-        mallopt(M_TRIM_THRESHOLD, 2 * RTBENCH_MMAP_THRESHOLD) != 1)
+        mallopt(M_TRIM_THRESHOLD, 2 * RTBENCH_MMAP_THRESHOLD) != 1 ||
+        mallopt(M_ARENA_MAX, 1) != 1)
         fprintf(stderr, "rtbench: warning: the allocator refused its thresholds; a run's "
                         "first rounds may build slower than its later ones\n");
     struct cli c;

@@ -338,7 +338,7 @@ static void run_tasks(void *arg, unsigned k, unsigned n)
         struct build *b = &j->sub[i];
         *b = (struct build){.prims = j->top->prims, .other = j->top->other,
                             .leaf_size = j->top->leaf_size,
-                            .cap = (t->end - t->begin) * BIH_NODES_PER_TRI_GUESS + 16};
+                            .cap = 2 * (t->end - t->begin) + 16}; /* seldom outgrown */
         b->nodes = malloc((size_t)b->cap * sizeof *b->nodes);
         if (!b->nodes) {
             b->failed = true;

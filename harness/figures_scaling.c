@@ -262,12 +262,15 @@ static enum err_status sc_plot(struct figures_ctx *f, const struct sc_state *s, 
                     sc_block(&gp, s, sc, t, panels[p].b, panels[p].yb, NULL);
             }
     /* The sizes where the grid's cell limit binds, marked in the last panel. */
+    unsigned nlimited[SC_NSCENES] = {0};
     for (unsigned sc = 0; sc < SC_NSCENES; sc++) {
         figures_cat(&gp, "$lim_%u << EOD\n", sc);
         for (unsigned i = 0; i < s->nrows; i++) {
             const struct scaling_row *r = &s->rows[i];
-            if (r->scene_index == sc && !strcmp(r->tracer, "grid") && r->cell_limited)
+            if (r->scene_index == sc && !strcmp(r->tracer, "grid") && r->cell_limited) {
                 figures_cat(&gp, "%u %.6g\n", r->tris, r->tris_per_cell);
+                nlimited[sc]++;
+            }
         }
         figures_cat(&gp, "EOD\n");
     }
@@ -297,7 +300,7 @@ static enum err_status sc_plot(struct figures_ctx *f, const struct sc_state *s, 
                                      "lc rgb '%s'",
                                 panels[p].b, sc, t, col);
             }
-            if (p == 3)
+            if (p == 3 && nlimited[sc])
                 figures_cat(&gp, ", $lim_%u using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb "
                                  "'#000000'",
                             sc);

@@ -322,3 +322,80 @@ Test(figures, unknown_pairs_mode_is_a_usage_error_that_names_it, .timeout = 30)
     cr_assert(strstr(err, "sideways") && strstr(err, "at-once"), "names it and the modes: %s",
               err);
 }
+
+/* The scaling part at two small sizes: a row per scene, size and tracer in
+ * the CSV and JSON, with builds on one and on two threads, a cold build,
+ * the grid's cells, and the report section with its eight claims. A bad
+ * --scaling-sizes is a usage error that names it. */
+Test(figures, quick_scaling_writes_a_row_per_scene_size_and_tracer, .timeout = 240)
+{
+    char dir[] = "/tmp/rtbench-scaling-XXXXXX";
+    cr_assert_not_null(mkdtemp(dir));
+    static char out[1 << 16], err[1 << 16];
+    char args[256];
+    snprintf(args, sizeof args,
+             "figures --quick --only scaling --scaling-sizes 20000,40000 --width 64 --height 64 "
+             "--workers 2 --out %s",
+             dir);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 0, "rtbench %s: exit %d (stderr: %s)", args, rc, err);
+    char *text = slurp(dir, "scaling.json", NULL);
+    cJSON *j = cJSON_Parse(text);
+    cr_assert_not_null(j, "scaling.json parses");
+    const cJSON *rows = cJSON_GetObjectItem(j, "rows");
+    cr_assert_eq(cJSON_GetArraySize(rows), 2 * 2 * 5, "2 scenes x 2 sizes x 5 tracers");
+    unsigned limited = 0;
+    for (const cJSON *r = rows->child; r; r = r->next) {
+        const char *tracer = cJSON_GetObjectItem(r, "tracer")->valuestring;
+        double tris = cJSON_GetObjectItem(r, "triangles")->valuedouble;
+        cr_assert(tris >= 19000 && tris <= 41000, "%s: %g triangles", tracer, tris);
+        cr_assert_eq(cJSON_GetObjectItem(r, "build_threads")->valuedouble, 2);
+        const cJSON *b1 = cJSON_GetObjectItem(r, "build_1_thread_ms"),
+                    *bn = cJSON_GetObjectItem(r, "build_threads_ms");
+        cr_assert_gt(cJSON_GetObjectItem(b1, "median")->valuedouble, 0, "%s builds", tracer);
+        cr_assert_gt(cJSON_GetObjectItem(bn, "median")->valuedouble, 0, "%s builds", tracer);
+        cr_assert_geq(cJSON_GetArraySize(cJSON_GetObjectItem(b1, "samples")), 6,
+                      "a sample a round");
+        cr_assert_gt(cJSON_GetObjectItem(r, "cold_build_ms")->valuedouble, 0,
+                     "%s: a cold build in a fresh process", tracer);
+        cr_assert_gt(cJSON_GetObjectItem(r, "bytes")->valuedouble, 0);
+        const cJSON *cells = cJSON_GetObjectItem(r, "cells");
+        if (!strcmp(tracer, "grid") || !strcmp(tracer, "hgrid") || !strcmp(tracer, "bih"))
+            cr_assert_gt(cells->valuedouble, 0, "%s reports its cells", tracer);
+        else
+            cr_assert_eq(cells->valuedouble, 0, "%s has no cells of ours", tracer);
+        limited += cJSON_IsTrue(cJSON_GetObjectItem(r, "cell_limited"));
+    }
+    cr_assert_eq(limited, 0, "40 000 triangles stay under the 800 000-cell limit");
+    cJSON_Delete(j);
+    free(text);
+    char *csv = slurp(dir, "scaling.csv", NULL);
+    cr_assert(strstr(csv, "\ntriangles,") || strstr(csv, ",triangles,"), "a triangles column");
+    free(csv);
+    size_t n = 0;
+    char *png = slurp(dir, "scaling.png", &n);
+    cr_assert(n > 1000 && memcmp(png, "\x89PNG\r\n\x1a\n", 8) == 0, "a PNG");
+    free(png);
+    char *report = slurp(dir, "REPORT.md", NULL);
+    const char *sec = strstr(report, "<a id=\"scaling\"></a>");
+    cr_assert_not_null(sec, "the report has the scaling section");
+    static const char *const claims[] = {"faster than BIH at every size", "linearly",
+                                         "cell limit binds", "hgrid's much less",
+                                         "hgrid renders faster", "threads are faster",
+                                         "1.5x the grid's bytes", "third of BIH's"};
+    for (unsigned i = 0; i < 8; i++)
+        cr_assert(strstr(sec, claims[i]), "the claim about \"%s\"", claims[i]);
+    cr_assert(strstr(sec, "the cell limit does not bind"),
+              "the limit's claims say why they are unmeasured at these sizes");
+    free(report);
+    remove_tree(dir);
+
+    rc = rtbench_run("figures --only scaling --scaling-sizes 40000,20000 --out /tmp/x", out,
+                     sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 2, "sizes that do not increase: exit 2 (%s)", err);
+    cr_assert(strstr(err, "--scaling-sizes") && strstr(err, "does not increase"), "%s", err);
+    rc = rtbench_run("figures --only scaling --scaling-sizes 5k --out /tmp/x", out, sizeof out,
+                     err, sizeof err);
+    cr_assert_eq(rc, 2, "not a number: exit 2 (%s)", err);
+    cr_assert(strstr(err, "'5k'"), "the message names the value: %s", err);
+}

@@ -62,3 +62,8 @@ void *host_alloc_zeroed(size_t bytes, size_t align)
         memset(p, 0, host_alloc_size(bytes, align));
     return p;
 }
+
+void host_alloc_zero_tail(void *p, size_t bytes, size_t align)
+{
+    memset((char *)p + bytes, 0, host_alloc_size(bytes, align) - bytes);
+}

@@ -26,6 +26,11 @@ void *host_alloc(size_t bytes, size_t align);
 /* host_alloc, zeroed up to the end of its last line. */
 void *host_alloc_zeroed(size_t bytes, size_t align);
 
+/* Zeroes what host_alloc(bytes, align) gave p beyond its first bytes: the
+ * rest of the last line, which a line load or a cache fill reads, for an
+ * array the caller writes whole itself. */
+void host_alloc_zero_tail(void *p, size_t bytes, size_t align);
+
 /* The bytes host_alloc(bytes, align) provides: what a caller may read. 0 if too big. */
 size_t host_alloc_size(size_t bytes, size_t align);
 

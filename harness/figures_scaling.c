@@ -49,6 +49,12 @@ struct sc_state {
 
 static enum err_status nomem(struct err *e) { return err_set(e, ERR_NOMEM, "out of memory"); }
 
+/* The grid's cell limit in this run (--grid-max-cells). */
+static uint32_t sc_cell_limit(const struct figures_ctx *f)
+{
+    return f->cli->desc.grid_max_cells ? f->cli->desc.grid_max_cells : GRID_DEFAULT_MAX_CELLS;
+}
+
 static double median_of(const struct samples *s) { return paired_estimate(s->v, s->n).median; }
 
 static void samples_copy(struct samples *to, const struct samples *from)
@@ -145,7 +151,7 @@ static enum err_status sc_group_run(struct figures_ctx *f, const struct sc_state
     st = figures_time(f, g->p, SC_POINTS, e);
     for (unsigned t = 0; st == ERR_OK && t < FIGURES_NTRACERS; t++) {
         struct cold_build cb;
-        st = proc_cold_build(spec, figures_tracers[t], 1, &cb, e);
+        st = proc_cold_build(spec, figures_tracers[t], &g->one, &cb, e);
         struct scaling_row *r = &g->rows[t];
         r->cold_ms = cb.build_ms;
         r->cold_kernel_ms = cb.kernel_ms >= 0 ? cb.kernel_ms : (double)NAN;
@@ -377,7 +383,8 @@ static enum err_status sc_report(struct figures_ctx *f, const struct sc_state *s
             "Beyond the paper's figures: spherebox and forest with `tris=N`, from %u to %u "
             "triangles, every tracer. Each size is one set of points timed in the same "
             "rounds: a fresh build on one thread (the paper's PPU), a fresh build on %u "
-            "threads (ours; the same structure for any count), and renders at depth 0 and "
+            "threads (ours; grid, hgrid and bih build the same structure for any count), and "
+            "renders at depth 0 and "
             "%u. Builds in one process reuse the memory earlier builds freed; a cold build "
             "is one build on one thread in a fresh rtbench process, as a user's first build "
             "meets the machine, measured once: its kernel ms is the kernel's CPU time during "
@@ -386,7 +393,7 @@ static enum err_status sc_report(struct figures_ctx *f, const struct sc_state *s
             "before the build). The grid's cell limit is %u cells (the "
             "local-store bit array); \"limit binds\" marks sizes where the cube-root rule "
             "asked for more.\n\n",
-            s->sizes[0], s->sizes[s->nsizes - 1], s->threads, SC_DEEP, GRID_DEFAULT_MAX_CELLS);
+            s->sizes[0], s->sizes[s->nsizes - 1], s->threads, SC_DEEP, sc_cell_limit(f));
     report_image(&r, "scaling.png", "Scaling over scene size");
     sc_table(&r, s);
     report_claims(&r, c, nc,
@@ -417,7 +424,7 @@ enum err_status figures_scaling(struct figures_ctx *f, struct err *e)
      * renders on the grid take seconds a round. */
     s.width = f->width / 4 ? f->width / 4 : 1;
     s.height = f->height / 4 ? f->height / 4 : 1;
-    s.threads = f->workers;
+    s.threads = cli->desc.build_threads ? cli->desc.build_threads : f->workers;
     s.nrows = SC_NSCENES * s.nsizes * FIGURES_NTRACERS;
     s.rows = calloc(s.nrows, sizeof *s.rows);
     s.detail = calloc(s.nrows, sizeof *s.detail);
@@ -455,7 +462,7 @@ enum err_status figures_scaling(struct figures_ctx *f, struct err *e)
             cJSON_AddNumberToObject(head, "image_width", s.width);
             cJSON_AddNumberToObject(head, "image_height", s.height);
             cJSON_AddNumberToObject(head, "deep_depth", SC_DEEP);
-            cJSON_AddNumberToObject(head, "grid_cell_limit", GRID_DEFAULT_MAX_CELLS);
+            cJSON_AddNumberToObject(head, "grid_cell_limit", sc_cell_limit(f));
             st = figures_emit(f, "scaling", &t, head, e);
         }
     }

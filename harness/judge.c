@@ -1667,11 +1667,12 @@ static void say_more(char *out, size_t size, const char *fmt, ...)
 }
 
 /* A ratio of two per-round ratios measured in different rounds (a / b):
- * its interval is bracketed by those of its terms. */
+ * its interval is bracketed by those of its terms, and covers at least
+ * what both of theirs cover at once (Bonferroni). */
 static struct estimate est_quotient(struct estimate a, struct estimate b)
 {
     return (struct estimate){a.n < b.n ? a.n : b.n, a.median / b.median, a.lo / b.hi,
-                             a.hi / b.lo, fmin(a.coverage, b.coverage)};
+                             a.hi / b.lo, fmax(0.0, a.coverage + b.coverage - 1.0)};
 }
 
 static const char *const scaling_ours[3] = {"grid", "hgrid", "bih"};
@@ -1824,7 +1825,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
         const struct scaling_row *gf = scaling_find(rows, n, ax.scene[s], "grid", first),
                                  *hf = scaling_find(rows, n, ax.scene[s], "hgrid", first);
         if (!gf || !hf)
-            continue;
+            continue; /* a size without both: left out, as the rule reads both */
         have = true;
         for (int d = 0; d < 2; d++) {
             struct estimate at_top = judge_ratio(d ? &ht->render9 : &ht->render0,
@@ -1935,7 +1936,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
             "a sub-grid holds each triangle in every sub-cell it crosses, each sub-cell's "
             "triangles in whole 4-wide packets (the paper's layout): %s", detail);
 
-    /* 8. Ours (the goals): grid build against BIH's and Embree's. */
+    /* 8. Ours: grid build against BIH's and Embree's. */
     x = claim(c, &k, "ours: the grid builds in a third of BIH's time and half of Embree's",
               "t(bih build) / t(grid build) >= %.0f and t(embree build) / t(grid build) >= %.0f, "
               "one thread each, a round each, at every scene and size: holds if all; partly if "

@@ -237,9 +237,10 @@ struct scaling_row {
 #define SCALING_HGRID_BYTES 1.5
 /* The grid's render growth over hgrid's at least, once the limit binds. */
 #define SCALING_RECOVERS 1.25
-/* t(bih build) / t(grid build) at least (the goal: a third). */
+/* t(bih build) / t(grid build) at least: binning should cost a third of
+ * a recursive partition (ours). */
 #define SCALING_GRID_VS_BIH 3.0
-/* t(Embree build) / t(grid build) at least, on the same cores. */
+/* t(Embree build) / t(grid build) at least, one thread each (ours). */
 #define SCALING_GRID_VS_EMBREE 2.0
 /* rows: scene x size x tracer, any order; a judge of one size's rows
  * decides what that size alone decides (the rest comes out unmeasured). */

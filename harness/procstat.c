@@ -2,6 +2,8 @@
 #include "harness/procstat.h"
 
 #include <cjson/cJSON.h>
+#include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -10,6 +12,8 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "tracers/tracer.h"
 
 extern char **environ;
 
@@ -67,28 +71,53 @@ static double json_number(const cJSON *j, const char *key, double fallback)
     return cJSON_IsNumber(x) ? x->valuedouble : fallback;
 }
 
-enum err_status proc_cold_build(const char *scene_spec, const char *tracer, unsigned threads,
-                                struct cold_build *out, struct err *e)
+enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
+                                const struct tracer_desc *desc, struct cold_build *out,
+                                struct err *e)
 {
-    char exe[PATH_MAX], nthreads[16];
+    *out = (struct cold_build){-1.0, -1.0, -1.0};
+    char exe[PATH_MAX];
     ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
     if (len <= 0)
         return err_set(e, ERR_IO, "cold build: cannot find rtbench itself (/proc/self/exe)");
     exe[len] = '\0';
-    snprintf(nthreads, sizeof nthreads, "%u", threads);
-    char *argv[] = {exe, "render", "--scene", (char *)scene_spec, "--tracer", (char *)tracer,
-                    "--build-threads", nthreads, "--workers", "1", "--width", "8", "--height",
-                    "8", "--json", NULL};
+    /* The tracer options that shape a build, as the command line gives them. */
+    char vals[6][32];
+    char *argv[32] = {exe, "render", "--scene", (char *)scene_spec, "--tracer", (char *)tracer,
+                      "--workers", "1", "--width", "8", "--height", "8", "--json"};
+    unsigned n = 13, v = 0;
+#define ARG_UINT(name, x)                                                                  \
+    if (x) {                                                                               \
+        snprintf(vals[v], sizeof vals[v], "%u", (unsigned)(x));                            \
+        argv[n++] = name;                                                                  \
+        argv[n++] = vals[v++];                                                             \
+    }
+    ARG_UINT("--build-threads", desc->build_threads);
+    ARG_UINT("--grid-max-cells", desc->grid_max_cells);
+    ARG_UINT("--hgrid-threshold", desc->hgrid_threshold);
+    ARG_UINT("--bih-leaf", desc->bih_leaf_size);
+#undef ARG_UINT
+    if (desc->grid_lambda > 0) {
+        snprintf(vals[v], sizeof vals[v], "%.9g", (double)desc->grid_lambda);
+        argv[n++] = "--grid-lambda";
+        argv[n++] = vals[v++];
+    }
+    if (desc->watertight)
+        argv[n++] = "--watertight";
+    if (desc->embree_max_isa) {
+        argv[n++] = "--embree-max-isa";
+        argv[n++] = (char *)desc->embree_max_isa;
+    }
+    argv[n] = NULL;
     int fd[2];
-    if (pipe(fd) != 0)
+    if (pipe2(fd, O_CLOEXEC) != 0)
         return err_set(e, ERR_IO, "cold build: no pipe");
     posix_spawn_file_actions_t actions;
     pid_t pid = -1;
     int rc = posix_spawn_file_actions_init(&actions);
     if (rc == 0) {
+        /* dup2 clears close-on-exec on the copy: the child's stdout is the pipe. */
         rc = posix_spawn_file_actions_adddup2(&actions, fd[1], STDOUT_FILENO);
-        if (rc == 0)
-            rc = posix_spawn_file_actions_addclose(&actions, fd[0]);
         if (rc == 0)
             rc = posix_spawn(&pid, exe, &actions, NULL, argv, environ);
         posix_spawn_file_actions_destroy(&actions);
@@ -98,11 +127,16 @@ enum err_status proc_cold_build(const char *scene_spec, const char *tracer, unsi
         close(fd[0]);
         return err_set(e, ERR_IO, "cold build: cannot start %s", exe);
     }
-    size_t n = 0, cap = 1 << 16;
+    size_t got_bytes = 0, cap = 1 << 16;
     char *text = malloc(cap);
-    for (ssize_t got; text && (got = read(fd[0], text + n, cap - n - 1)) > 0;) {
-        n += (size_t)got;
-        if (n + 1 == cap) {
+    while (text) {
+        ssize_t got = read(fd[0], text + got_bytes, cap - got_bytes - 1);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0)
+            break;
+        got_bytes += (size_t)got;
+        if (got_bytes + 1 == cap) {
             char *more = realloc(text, 2 * cap);
             if (!more) {
                 free(text);
@@ -115,11 +149,11 @@ enum err_status proc_cold_build(const char *scene_spec, const char *tracer, unsi
     }
     close(fd[0]);
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
     if (!text)
         return err_set(e, ERR_NOMEM, "cold build: out of memory");
-    text[n] = '\0';
+    text[got_bytes] = '\0';
     cJSON *j = WIFEXITED(status) && WEXITSTATUS(status) == 0 ? cJSON_Parse(text) : NULL;
     free(text);
     if (!j)

@@ -29,7 +29,8 @@ int64_t proc_stretch_peak(const struct proc_mark *m);
 
 /* A build in a fresh process, as a user's first build meets the machine:
  * rtbench itself (/proc/self/exe) renders a tiny image of scene_spec with
- * tracer on `threads` build threads and reports its build. */
+ * tracer, built under desc (its tracer options and build threads), and
+ * reports its build. */
 struct cold_build {
     double build_ms;   /* the build's wall time */
     double kernel_ms;  /* the kernel's part of it; -1 if unknown */
@@ -38,7 +39,9 @@ struct cold_build {
 
 /* Runs the cold build; an error names what failed (the child's exit, its
  * output). */
-enum err_status proc_cold_build(const char *scene_spec, const char *tracer, unsigned threads,
-                                struct cold_build *out, struct err *e);
+struct tracer_desc;
+enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
+                                const struct tracer_desc *desc, struct cold_build *out,
+                                struct err *e);
 
 #endif

@@ -212,10 +212,12 @@ int main(int argc, char **argv)
      * at 800 k triangles built in 299-306 ms on two threads against
      * 138-186 ms on one; with one arena 119-146 ms; renders unchanged). */
     if (mallopt(M_MMAP_THRESHOLD, RTBENCH_MMAP_THRESHOLD) != 1 ||
-        mallopt(M_TRIM_THRESHOLD, 2 * RTBENCH_MMAP_THRESHOLD) != 1 ||
-        mallopt(M_ARENA_MAX, 1) != 1)
+        mallopt(M_TRIM_THRESHOLD, 2 * RTBENCH_MMAP_THRESHOLD) != 1)
         fprintf(stderr, "rtbench: warning: the allocator refused its thresholds; a run's "
                         "first rounds may build slower than its later ones\n");
+    if (mallopt(M_ARENA_MAX, 1) != 1)
+        fprintf(stderr, "rtbench: warning: the allocator refused one arena; threaded builds "
+                        "may take fresh memory every build\n");
     struct cli c;
     struct err e = {0};
     enum err_status st = cli_parse(argc, argv, &c, &e);

@@ -2197,3 +2197,79 @@ Test(grid, a_large_scene_meets_the_cell_limit, .timeout = 120)
     grid_free(&ample);
     scene_free(s);
 }
+
+/* The insertion's shortcuts (a one-row span decided by the bounds, the
+ * plane test before the full one) drop no cell the full separating-axis
+ * test keeps: on random triangles, slivers, needles and triangles far from
+ * the origin, every cell of the padded bounds that grid_tri_box_overlap
+ * accepts is in grid_tri_cells' list, and the list holds nothing outside
+ * the bounds. */
+Test(grid, insertion_keeps_every_cell_the_full_test_keeps, .timeout = 60)
+{
+    struct rng r = {1234};
+    uint32_t got[4096];
+    unsigned extra = 0, kept = 0;
+    for (int k = 0; k < 40000; k++) {
+        const double far = k % 4 == 0 ? 0.0 : k % 4 == 1 ? 1e2 : k % 4 == 2 ? 1e4 : 1e6;
+        struct grid_space g;
+        const float cell = (float)(far ? far * 1e-4 : 0.1); /* >= 16 float steps there */
+        for (int a = 0; a < 3; a++) {
+            g.lo[a] = (float)far - 8 * cell;
+            g.cs[a] = cell;
+            g.inv[a] = 1.0f / cell;
+            g.res[a] = 16;
+            g.pad[a] = fmaxf(1e-3f * cell, 2 * (float)far * FLT_EPSILON);
+        }
+        float v[3][3];
+        const int shape = (int)rng_below(&r, 3); /* ordinary, sliver, needle */
+        for (int a = 0; a < 3; a++) {
+            v[0][a] = (float)far + rng_uniform(&r, -3, 3) * cell;
+            float d1 = rng_uniform(&r, -2, 2) * cell, d2 = rng_uniform(&r, -2, 2) * cell;
+            v[1][a] = v[0][a] + d1;
+            v[2][a] = v[0][a] + (shape == 0 ? d2 : shape == 1 ? 0.5f * d1 + 1e-4f * d2 : 1e-3f * d2);
+        }
+        uint32_t m = grid_tri_cells((const float(*)[3])v, &g, got, 4096);
+        cr_assert_leq(m, 4096);
+        int32_t c0[3], c1[3];
+        float half[3];
+        for (int a = 0; a < 3; a++) {
+            float lo = fminf(v[0][a], fminf(v[1][a], v[2][a])) - g.pad[a];
+            float hi = fmaxf(v[0][a], fmaxf(v[1][a], v[2][a])) + g.pad[a];
+            c0[a] = (int32_t)floorf((lo - g.lo[a]) * g.inv[a]);
+            c1[a] = (int32_t)floorf((hi - g.lo[a]) * g.inv[a]);
+            c0[a] = c0[a] < 0 ? 0 : c0[a] > 15 ? 15 : c0[a];
+            c1[a] = c1[a] < 0 ? 0 : c1[a] > 15 ? 15 : c1[a];
+            half[a] = 0.5f * g.cs[a] + g.pad[a];
+        }
+        for (uint32_t i = 0; i < m; i++) {
+            int32_t x = (int32_t)(got[i] % 16), y = (int32_t)(got[i] / 16 % 16),
+                    z = (int32_t)(got[i] / 256);
+            cr_assert(x >= c0[0] && x <= c1[0] && y >= c0[1] && y <= c1[1] && z >= c0[2] &&
+                          z <= c1[2],
+                      "triangle %d: cell %u is outside its padded bounds", k, got[i]);
+        }
+        bool several = (c1[0] > c0[0]) + (c1[1] > c0[1]) + (c1[2] > c0[2]) > 0;
+        unsigned full = 0;
+        for (int32_t z = c0[2]; z <= c1[2]; z++)
+            for (int32_t y = c0[1]; y <= c1[1]; y++)
+                for (int32_t x = c0[0]; x <= c1[0]; x++) {
+                    float centre[3] = {g.lo[0] + ((float)x + 0.5f) * g.cs[0],
+                                       g.lo[1] + ((float)y + 0.5f) * g.cs[1],
+                                       g.lo[2] + ((float)z + 0.5f) * g.cs[2]};
+                    if (several && !grid_tri_box_overlap(centre, half, (const float(*)[3])v))
+                        continue;
+                    full++;
+                    uint32_t want = (uint32_t)(x + 16 * (y + 16 * z));
+                    bool found = false;
+                    for (uint32_t i = 0; i < m && !found; i++)
+                        found = got[i] == want;
+                    cr_assert(found, "triangle %d (shape %d, %g from the origin): the full test "
+                              "keeps cell (%d, %d, %d), the insertion drops it",
+                              k, shape, far, x, y, z);
+                }
+        kept += full;
+        extra += m - full;
+    }
+    cr_log_info("insertion: %u cells the full test keeps, %u more kept by a one-row span", kept,
+                extra);
+}

@@ -6,6 +6,7 @@
 #ifndef CELLRT_TRACERS_BUILD_THREADS_H
 #define CELLRT_TRACERS_BUILD_THREADS_H
 
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -22,6 +23,15 @@ static inline void build_range(uint64_t total, unsigned k, unsigned n, uint64_t 
 {
     *lo = total * k / n;
     *hi = total * (k + 1) / n;
+}
+
+/* The next of n work items for the calling thread, taken in turn from a
+ * shared counter (a faster core takes more of them); false when none is
+ * left. Where each item's output goes must not depend on who took it. */
+static inline bool build_take(_Atomic uint32_t *next, uint32_t n, uint32_t *item)
+{
+    *item = atomic_fetch_add(next, 1);
+    return *item < n;
 }
 
 /* The threads a build asked for with desc->build_threads (0: one, as the

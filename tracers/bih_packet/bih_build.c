@@ -20,8 +20,9 @@
  * the build is O(N log N), O(N) per level.
  *
  * On threads (ours, --build-threads): the top of the tree is built on one
- * thread down to the subtrees of at most BIH_TASK_SHARE of the triangles
- * (and at least BIH_TASK_MIN), which the threads then take in turn, each
+ * thread down to the subtrees of at most a 1/BIH_TASK_SHARE share of the
+ * triangles (a share never under BIH_TASK_MIN), which the threads then take
+ * in turn, each
  * into its own node array; the arrays are joined in subtree order. Where a
  * subtree starts does not depend on the thread count, and the node layout
  * (relayout) follows the tree, not the arrays: the BIH is the same, byte
@@ -330,10 +331,8 @@ static void run_tasks(void *arg, unsigned k, unsigned n)
 {
     (void)k, (void)n;
     struct task_job *j = arg;
-    for (;;) {
-        uint32_t i = atomic_fetch_add(&j->next, 1);
-        if (i >= j->top->ntasks)
-            return;
+    uint32_t i;
+    while (build_take(&j->next, j->top->ntasks, &i)) {
         const struct task *t = &j->top->tasks[i];
         struct build *b = &j->sub[i];
         *b = (struct build){.prims = j->top->prims, .other = j->top->other,

@@ -150,8 +150,9 @@ struct grid_space {
     int32_t res[3];
 };
 
-/* The cells of g that triangle v overlaps: the cells of its padded bounds,
- * and where those are more than one, each tested by grid_tri_box_overlap.
+/* The cells of g that triangle v overlaps: the cells of its padded bounds;
+ * where those span more than one row (or reach out of g), each cell not
+ * clearly off the triangle's plane is tested by grid_tri_box_overlap.
  * Writes up to cap cell indices (x + res x (y + res y z)) to out, in that
  * order, and returns how many there are (more than cap: call again with
  * room for them). */

@@ -116,6 +116,10 @@ int grid_tri_box_overlap(const float *centre_p, const float *half_p, const float
     return 1;
 }
 
+/* min and max of numbers that are never NaN, without libm's calls. */
+static inline double min_d(double a, double b) { return b < a ? b : a; }
+static inline double max_d(double a, double b) { return b > a ? b : a; }
+
 uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_t *out,
                         uint32_t cap)
 {
@@ -141,17 +145,24 @@ uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_
     for (int a = 0; a < 3; a++)
         half[a] = 0.5f * g->cs[a] + g->pad[a];
     /* Before the full test, the cells clearly off the triangle's plane go,
-     * by their centre's distance from it: a cell stays unless that exceeds
-     * its half-extent along the normal by a margin far above the full
-     * test's rounding, so the test decides every cell it would keep. */
+     * by their centre's distance from it (in double): a cell stays unless
+     * that exceeds its half-extent along the normal by a margin above the
+     * full test's float rounding, which grows with the coordinates'
+     * magnitude (v - centre rounds there) and, for a sliver, with the
+     * edges' lengths (its float normal is mostly rounding). So the full
+     * test still decides every cell it would keep (tests/test_grid.c). */
     double nrm[3] = {0, 0, 0}, reach = 0, slack = 0;
     if (test) {
-        double e1[3], e2[3], ext = 0;
+        double e1[3], e2[3], ext = 0, mag = 0, l1 = 0, l2 = 0;
         for (int a = 0; a < 3; a++) {
             e1[a] = (double)v[1][a] - (double)v[0][a];
             e2[a] = (double)v[2][a] - (double)v[0][a];
+            l1 += e1[a] * e1[a];
+            l2 += e2[a] * e2[a];
             ext += (double)(max3f(v[0][a], v[1][a], v[2][a]) - min3f(v[0][a], v[1][a], v[2][a])) +
                    2.0 * (double)half[a];
+            mag = max_d(mag, max_d(fabs((double)v[0][a]),
+                                   max_d(fabs((double)v[1][a]), fabs((double)v[2][a]))));
         }
         nrm[0] = e1[1] * e2[2] - e1[2] * e2[1];
         nrm[1] = e1[2] * e2[0] - e1[0] * e2[2];
@@ -159,7 +170,9 @@ uint32_t grid_tri_cells(const float (*v)[3], const struct grid_space *g, uint32_
         double nabs = fabs(nrm[0]) + fabs(nrm[1]) + fabs(nrm[2]);
         for (int a = 0; a < 3; a++)
             reach += (double)half[a] * fabs(nrm[a]);
-        slack = 1e-3 * reach + 1e-4 * nabs * ext;
+        const double eps = (double)FLT_EPSILON;
+        slack = 1e-3 * reach + nabs * (1e-4 * ext + 8.0 * eps * (mag + ext)) +
+                8.0 * eps * sqrt(l1 * l2) * ext;
     }
     uint32_t n = 0;
     for (int32_t z = c0[2]; z <= c1[2]; z++)
@@ -254,9 +267,6 @@ static void cell_xyz(uint32_t c, const int32_t res[3], uint32_t xyz[3])
     xyz[2] = c / ((uint32_t)res[0] * (uint32_t)res[1]);
 }
 
-/* min and max of numbers that are never NaN, without libm's calls. */
-static inline double min_d(double a, double b) { return b < a ? b : a; }
-static inline double max_d(double a, double b) { return b > a ? b : a; }
 
 /* Widens [lo, hi] (per axis) to hold the part of triangle v inside the box
  * [clo, chi]. That part lies in the triangle's bounds clamped to the box,
@@ -443,10 +453,8 @@ static void insert_range(void *arg, unsigned k, unsigned n)
     (void)k, (void)n;
     struct build_job *j = arg;
     uint32_t buf[256], *cells = buf, cap = 256;
-    for (;;) {
-        uint32_t c = atomic_fetch_add(&j->next_chunk, 1);
-        if (c >= j->nchunks)
-            break;
+    uint32_t c;
+    while (build_take(&j->next_chunk, j->nchunks, &c)) {
         struct part *p = &j->chunks[c];
         uint64_t lo = (uint64_t)c * INSERT_CHUNK, hi = lo + INSERT_CHUNK;
         if (hi > j->s->ntris)
@@ -551,6 +559,7 @@ static enum err_status build_cells(struct build_job *j, struct build_stats *stat
     if (!g->packets)
         return err_set(e, ERR_NOMEM, "grid build: out of memory for %llu triangle packets",
                        (unsigned long long)npackets);
+    host_alloc_zero_tail(g->packets, (size_t)npackets * sizeof *g->packets, 128);
     uint64_t next = 0;
     for (uint32_t c = 0; c < ncells; c++) {
         uint32_t n = g->cells[c].ntris, np = (n + 3) / 4;

@@ -139,7 +139,9 @@ static bool sort_cell(struct subgrid_job *j, struct dense *d, struct sort_scratc
     for (uint32_t i = 0; i < n; i++) {
         uint32_t m = grid_tri_cells((const float(*)[3])j->s->tris[w->prims[i]].v, &sub, cells,
                                     HGRID_SUBCELLS); /* at most every sub-cell: it fits */
-        if (!grow((void **)&w->refs, &w->cap_refs, nrefs + m, sizeof *w->refs))
+        /* (a cell's references are numbered in 32 bits below) */
+        if (nrefs + m > UINT32_MAX ||
+            !grow((void **)&w->refs, &w->cap_refs, nrefs + m, sizeof *w->refs))
             return false;
         for (uint32_t k = 0; k < m; k++) {
             w->refs[nrefs++] = (struct sub_ref){cells[k], w->prims[i]};
@@ -185,10 +187,7 @@ static bool sort_cell(struct subgrid_job *j, struct dense *d, struct sort_scratc
  * left (or a thread ran out of memory). */
 static bool take_chunk(struct subgrid_job *j, uint32_t *c, uint32_t *lo, uint32_t *hi)
 {
-    if (atomic_load(&j->failed))
-        return false;
-    *c = atomic_fetch_add(&j->next_chunk, 1);
-    if (*c >= j->nchunks)
+    if (atomic_load(&j->failed) || !build_take(&j->next_chunk, j->nchunks, c))
         return false;
     *lo = *c * SUBGRID_CHUNK;
     *hi = *lo + SUBGRID_CHUNK < j->ndense ? *lo + SUBGRID_CHUNK : j->ndense;
@@ -272,6 +271,7 @@ static bool keep_plain_packets(struct hgrid *h)
     struct grid_packet *packets = host_alloc((size_t)npackets * sizeof *packets, 128);
     if (!packets)
         return false;
+    host_alloc_zero_tail(packets, (size_t)npackets * sizeof *packets, 128);
     uint64_t next = 0;
     uint32_t r = 0;
     for (uint32_t c = 0; c < g->p.ncells; c++) {
@@ -306,7 +306,9 @@ static enum err_status build_subgrids(struct subgrid_job *j, struct err *e)
     atomic_init(&j->next_chunk, 0);
     build_parallel(nthreads, sort_range, j);
     if (atomic_load(&j->failed))
-        return err_set(e, ERR_NOMEM, "hgrid build: out of memory sorting %u dense cells",
+        return err_set(e, ERR_NOMEM,
+                       "hgrid build: out of memory (or a cell of over 2^32 references) "
+                       "sorting %u dense cells",
                        j->ndense);
     uint64_t nsub = 0, npackets = 0;
     for (uint32_t d = 0; d < j->ndense; d++) {
@@ -326,8 +328,7 @@ static enum err_status build_subgrids(struct subgrid_job *j, struct err *e)
     if (!h->subcells || !h->subpackets)
         return err_set(e, ERR_NOMEM, "hgrid build: out of memory for %llu sub-cells",
                        (unsigned long long)nsub);
-    /* The packets are written whole below; the rest of their last line is not. */
-    memset((char *)h->subpackets + packet_bytes, 0, host_alloc_size(packet_bytes, 128) - packet_bytes);
+    host_alloc_zero_tail(h->subpackets, packet_bytes, 128); /* the packets are written below */
     h->nsubcells = nsub;
     h->nsubpackets = npackets;
     atomic_store(&j->next_chunk, 0);

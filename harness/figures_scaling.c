@@ -251,14 +251,14 @@ static enum err_status sc_plot(struct figures_ctx *f, const struct sc_state *s, 
         const char *title, *ylabel;
         unsigned ntracers;
     } panels[4] = {
-        {"b1", "bn", y_build1, y_buildn, iv_build1, "build: 1 thread (solid), %u threads (dashed)",
-         "build ms", FIGURES_NTRACERS},
-        {"r9", "r0", y_render9, y_render0, iv_render9, "render: depth 9 (solid), depth 0 (dashed)",
-         "render ms", FIGURES_NTRACERS},
-        {"by", "pk", y_bytes, y_peak, NULL, "bytes/triangle: structure (solid), cold build peak (dashed)",
-         "bytes per triangle", FIGURES_NTRACERS},
-        {"pc", NULL, y_per_cell, NULL, NULL, "triangles per non-empty cell or leaf (o: limit binds)",
-         "triangles", 3},
+        {"b1", "bn", y_build1, y_buildn, iv_build1, "build: 1 thread, -- %u", "build ms",
+         FIGURES_NTRACERS},
+        {"r9", "r0", y_render9, y_render0, iv_render9, "render: depth 9, -- 0", "render ms",
+         FIGURES_NTRACERS},
+        {"by", "pk", y_bytes, y_peak, NULL, "bytes/tri, -- cold peak", "bytes per triangle",
+         FIGURES_NTRACERS},
+        {"pc", NULL, y_per_cell, NULL, NULL, "tris/cell, o: limit", "triangles per cell or leaf",
+         3},
     };
     for (unsigned sc = 0; sc < SC_NSCENES; sc++)
         for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
@@ -282,8 +282,8 @@ static enum err_status sc_plot(struct figures_ctx *f, const struct sc_state *s, 
     }
     figures_cat(&gp,
                 "set termoption noenhanced\n"
-                "set multiplot title 'Scaling over scene size (ours): %ux%u images, %u workers; "
-                "medians, build 1 thread with %.0f %% intervals' font ',12'\n"
+                "set multiplot title 'Scaling over scene size (ours): %ux%u, %u workers; medians, "
+                "%.0f %% intervals on solid builds and renders' font ',11'\n"
                 "set logscale xy\nset grid\nset format x '%%.0s%%c'\nunset key\n",
                 s->width, s->height, f->workers, 100 * PAIRED_LEVEL);
     for (unsigned sc = 0; sc < SC_NSCENES; sc++)

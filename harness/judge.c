@@ -707,11 +707,17 @@ unsigned judge_fig6(const struct fig6_row *rows, unsigned n, struct report_claim
     say(x->measured, sizeof x->measured, "%s", meas);
     decide(x, all, any, true, builds);
     if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
+    {
+        const struct fig6_row *sg = fig6_find(rows, n, "spherebox", "grid"),
+                              *sb = fig6_find(rows, n, "spherebox", "bih");
         say(x->mechanism, sizeof x->mechanism,
-            "forest build phases: %s; against %s. Our grid build tests every triangle against "
-            "each cell its box overlaps, one thread, where the BIH sorts box centres: our code "
-            "is slow there, not the CPU",
-            fgr->build_phases ? fgr->build_phases : "", fbi->build_phases ? fbi->build_phases : "");
+            "spherebox build phases: %s; against %s. The grid's build works per cell (the "
+            "cube-root rule's lambda cells a triangle, 4 by default: the insertion's tests, "
+            "every cell's box and layout), the BIH's per triangle: on small scenes the cells "
+            "cost more than the partitions (the scaling section follows both over size)",
+            sg && sg->build_phases ? sg->build_phases : "",
+            sb && sb->build_phases ? sb->build_phases : "");
+    }
 
     x = claim(c, &k, "build, forest: a huge difference in favour of the grid",
               "holds if bih's build takes >= %.0fx the grid's on forest, a round each; partly if "

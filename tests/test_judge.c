@@ -1063,7 +1063,8 @@ Test(judge_fig6, bih_building_faster_everywhere_does_not_hold)
     struct report_claim c[ROOM];
     fig6_judge(r, c);
     TIMED(&c[0], REPORT_NOT);
-    EXPLAINS(&c[0], "forest");
+    EXPLAINS(&c[0], "spherebox build phases");
+    EXPLAINS(&c[0], "per cell");
 }
 
 Test(judge_fig6, builds_straddling_equal_are_inconclusive)

@@ -144,6 +144,18 @@ void figures_key_strip(struct figures_text *gp, double h, const char *const *tit
     figures_cat(gp, "\n");
 }
 
+void figures_tracer_key(struct figures_text *gp, double h, const char *style)
+{
+    const char *titles[FIGURES_NTRACERS], *styles[FIGURES_NTRACERS];
+    char text[FIGURES_NTRACERS][96];
+    for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
+        snprintf(text[t], sizeof text[t], style, figures_colour(figures_tracers[t]));
+        titles[t] = figures_label(figures_tracers[t]);
+        styles[t] = text[t];
+    }
+    figures_key_strip(gp, h, titles, styles, FIGURES_NTRACERS);
+}
+
 const char *figures_label(const char *tracer)
 {
     static const struct {

@@ -226,6 +226,10 @@ void figures_panel(struct figures_text *gp, unsigned rows, unsigned cols, unsign
 void figures_key_strip(struct figures_text *gp, double h, const char *const *titles,
                        const char *const *styles, unsigned n);
 
+/* figures_key_strip of the five tracers, each drawn in style (a gnuplot
+ * style with one %s for the tracer's colour). */
+void figures_tracer_key(struct figures_text *gp, double h, const char *style);
+
 /* r = a / b, or 0 when b is not positive. */
 double figures_ratio(double a, double b);
 

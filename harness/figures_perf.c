@@ -480,15 +480,7 @@ static enum err_status fig6_plot(struct figures_ctx *f, struct err *e)
         }
         figures_cat(&gp, "\n");
     }
-    const char *titles[FIGURES_NTRACERS], *styles[FIGURES_NTRACERS];
-    char style[FIGURES_NTRACERS][64];
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-        snprintf(style[t], sizeof style[t], "with points pt 7 ps 1.5 lc rgb '%s'",
-                 figures_colour(figures_tracers[t]));
-        titles[t] = figures_label(figures_tracers[t]);
-        styles[t] = style[t];
-    }
-    figures_key_strip(&gp, 0.06, titles, styles, FIGURES_NTRACERS);
+    figures_tracer_key(&gp, 0.06, "with points pt 7 ps 1.5 lc rgb '%s'");
     figures_cat(&gp, "unset multiplot\n");
     return plot(f, "fig6_build_render_tti", &gp, e);
 }

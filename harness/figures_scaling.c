@@ -312,15 +312,7 @@ static enum err_status sc_plot(struct figures_ctx *f, const struct sc_state *s, 
                             sc);
             figures_cat(&gp, "\n");
         }
-    const char *titles[FIGURES_NTRACERS], *styles[FIGURES_NTRACERS];
-    char style[FIGURES_NTRACERS][64];
-    for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
-        snprintf(style[t], sizeof style[t], "with linespoints lw 2 pt 7 lc rgb '%s'",
-                 figures_colour(figures_tracers[t]));
-        titles[t] = figures_label(figures_tracers[t]);
-        styles[t] = style[t];
-    }
-    figures_key_strip(&gp, 0.06, titles, styles, FIGURES_NTRACERS);
+    figures_tracer_key(&gp, 0.06, "with linespoints lw 2 pt 7 lc rgb '%s'");
     figures_cat(&gp, "unset multiplot\n");
     enum err_status st = gp.failed ? nomem(e)
                                    : results_plot(f->dir, "scaling", "scaling.csv",

@@ -9,8 +9,9 @@
 #   make asan       the tests under AddressSanitizer + UBSan (build/asan)
 #   make tsan       the runtime's tests under ThreadSanitizer (build/tsan)
 #   make scalar     the tests with the scalar SIMD build (build/scalar)
+#   make wide-check the SIMD tests of the AVX2 and AVX-512 builds, where the CPU has them
 #
-# Variables: CI=true turns warnings into errors; SIMD=sse|scalar;
+# Variables: CI=true turns warnings into errors; SIMD=sse|scalar|avx2|avx512;
 # ARCH=<gcc -march value> (default x86-64-v2: SSE4.2, every x86-64 CPU since
 # about 2009); NATIVE=1 builds for this machine only; OPT=-O2|-O3|-O0.
 
@@ -24,6 +25,18 @@ SAN     ?=
 
 ifeq ($(NATIVE),1)
 ARCH := native
+endif
+# The wide builds (ours): the 8-wide layer over AVX2, and AVX-512. A binary
+# checks its level before main (cell/isa_check.c) and exits 2 on a CPU
+# without it.
+ISA_LEVEL := 2
+ifeq ($(SIMD),avx2)
+ARCH := x86-64-v3
+ISA_LEVEL := 3
+endif
+ifeq ($(SIMD),avx512)
+ARCH := x86-64-v4
+ISA_LEVEL := 4
 endif
 
 WARN := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
@@ -71,9 +84,11 @@ TEST_AUX_OBJ := $(TEST_AUX:%.c=$(BUILD)/%.o)
 HEADERS  := $(wildcard $(addsuffix /*.h,$(SRC_DIRS)))
 
 RTBENCH  := $(BUILD)/rtbench
+# Linked into every program, before the library (cell/isa_check.c).
+ISA_OBJ  := $(BUILD)/cell/isa_check.o
 
 .PHONY: FORCE all deps test test-run headers figures figures-quick perf-check rebaseline \
-        asan tsan scalar fuzz \
+        asan tsan scalar wide-check fuzz \
         fuzz-build clean
 
 all: $(RTBENCH)
@@ -103,10 +118,10 @@ $(BUILD)/libcellrt.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(RTBENCH): $(MAIN_OBJ) $(BUILD)/libcellrt.a
+$(RTBENCH): $(MAIN_OBJ) $(ISA_OBJ) $(BUILD)/libcellrt.a
 	$(CXX) $(COMMON) -o $@ $^ $(LDLIBS)
 
-$(BUILD)/tests/%: $(BUILD)/tests/%.o $(TEST_AUX_OBJ) $(BUILD)/libcellrt.a
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(TEST_AUX_OBJ) $(ISA_OBJ) $(BUILD)/libcellrt.a
 	$(CXX) $(COMMON) -o $@ $^ $(LDLIBS) $(TEST_LDLIBS)
 
 # The commit baked into results' provenance; rewritten only when it changes,
@@ -120,17 +135,24 @@ $(BUILD)/harness/provenance.o: $(BUILD)/commit.h
 $(BUILD)/harness/provenance.o: CPPFLAGS += -I$(BUILD) -DCELLRT_FLAGS='"$(CFLAGS)"'
 FORCE:
 
-# The scalar SIMD reference is compiled as scalar in every build, so the
-# SIMD test can hold the two implementations against each other.
-$(BUILD)/tests/simd_scalar_ref.o: CPPFLAGS += -DCELLRT_SIMD_SCALAR
+# The scalar SIMD references are compiled as scalar in every build, so the
+# SIMD tests can hold the two implementations against each other.
+$(BUILD)/tests/simd_scalar_ref.o $(BUILD)/tests/simd8_ref.o: CPPFLAGS += -DCELLRT_SIMD_SCALAR
 
-# Every header must compile on its own (it includes what it needs).
+# The instruction-set check runs before anything else and must not use the
+# instructions it checks for: baseline x86-64 (the last -march wins).
+$(ISA_OBJ): CFLAGS += -march=x86-64
+$(ISA_OBJ): CPPFLAGS += -DCELLRT_ISA_LEVEL=$(ISA_LEVEL)
+
+# Every header must compile on its own (it includes what it needs); the
+# AVX2 layer only in a build with AVX2.
+HEADER_CHECK := $(if $(filter 2,$(ISA_LEVEL)),$(filter-out cell/simd8_avx2.h,$(HEADERS)),$(HEADERS))
 headers: | deps
 	@mkdir -p $(BUILD)/headers
-	@for h in $(HEADERS); do \
+	@for h in $(HEADER_CHECK); do \
 	  printf '#include "%s"\n' $$h > $(BUILD)/headers/check.c; \
 	  $(CC) $(CPPFLAGS) $(CFLAGS) -MF /dev/null -fsyntax-only $(BUILD)/headers/check.c || exit 1; \
-	done; echo "headers: $(words $(HEADERS)) headers compile on their own"
+	done; echo "headers: $(words $(HEADER_CHECK)) headers compile on their own"
 
 # Tests are run one binary at a time; a failing binary does not stop the rest.
 # Criterion runs every test in its own process, so a crash fails one test.
@@ -204,6 +226,25 @@ $(BUILD)/stress_runtime: $(BUILD)/tests/tsan/stress_runtime.o $(BUILD)/libcellrt
 
 scalar:
 	$(MAKE) BUILD=build/scalar SIMD=scalar test
+
+# The wide builds' SIMD tests where this CPU has their instructions, and a
+# line saying so where it does not (CI runs it).
+wide-check: | deps
+	@for w in avx2:3 avx512:4; do isa=$${w%:*}; lvl=$${w#*:}; \
+	  if $(MAKE) -s build/isa-probe >/dev/null && build/isa-probe $$lvl; then \
+	    $(MAKE) BUILD=build/$$isa SIMD=$$isa build/$$isa/tests/test_simd8 \
+	      build/$$isa/tests/test_simd build/$$isa/rtbench || exit 1; \
+	    for t in test_simd8 test_simd; do echo "== build/$$isa/tests/$$t"; \
+	      build/$$isa/tests/$$t || exit 1; done; \
+	    build/$$isa/rtbench --version || exit 1; \
+	    CELLRT_ISA_PRETEND_LACKING=$$isa build/$$isa/rtbench --version 2>/dev/null; rc=$$?; \
+	    [ $$rc = 2 ] || { echo "wide-check: a CPU without $$isa must exit 2, not $$rc"; exit 1; }; \
+	  else echo "wide-check: skipped SIMD=$$isa: this CPU lacks x86-64-v$$lvl"; fi; done
+
+# Says whether this CPU runs x86-64 level $1 (exit 0) or not (1).
+build/isa-probe: scripts/isa_probe.c cell/isa_check.c cell/isa_check.h
+	@mkdir -p build
+	$(CC) -I. -O1 -march=x86-64 -o $@ scripts/isa_probe.c cell/isa_check.c
 
 # libFuzzer (clang) over our mesh loading and validation, the scene's
 # finalisation and every tracer's build and render (tests/fuzz/), for

@@ -328,3 +328,20 @@ Test(rtbench, importer_failures_exit_2_and_keep_existing_files, .timeout = 120)
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     cr_assert_eq(system(cmd), 0);
 }
+
+/* A binary on a CPU without the instructions it was built for exits 2 with
+ * a message naming what is missing, before any of them runs (never SIGILL).
+ * The failure is pretended (CELLRT_ISA_PRETEND_LACKING), as this CPU has
+ * what the build needs; make wide-check does the same for the wide builds. */
+Test(rtbench, a_cpu_without_the_build_s_instructions_exits_2_naming_them, .timeout = 30)
+{
+    static char out[4096], err[4096];
+    cr_assert_eq(setenv("CELLRT_ISA_PRETEND_LACKING", "sse4.2", 1), 0);
+    int rc = rtbench_run("--version", out, sizeof out, err, sizeof err);
+    unsetenv("CELLRT_ISA_PRETEND_LACKING");
+    cr_assert_eq(rc, 2, "exit %d (stderr: %s)", rc, err);
+    cr_assert(strstr(err, "lacks sse4.2") && strstr(err, "x86-64-v"), "the message: %s", err);
+    cr_assert_eq(out[0], '\0', "nothing else ran: %s", out);
+    rc = rtbench_run("--version", out, sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 0, "without the pretence it runs: %s", err);
+}

@@ -1,8 +1,6 @@
 /* The 8-wide SIMD layer in plain C, a loop over the lanes per operation:
- * the twin of cell/simd8_avx2.h (see cell/simd8.h for the semantics). It
- * reuses the 4-wide scalar layer's lane rules (minss, cvttss2si, ...) by
- * their definitions in cell/simd_scalar.h's spirit, spelled out here so the
- * twin does not depend on which 4-wide implementation the build uses. */
+ * the twin of cell/simd8_avx2.h (see cell/simd8.h for the semantics), with
+ * the 4-wide twin's lane rules (cell/simd_lane.h). */
 #ifndef CELLRT_SIMD8_SCALAR_H
 #define CELLRT_SIMD8_SCALAR_H
 
@@ -13,6 +11,7 @@
 #include <string.h>
 
 #include "cell/simd.h"
+#include "cell/simd_lane.h"
 
 #define CELLRT_SIMD8_IMPL "scalar"
 
@@ -21,19 +20,7 @@ typedef struct { _Alignas(16) float f[8]; } v8f;
 typedef struct { _Alignas(16) int32_t i[8]; } v8i;
 typedef struct { _Alignas(16) int32_t b[8]; } v8b;
 
-/* ---- lane rules (private) ---- */
-
-static inline uint32_t v8s_bits_(float x) { uint32_t u; memcpy(&u, &x, sizeof u); return u; }
-static inline float v8s_float_(uint32_t u) { float x; memcpy(&x, &u, sizeof x); return x; }
-static inline float v8s_min_(float a, float b) { return a < b ? a : b; }
-static inline float v8s_max_(float a, float b) { return a > b ? a : b; }
-static inline int32_t v8s_cvtt_(float x)
-{
-    if (!(x >= -2147483648.0f && x < 2147483648.0f))
-        return INT32_MIN;
-    return (int32_t)x;
-}
-static inline int32_t v8s_lane_(bool t) { return t ? -1 : 0; }
+/* The lane rules (minss, cvttss2si, ...): cell/simd_lane.h. */
 
 /* One lane-wise loop: r.<fr>[k] = expr over k. */
 #define V8S_MAP_(type, fr, expr)                                                           \
@@ -79,18 +66,18 @@ static inline v8f v8f_div(v8f a, v8f b) { v8f r; V8S_MAP_(v8f, f, a.f[k] / b.f[k
 static inline v8f v8f_madd(v8f a, v8f b, v8f c) { return v8f_add(v8f_mul(a, b), c); }
 static inline v8f v8f_msub(v8f a, v8f b, v8f c) { return v8f_sub(v8f_mul(a, b), c); }
 static inline v8f v8f_nmsub(v8f a, v8f b, v8f c) { return v8f_sub(c, v8f_mul(a, b)); }
-static inline v8f v8f_min(v8f a, v8f b) { v8f r; V8S_MAP_(v8f, f, v8s_min_(a.f[k], b.f[k])); return r; }
-static inline v8f v8f_max(v8f a, v8f b) { v8f r; V8S_MAP_(v8f, f, v8s_max_(a.f[k], b.f[k])); return r; }
+static inline v8f v8f_min(v8f a, v8f b) { v8f r; V8S_MAP_(v8f, f, lane_min(a.f[k], b.f[k])); return r; }
+static inline v8f v8f_max(v8f a, v8f b) { v8f r; V8S_MAP_(v8f, f, lane_max(a.f[k], b.f[k])); return r; }
 static inline v8f v8f_abs(v8f a)
 {
     v8f r;
-    V8S_MAP_(v8f, f, v8s_float_(v8s_bits_(a.f[k]) & 0x7fffffffu));
+    V8S_MAP_(v8f, f, lane_float(lane_bits(a.f[k]) & 0x7fffffffu));
     return r;
 }
 static inline v8f v8f_neg(v8f a)
 {
     v8f r;
-    V8S_MAP_(v8f, f, v8s_float_(v8s_bits_(a.f[k]) ^ 0x80000000u));
+    V8S_MAP_(v8f, f, lane_float(lane_bits(a.f[k]) ^ 0x80000000u));
     return r;
 }
 static inline v8f v8f_sqrt(v8f a) { v8f r; V8S_MAP_(v8f, f, sqrtf(a.f[k])); return r; }
@@ -98,17 +85,17 @@ static inline v8f v8f_floor(v8f a) { v8f r; V8S_MAP_(v8f, f, floorf(a.f[k])); re
 
 /* ---- v8f: compares ---- */
 
-static inline v8b v8f_lt(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] < b.f[k])); return r; }
-static inline v8b v8f_le(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] <= b.f[k])); return r; }
-static inline v8b v8f_gt(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] > b.f[k])); return r; }
-static inline v8b v8f_ge(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] >= b.f[k])); return r; }
-static inline v8b v8f_eq(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] == b.f[k])); return r; }
-static inline v8b v8f_neq(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] != b.f[k])); return r; }
-static inline v8b v8f_isnan(v8f a) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.f[k] != a.f[k])); return r; }
+static inline v8b v8f_lt(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] < b.f[k])); return r; }
+static inline v8b v8f_le(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] <= b.f[k])); return r; }
+static inline v8b v8f_gt(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] > b.f[k])); return r; }
+static inline v8b v8f_ge(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] >= b.f[k])); return r; }
+static inline v8b v8f_eq(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] == b.f[k])); return r; }
+static inline v8b v8f_neq(v8f a, v8f b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] != b.f[k])); return r; }
+static inline v8b v8f_isnan(v8f a) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.f[k] != a.f[k])); return r; }
 static inline v8b v8f_signbit(v8f a)
 {
     v8b r;
-    V8S_MAP_(v8b, b, v8s_lane_((v8s_bits_(a.f[k]) >> 31) != 0));
+    V8S_MAP_(v8b, b, lane_mask((lane_bits(a.f[k]) >> 31) != 0));
     return r;
 }
 
@@ -120,8 +107,8 @@ static inline v8f v8f_select(v8b m, v8f t, v8f f) { v8f r; V8S_MAP_(v8f, f, m.b[
     {                                                                                      \
         v8f r;                                                                             \
         for (int k = 0; k < 8; k++) {                                                      \
-            uint32_t x = v8s_bits_(a.f[k]), y = v8s_bits_(b.f[k]);                         \
-            r.f[k] = v8s_float_(expr);                                                     \
+            uint32_t x = lane_bits(a.f[k]), y = lane_bits(b.f[k]);                         \
+            r.f[k] = lane_float(expr);                                                     \
         }                                                                                  \
         return r;                                                                          \
     }
@@ -138,7 +125,7 @@ static inline float v8f_hmin(v8f v) { return v4f_hmin(v4f_min(v8f_lo(v), v8f_hi(
 
 static inline v8i v8f_as_v8i(v8f a) { v8i r; memcpy(r.i, a.f, sizeof r.i); return r; }
 static inline v8f v8i_as_v8f(v8i a) { v8f r; memcpy(r.f, a.i, sizeof r.f); return r; }
-static inline v8i v8f_to_v8i(v8f a) { v8i r; V8S_MAP_(v8i, i, v8s_cvtt_(a.f[k])); return r; }
+static inline v8i v8f_to_v8i(v8f a) { v8i r; V8S_MAP_(v8i, i, lane_cvtt(a.f[k])); return r; }
 static inline v8i v8f_floor_v8i(v8f a) { return v8f_to_v8i(v8f_floor(a)); }
 static inline v8f v8i_to_v8f(v8i a) { v8f r; V8S_MAP_(v8f, f, (float)a.i[k]); return r; }
 
@@ -189,12 +176,12 @@ static inline v8i v8i_sra(v8i a, int n)
     V8S_MAP_(v8i, i, (uint32_t)n > 31u ? (a.i[k] < 0 ? -1 : 0) : (a.i[k] < 0 ? ~(~a.i[k] >> n) : a.i[k] >> n));
     return r;
 }
-static inline v8b v8i_eq(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.i[k] == b.i[k])); return r; }
-static inline v8b v8i_neq(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.i[k] != b.i[k])); return r; }
-static inline v8b v8i_lt(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.i[k] < b.i[k])); return r; }
-static inline v8b v8i_le(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.i[k] <= b.i[k])); return r; }
-static inline v8b v8i_gt(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.i[k] > b.i[k])); return r; }
-static inline v8b v8i_ge(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, v8s_lane_(a.i[k] >= b.i[k])); return r; }
+static inline v8b v8i_eq(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.i[k] == b.i[k])); return r; }
+static inline v8b v8i_neq(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.i[k] != b.i[k])); return r; }
+static inline v8b v8i_lt(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.i[k] < b.i[k])); return r; }
+static inline v8b v8i_le(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.i[k] <= b.i[k])); return r; }
+static inline v8b v8i_gt(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.i[k] > b.i[k])); return r; }
+static inline v8b v8i_ge(v8i a, v8i b) { v8b r; V8S_MAP_(v8b, b, lane_mask(a.i[k] >= b.i[k])); return r; }
 static inline v8i v8i_select(v8b m, v8i t, v8i f) { v8i r; V8S_MAP_(v8i, i, m.b[k] ? t.i[k] : f.i[k]); return r; }
 static inline int32_t v8i_extract(v8i v, int lane) { return v.i[lane & 7]; }
 
@@ -202,7 +189,7 @@ static inline int32_t v8i_extract(v8i v, int lane) { return v.i[lane & 7]; }
 
 static inline v8b v8b_true(void) { v8b r; V8S_MAP_(v8b, b, -1); return r; }
 static inline v8b v8b_false(void) { v8b r; V8S_MAP_(v8b, b, 0); return r; }
-static inline v8b v8b_from_movemask(int bits) { v8b r; V8S_MAP_(v8b, b, v8s_lane_((bits >> k) & 1)); return r; }
+static inline v8b v8b_from_movemask(int bits) { v8b r; V8S_MAP_(v8b, b, lane_mask((bits >> k) & 1)); return r; }
 static inline v8b v8b_and(v8b a, v8b b) { v8b r; V8S_MAP_(v8b, b, a.b[k] & b.b[k]); return r; }
 static inline v8b v8b_or(v8b a, v8b b) { v8b r; V8S_MAP_(v8b, b, a.b[k] | b.b[k]); return r; }
 static inline v8b v8b_xor(v8b a, v8b b) { v8b r; V8S_MAP_(v8b, b, a.b[k] ^ b.b[k]); return r; }

@@ -14,6 +14,8 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "cell/simd_lane.h"
+
 #define CELLRT_SIMD_IMPL "scalar"
 
 /* Four floats; aligned as an SSE register so the layouts match. */
@@ -23,25 +25,7 @@ typedef struct { _Alignas(16) int32_t i[4]; } v4i;
 /* Four lane masks, each -1 (all ones) or 0. */
 typedef struct { _Alignas(16) int32_t b[4]; } v4b;
 
-/* ---- lane helpers (private) ---- */
-
-/* The bits of a float: memcpy is the aliasing-safe cast and compiles to a move. */
-static inline uint32_t v4s_bits_(float x) { uint32_t u; memcpy(&u, &x, sizeof u); return u; }
-/* The float with bits u. */
-static inline float v4s_float_(uint32_t u) { float x; memcpy(&x, &u, sizeof x); return x; }
-/* minss: a < b ? a : b, so b for NaN and for two zeros. */
-static inline float v4s_min_(float a, float b) { return a < b ? a : b; }
-/* maxss: a > b ? a : b. */
-static inline float v4s_max_(float a, float b) { return a > b ? a : b; }
-/* cvttss2si: truncation in range, INT32_MIN for NaN and outside [-2^31, 2^31). */
-static inline int32_t v4s_cvtt_(float x)
-{
-    if (!(x >= -2147483648.0f && x < 2147483648.0f))
-        return INT32_MIN;
-    return (int32_t)x;
-}
-/* A mask lane from a truth value. */
-static inline int32_t v4s_lane_(bool t) { return t ? -1 : 0; }
+/* The lane rules (minss, cvttss2si, ...): cell/simd_lane.h. */
 
 /* ---- v4f: construction, memory ---- */
 
@@ -88,21 +72,21 @@ static inline v4f v4f_msub(v4f a, v4f b, v4f c) { return v4f_sub(v4f_mul(a, b), 
 /* c - a*b. */
 static inline v4f v4f_nmsub(v4f a, v4f b, v4f c) { return v4f_sub(c, v4f_mul(a, b)); }
 /* SSE's minimum rule per lane. */
-static inline v4f v4f_min(v4f a, v4f b) { for (int k = 0; k < 4; k++) a.f[k] = v4s_min_(a.f[k], b.f[k]); return a; }
+static inline v4f v4f_min(v4f a, v4f b) { for (int k = 0; k < 4; k++) a.f[k] = lane_min(a.f[k], b.f[k]); return a; }
 /* SSE's maximum rule per lane. */
-static inline v4f v4f_max(v4f a, v4f b) { for (int k = 0; k < 4; k++) a.f[k] = v4s_max_(a.f[k], b.f[k]); return a; }
+static inline v4f v4f_max(v4f a, v4f b) { for (int k = 0; k < 4; k++) a.f[k] = lane_max(a.f[k], b.f[k]); return a; }
 /* min(max(x, lo), hi). */
 static inline v4f v4f_clamp(v4f x, v4f lo, v4f hi) { return v4f_min(v4f_max(x, lo), hi); }
 /* Clears the sign bit. */
 static inline v4f v4f_abs(v4f a)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) & 0x7fffffffu);
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) & 0x7fffffffu);
     return a;
 }
 /* Flips the sign bit. */
 static inline v4f v4f_neg(v4f a)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) ^ 0x80000000u);
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) ^ 0x80000000u);
     return a;
 }
 /* Correctly rounded square root; sqrtf is IEEE's, like sqrtps. */
@@ -113,28 +97,28 @@ static inline v4f v4f_floor(v4f a) { for (int k = 0; k < 4; k++) a.f[k] = floorf
 /* ---- v4f: compares, classification ---- */
 
 /* Ordered a < b. */
-static inline v4b v4f_lt(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] < b.f[k]); return r; }
+static inline v4b v4f_lt(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] < b.f[k]); return r; }
 /* Ordered a <= b. */
-static inline v4b v4f_le(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] <= b.f[k]); return r; }
+static inline v4b v4f_le(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] <= b.f[k]); return r; }
 /* Ordered a > b. */
-static inline v4b v4f_gt(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] > b.f[k]); return r; }
+static inline v4b v4f_gt(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] > b.f[k]); return r; }
 /* Ordered a >= b. */
-static inline v4b v4f_ge(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] >= b.f[k]); return r; }
+static inline v4b v4f_ge(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] >= b.f[k]); return r; }
 /* Ordered a == b. */
-static inline v4b v4f_eq(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] == b.f[k]); return r; }
+static inline v4b v4f_eq(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] == b.f[k]); return r; }
 /* Unordered a != b (C's != is already unordered). */
-static inline v4b v4f_neq(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] != b.f[k]); return r; }
+static inline v4b v4f_neq(v4f a, v4f b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] != b.f[k]); return r; }
 /* True where a is NaN. */
-static inline v4b v4f_isnan(v4f a) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.f[k] != a.f[k]); return r; }
+static inline v4b v4f_isnan(v4f a) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.f[k] != a.f[k]); return r; }
 /* True where a is neither Inf nor NaN, tested on the bits (exponent not all ones). */
 static inline v4b v4f_isfinite(v4f a)
 {
     v4b r;
-    for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_((v4s_bits_(a.f[k]) & 0x7f800000u) != 0x7f800000u);
+    for (int k = 0; k < 4; k++) r.b[k] = lane_mask((lane_bits(a.f[k]) & 0x7f800000u) != 0x7f800000u);
     return r;
 }
 /* True where the sign bit is set. */
-static inline v4b v4f_signbit(v4f a) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(v4s_bits_(a.f[k]) >> 31); return r; }
+static inline v4b v4f_signbit(v4f a) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(lane_bits(a.f[k]) >> 31); return r; }
 
 /* ---- v4f: bits, select ---- */
 
@@ -143,31 +127,31 @@ static inline v4f v4f_select(v4b m, v4f t, v4f f) { for (int k = 0; k < 4; k++) 
 /* Bitwise a & b. */
 static inline v4f v4f_and(v4f a, v4f b)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) & v4s_bits_(b.f[k]));
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) & lane_bits(b.f[k]));
     return a;
 }
 /* Bitwise a | b. */
 static inline v4f v4f_or(v4f a, v4f b)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) | v4s_bits_(b.f[k]));
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) | lane_bits(b.f[k]));
     return a;
 }
 /* Bitwise a & ~b. */
 static inline v4f v4f_andnot(v4f a, v4f b)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) & ~v4s_bits_(b.f[k]));
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) & ~lane_bits(b.f[k]));
     return a;
 }
 /* Bitwise a ^ b. */
 static inline v4f v4f_xor(v4f a, v4f b)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) ^ v4s_bits_(b.f[k]));
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) ^ lane_bits(b.f[k]));
     return a;
 }
 /* a with its sign flipped where b's sign bit is set. */
 static inline v4f v4f_xorsign(v4f a, v4f b)
 {
-    for (int k = 0; k < 4; k++) a.f[k] = v4s_float_(v4s_bits_(a.f[k]) ^ (v4s_bits_(b.f[k]) & 0x80000000u));
+    for (int k = 0; k < 4; k++) a.f[k] = lane_float(lane_bits(a.f[k]) ^ (lane_bits(b.f[k]) & 0x80000000u));
     return a;
 }
 
@@ -220,9 +204,9 @@ static inline void v4f_transpose(v4f *r0, v4f *r1, v4f *r2, v4f *r3)
 /* ---- v4f: across lanes ---- */
 
 /* The SSE build's reduction tree: min(min(a0, a2), min(a1, a3)). */
-static inline float v4f_hmin(v4f v) { return v4s_min_(v4s_min_(v.f[0], v.f[2]), v4s_min_(v.f[1], v.f[3])); }
+static inline float v4f_hmin(v4f v) { return lane_min(lane_min(v.f[0], v.f[2]), lane_min(v.f[1], v.f[3])); }
 /* max(max(a0, a2), max(a1, a3)). */
-static inline float v4f_hmax(v4f v) { return v4s_max_(v4s_max_(v.f[0], v.f[2]), v4s_max_(v.f[1], v.f[3])); }
+static inline float v4f_hmax(v4f v) { return lane_max(lane_max(v.f[0], v.f[2]), lane_max(v.f[1], v.f[3])); }
 /* Lowest lane equal to m, or holding a NaN when m is NaN (never none: m is a lane's value). */
 static inline int v4f_lane_of_(v4f v, float m)
 {
@@ -241,7 +225,7 @@ static inline int v4f_argmax(v4f v) { return v4f_lane_of_(v, v4f_hmax(v)); }
 /* Same bits as int32 lanes. */
 static inline v4i v4f_as_v4i(v4f a) { v4i r; memcpy(r.i, a.f, sizeof r.i); return r; }
 /* Truncates; NaN and out-of-range give INT32_MIN. */
-static inline v4i v4f_to_v4i(v4f a) { v4i r; for (int k = 0; k < 4; k++) r.i[k] = v4s_cvtt_(a.f[k]); return r; }
+static inline v4i v4f_to_v4i(v4f a) { v4i r; for (int k = 0; k < 4; k++) r.i[k] = lane_cvtt(a.f[k]); return r; }
 /* Rounds toward -Inf; NaN and out-of-range give INT32_MIN. */
 static inline v4i v4f_floor_v4i(v4f a) { return v4f_to_v4i(v4f_floor(a)); }
 
@@ -340,17 +324,17 @@ static inline v4i v4i_sra(v4i a, int n)
 /* ---- v4i: compares (signed) ---- */
 
 /* a == b. */
-static inline v4b v4i_eq(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.i[k] == b.i[k]); return r; }
+static inline v4b v4i_eq(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.i[k] == b.i[k]); return r; }
 /* a != b. */
-static inline v4b v4i_neq(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.i[k] != b.i[k]); return r; }
+static inline v4b v4i_neq(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.i[k] != b.i[k]); return r; }
 /* a < b. */
-static inline v4b v4i_lt(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.i[k] < b.i[k]); return r; }
+static inline v4b v4i_lt(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.i[k] < b.i[k]); return r; }
 /* a > b. */
-static inline v4b v4i_gt(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.i[k] > b.i[k]); return r; }
+static inline v4b v4i_gt(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.i[k] > b.i[k]); return r; }
 /* a <= b. */
-static inline v4b v4i_le(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.i[k] <= b.i[k]); return r; }
+static inline v4b v4i_le(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.i[k] <= b.i[k]); return r; }
 /* a >= b. */
-static inline v4b v4i_ge(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_(a.i[k] >= b.i[k]); return r; }
+static inline v4b v4i_ge(v4i a, v4i b) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask(a.i[k] >= b.i[k]); return r; }
 
 /* ---- v4i: lanes ---- */
 
@@ -400,7 +384,7 @@ static inline v4b v4b_true(void) { v4b r = {{-1, -1, -1, -1}}; return r; }
 /* All lanes false. */
 static inline v4b v4b_false(void) { v4b r = {{0, 0, 0, 0}}; return r; }
 /* Lane i true iff bit i of bits is set. */
-static inline v4b v4b_from_movemask(int bits) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = v4s_lane_((bits >> k) & 1); return r; }
+static inline v4b v4b_from_movemask(int bits) { v4b r; for (int k = 0; k < 4; k++) r.b[k] = lane_mask((bits >> k) & 1); return r; }
 /* a && b. */
 static inline v4b v4b_and(v4b a, v4b b) { for (int k = 0; k < 4; k++) a.b[k] &= b.b[k]; return a; }
 /* a || b. */

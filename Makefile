@@ -211,7 +211,7 @@ tsan:
 	  TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench render --tracer $$t --scene spherebox:tris=5000 \
 	    --width 96 --height 64 --depth 4 --workers 4 --tile 8x8 || exit 1; \
 	done
-	@for t in grid hgrid; do \
+	@for t in grid hgrid bih; do \
 	  echo "== tsan: rtbench render --tracer $$t --build-threads 3 (the build on threads)"; \
 	  TSAN_OPTIONS=halt_on_error=1 build/tsan/rtbench render --tracer $$t --scene forest:tris=40000 \
 	    --width 32 --height 24 --workers 2 --build-threads 3 || exit 1; \

@@ -116,6 +116,8 @@ void figures_text_free(struct figures_text *t)
     memset(t, 0, sizeof *t);
 }
 
+double figures_median(const struct samples *s) { return paired_estimate(s->v, s->n).median; }
+
 double figures_ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
 void figures_panel(struct figures_text *gp, unsigned rows, unsigned cols, unsigned k,

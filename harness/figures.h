@@ -230,6 +230,9 @@ void figures_key_strip(struct figures_text *gp, double h, const char *const *tit
  * style with one %s for the tracer's colour). */
 void figures_tracer_key(struct figures_text *gp, double h, const char *style);
 
+/* The median of a point's per-round samples (as its interval's estimate). */
+double figures_median(const struct samples *s);
+
 /* r = a / b, or 0 when b is not positive. */
 double figures_ratio(double a, double b);
 

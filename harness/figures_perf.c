@@ -74,8 +74,6 @@ static const char *est_text(const struct samples *s, int decimals, bool signed_,
     return out;
 }
 
-static double median_of(const struct samples *s) { return paired_estimate(s->v, s->n).median; }
-
 /* A figure's points and their labels. */
 struct point_set {
     struct figures_point *p;
@@ -1299,8 +1297,8 @@ static void ablations_table(struct report_section *r, const struct ablations *s)
         fprintf(r->f, "| %s | %s | %s (`--%s`) | %s, %u worker%s | %.1f | %.1f | %s | %u | %+.1f | "
                       "%s %llu / %llu |\n",
                 figures_label(w->tracer), w->scene, w->title, w->option, w->timing, w->workers,
-                w->workers == 1 ? "" : "s", median_of(&w->on),
-                median_of(&w->off), est_text(&w->gain_pct, 1, true, a, sizeof a), w->gain_pct.n,
+                w->workers == 1 ? "" : "s", figures_median(&w->on),
+                figures_median(&w->off), est_text(&w->gain_pct, 1, true, a, sizeof a), w->gain_pct.n,
                 w->modelled_gain_pct, w->counter, (unsigned long long)w->counter_on,
                 (unsigned long long)w->counter_off);
     }

@@ -55,14 +55,6 @@ static uint32_t sc_cell_limit(const struct figures_ctx *f)
     return f->cli->desc.grid_max_cells ? f->cli->desc.grid_max_cells : GRID_DEFAULT_MAX_CELLS;
 }
 
-static double median_of(const struct samples *s) { return paired_estimate(s->v, s->n).median; }
-
-static void samples_copy(struct samples *to, const struct samples *from)
-{
-    samples_free(to);
-    for (unsigned i = 0; i < from->n; i++)
-        samples_add(to, from->v[i]);
-}
 
 /* A group's rows from its points as they are now. */
 static void sc_refresh(struct sc_group *g)
@@ -81,7 +73,7 @@ static void sc_refresh(struct sc_group *g)
         r->point_render9 = SC_RENDER9 + (int)t;
         r->point_build1 = SC_BUILD1 + (int)t;
         r->point_buildn = SC_BUILDN + (int)t;
-        r->build1_us_per_tri = r->tris ? 1e3 * median_of(&r->build1) / r->tris : (double)NAN;
+        r->build1_us_per_tri = r->tris ? 1e3 * figures_median(&r->build1) / r->tris : (double)NAN;
     }
 }
 
@@ -225,10 +217,10 @@ static void sc_block(struct figures_text *gp, const struct sc_state *s, unsigned
     figures_cat(gp, "EOD\n");
 }
 
-static double y_build1(const struct scaling_row *r) { return median_of(&r->build1); }
-static double y_buildn(const struct scaling_row *r) { return median_of(&r->buildn); }
-static double y_render0(const struct scaling_row *r) { return median_of(&r->render0); }
-static double y_render9(const struct scaling_row *r) { return median_of(&r->render9); }
+static double y_build1(const struct scaling_row *r) { return figures_median(&r->build1); }
+static double y_buildn(const struct scaling_row *r) { return figures_median(&r->buildn); }
+static double y_render0(const struct scaling_row *r) { return figures_median(&r->render0); }
+static double y_render9(const struct scaling_row *r) { return figures_median(&r->render9); }
 static double y_bytes(const struct scaling_row *r) { return r->bytes_per_tri; }
 static double y_peak(const struct scaling_row *r)
 {
@@ -337,9 +329,9 @@ static void sc_table(struct report_section *r, const struct sc_state *s)
         fprintf(r->f,
                 "| %s | %u | %s | %.0f | %.0f | %.0f (%.0f) | %.1f | %.1f | %.0f | %.1f (%.0f) | "
                 "%.1f | ",
-                w->scene, w->tris, w->tracer, median_of(&w->build1), median_of(&w->buildn),
-                w->cold_ms, w->cold_kernel_ms, median_of(&w->render0), median_of(&w->render9),
-                median_of(&w->tti9), (double)w->bytes / 1e6, w->bytes_per_tri,
+                w->scene, w->tris, w->tracer, figures_median(&w->build1), figures_median(&w->buildn),
+                w->cold_ms, w->cold_kernel_ms, figures_median(&w->render0), figures_median(&w->render9),
+                figures_median(&w->tti9), (double)w->bytes / 1e6, w->bytes_per_tri,
                 w->cold_peak_bytes / 1e6);
         if (w->cells)
             fprintf(r->f, "%llu (%llu)%s | %.1f |\n", (unsigned long long)w->cells,

@@ -32,6 +32,15 @@ void samples_free(struct samples *s)
     memset(s, 0, sizeof *s);
 }
 
+int samples_copy(struct samples *to, const struct samples *from)
+{
+    samples_free(to);
+    for (unsigned i = 0; i < from->n; i++)
+        if (!samples_add(to, from->v[i]))
+            return 0;
+    return 1;
+}
+
 int samples_ratio(struct samples *out, const struct samples *num, const struct samples *den,
                   double scale, double offset)
 {

@@ -28,6 +28,9 @@ int samples_add(struct samples *s, double x);
 
 void samples_free(struct samples *s);
 
+/* *to becomes a copy of from's samples (to's old ones freed); 0 if out of memory. */
+int samples_copy(struct samples *to, const struct samples *from);
+
 /* out = scale * (num / den - offset), round by round, over the rounds both
  * have (out's old values are dropped); false if out of memory. */
 int samples_ratio(struct samples *out, const struct samples *num, const struct samples *den,

@@ -371,8 +371,8 @@ struct lanes_arg {
     const struct job *job;
     struct ray rays[16];
     unsigned lanes;
-    _Alignas(16) float tout[16], uout[16], vout[16];
-    _Alignas(16) int32_t pout[16];
+    _Alignas(sizeof(vwf)) float tout[16], uout[16], vout[16];
+    _Alignas(sizeof(vwf)) int32_t pout[16];
     bool ran;
 };
 
@@ -384,24 +384,24 @@ static void prog_lanes(struct spe *spe, void *p)
 {
     struct lanes_arg *a = p;
     void *w = bih_tracer.worker_begin(a->t, spe, a->job);
-    struct bih_rays *r = ls_alloc(spe, "test packet", sizeof *r, 16);
+    struct bih_rays *r = ls_alloc(spe, "test packet", sizeof *r, _Alignof(struct bih_rays));
     if (!w || !r)
         return;
     bih_rays_load(r, a->rays, 16);
     /* Inactive lanes carry results a traversal would overwrite. */
     for (unsigned k = 0; k < BIH_VECS; k++) {
-        v4b off = v4b_not(v4b_from_movemask((int)((a->lanes >> (4 * k)) & 15u)));
-        r->t[k] = v4f_select(off, v4f_splat(SENTINEL_T), r->t[k]);
-        r->u[k] = v4f_select(off, v4f_splat(SENTINEL_UV), r->u[k]);
-        r->v[k] = v4f_select(off, v4f_splat(SENTINEL_UV), r->v[k]);
-        r->prim[k] = v4i_select(off, v4i_splat(SENTINEL_PRIM), r->prim[k]);
+        vwb off = vwb_not(vwb_from_movemask((int)((a->lanes >> (VW_LANES * k)) & VW_MASK)));
+        r->t[k] = vwf_select(off, vwf_splat(SENTINEL_T), r->t[k]);
+        r->u[k] = vwf_select(off, vwf_splat(SENTINEL_UV), r->u[k]);
+        r->v[k] = vwf_select(off, vwf_splat(SENTINEL_UV), r->v[k]);
+        r->prim[k] = vwi_select(off, vwi_splat(SENTINEL_PRIM), r->prim[k]);
     }
     bih_trace_packet(w, r, a->lanes, 0, 0);
     for (unsigned k = 0; k < BIH_VECS; k++) {
-        v4f_store(&a->tout[4 * k], r->t[k]);
-        v4f_store(&a->uout[4 * k], r->u[k]);
-        v4f_store(&a->vout[4 * k], r->v[k]);
-        v4i_store(&a->pout[4 * k], r->prim[k]);
+        vwf_store(&a->tout[VW_LANES * k], r->t[k]);
+        vwf_store(&a->uout[VW_LANES * k], r->u[k]);
+        vwf_store(&a->vout[VW_LANES * k], r->v[k]);
+        vwi_store(&a->pout[VW_LANES * k], r->prim[k]);
     }
     bih_tracer.worker_end(w);
     a->ran = true;
@@ -411,8 +411,10 @@ Test(bih, inactive_lanes_come_back_unchanged)
 {
     struct scene *s = load("spherebox:tris=5000");
     struct tracer *t = build(&bih_tracer, s, 0);
-    struct lanes_arg *a = calloc(1, sizeof *a);
+    /* aligned_alloc: the results are stored as vectors of the build's width. */
+    struct lanes_arg *a = aligned_alloc(_Alignof(struct lanes_arg), sizeof *a);
     cr_assert_not_null(a);
+    memset(a, 0, sizeof *a);
     a->t = t;
     /* Every ray starts at the camera and looks into the scene: traced, each would hit. */
     uint64_t seed = 99;

@@ -45,7 +45,7 @@
 #include <stdint.h>
 
 #include "cell/ea.h"
-#include "cell/simd.h"
+#include "cell/simdw.h"
 #include "tracers/shade.h"
 #include "tracers/tracer.h"
 
@@ -60,8 +60,8 @@ struct spe;
 #define BIH_INDEX_MASK ((1u << BIH_INDEX_BITS) - 1u)
 #define BIH_MAX_DEPTH 64u         /* deepest node; also the traversal stack's entries */
 #define BIH_DEFAULT_LEAF_SIZE 2u  /* triangles per leaf unless tracer_desc says otherwise */
-#define BIH_PACKET 16u            /* rays per packet: 4x4 pixels, four 4-wide vectors */
-#define BIH_VECS 4u               /* SIMD vectors per packet */
+#define BIH_PACKET 16u            /* rays per packet: 4x4 pixels */
+#define BIH_VECS (BIH_PACKET / VW_LANES) /* vectors per packet: 4 on the SPU, 2 with AVX2 */
 
 /* One BIH node (12 bytes; see the byte layout above). */
 struct bih_node {
@@ -148,18 +148,18 @@ enum err_status bih_validate(const struct tracer *t, const struct scene *s, stru
  * vector k holds rays 4k .. 4k+3. The traversal reads the rays and updates
  * t, u, v and prim of the lanes it traces, and only those. */
 struct bih_rays {
-    v4f o[3][BIH_VECS];  /* origin, by axis */
-    v4f d[3][BIH_VECS];  /* direction, by axis */
-    v4f rd[3][BIH_VECS]; /* 1 / direction (signed infinity for a zero component) */
-    v4f tmin[BIH_VECS];
-    v4f t[BIH_VECS];     /* in: tmax; out: the nearest hit's distance (tmax if none) */
-    v4f u[BIH_VECS], v[BIH_VECS];
-    v4i prim[BIH_VECS];  /* in: HIT_NONE; out: the hit triangle, or HIT_NONE */
+    vwf o[3][BIH_VECS];  /* origin, by axis */
+    vwf d[3][BIH_VECS];  /* direction, by axis */
+    vwf rd[3][BIH_VECS]; /* 1 / direction (signed infinity for a zero component) */
+    vwf tmin[BIH_VECS];
+    vwf t[BIH_VECS];     /* in: tmax; out: the nearest hit's distance (tmax if none) */
+    vwf u[BIH_VECS], v[BIH_VECS];
+    vwi prim[BIH_VECS];  /* in: HIT_NONE; out: the hit triangle, or HIT_NONE */
     /* The watertight test's per-lane axes (kx, ky, kz as masks: axis 0, axis
      * 1, else 2) and shear, made for each pass (tracers/isect.h). */
-    v4b kx0[BIH_VECS], kx1[BIH_VECS], ky0[BIH_VECS], ky1[BIH_VECS], kz0[BIH_VECS],
+    vwb kx0[BIH_VECS], kx1[BIH_VECS], ky0[BIH_VECS], ky1[BIH_VECS], kz0[BIH_VECS],
         kz1[BIH_VECS];
-    v4f shear[3][BIH_VECS];
+    vwf shear[3][BIH_VECS];
 };
 
 /* Traces the lanes of r set in lanes (bit i = ray i) through the tree in a

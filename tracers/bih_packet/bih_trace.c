@@ -3,7 +3,9 @@
  * 4x4 packets, as in [BMH09], on the emulated Cell runtime.
  *
  * Packets. 16 rays travel as four 4-wide SIMD vectors in structure-of-arrays
- * form. The traversal is the kd-tree-style packet traversal of Wald et al.
+ * form, as on the SPU; a build with AVX2 holds them in two 8-wide vectors
+ * (ours, cell/simdw.h): the same arithmetic lane for lane, so the same
+ * results and the same counts, which stay the SPU's 4-wide work. The traversal is the kd-tree-style packet traversal of Wald et al.
  * (2001, "Interactive Rendering with Coherent Ray Tracing") that W&K §2.2
  * adapt to the BIH's two clip planes: every ray keeps its own interval
  * [tnear, tfar]; at an inner node each ray's interval is cut by the near
@@ -14,11 +16,12 @@
  * packet whose rays do not is split by direction octant into masked passes
  * (bih_trace_packet). A popped entry is skipped when no active ray's
  * interval still starts before its nearest hit (early exit). Leaves test one
- * triangle against 4 rays at a time (Möller & Trumbore 1997), skipping
- * vectors without an active ray. Each octant pass gathers its live lanes
+ * triangle against a vector of rays at a time (Möller & Trumbore 1997),
+ * skipping vectors without an active ray. Each octant pass gathers its live lanes
  * into the leading vectors and runs a traversal instance specialised on
- * their number (1..4), so a sparse packet pays only for its live vectors;
- * camera packets, whose rays share one origin, get their own instance.
+ * their number (1..4, or 1..2 at 8 wide), so a sparse packet pays only for
+ * its live vectors; camera packets, whose rays share one origin, get their
+ * own instance.
  *
  * Secondary rays are regrouped as a packet tracer on the Cell has to: the
  * rays a packet's shading spawns are gathered by kind in the order they occur
@@ -84,11 +87,11 @@ struct packet {
     uint32_t pad;
 };
 
-/* A far child waiting on the traversal stack with all 16 intervals. */
+/* A far child waiting on the traversal stack with all 16 intervals; its
+ * node index is kept beside it (worker.stack_node), so an entry is whole
+ * vectors and takes the same local store at every width. */
 struct stack_entry {
-    v4f tn[BIH_VECS], tf[BIH_VECS];
-    uint32_t node;
-    uint32_t pad[3];
+    vwf tn[BIH_VECS], tf[BIH_VECS];
 };
 
 /* One worker's state; it and everything it points to live in local store. */
@@ -113,6 +116,7 @@ struct worker {
     struct bih_rays *rays;
     struct bih_rays *scratch;   /* a pass's live lanes, gathered */
     struct stack_entry *stack;
+    uint32_t *stack_node;       /* the node of each stack entry */
     struct packet *cur, *refl, *refr;
     struct packet *pend;        /* pending packets, depth first */
     uint32_t npend, pend_cap;
@@ -148,15 +152,15 @@ static inline const struct bih_tri_line *tri_line_read(struct worker *w, uint32_
 
 /* --- intersection ---------------------------------------------------------- */
 
-/* One triangle against the 4 rays of vector k, by the arithmetic every
+/* One triangle against the VW_LANES rays of vector k, by the arithmetic every
  * tracer shares (tracers/isect.h): Möller-Trumbore, or the watertight test
  * over the permuted vertices, updating the lanes in act whose hit is
  * nearer. co: the rays share the origin o (per axis, splat), as camera rays
  * do. */
 /* Coordinate (m0: axis 0, else m1: axis 1, else axis 2) of x, y, z, per lane. */
-static inline v4f pick(v4b m0, v4b m1, v4f x, v4f y, v4f z)
+static inline vwf pick(vwb m0, vwb m1, vwf x, vwf y, vwf z)
 {
-    return v4f_select(m0, x, v4f_select(m1, y, z));
+    return vwf_select(m0, x, vwf_select(m1, y, z));
 }
 
 /* The watertight test's per-lane axes and shear for the first nv vectors
@@ -165,81 +169,94 @@ static inline v4f pick(v4b m0, v4b m1, v4f x, v4f y, v4f z)
 static void shear_prepare(struct bih_rays *r, unsigned nv)
 {
     for (unsigned k = 0; k < nv; k++) {
-        v4f dx = r->d[0][k], dy = r->d[1][k], dz = r->d[2][k];
-        v4f ax = v4f_abs(dx), ay = v4f_abs(dy), az = v4f_abs(dz);
-        v4b xy = v4f_gt(ax, ay);
-        v4b z0 = v4b_and(xy, v4f_gt(ax, az));
-        v4b z1 = v4b_and(v4b_not(xy), v4f_gt(ay, az));
-        v4b z2 = v4b_not(v4b_or(z0, z1));
+        vwf dx = r->d[0][k], dy = r->d[1][k], dz = r->d[2][k];
+        vwf ax = vwf_abs(dx), ay = vwf_abs(dy), az = vwf_abs(dz);
+        vwb xy = vwf_gt(ax, ay);
+        vwb z0 = vwb_and(xy, vwf_gt(ax, az));
+        vwb z1 = vwb_and(vwb_not(xy), vwf_gt(ay, az));
+        vwb z2 = vwb_not(vwb_or(z0, z1));
         /* kx = kz + 1, ky = kz + 2 (mod 3), then swapped where d[kz] < 0 */
-        v4b neg = v4f_lt(pick(z0, z1, dx, dy, dz), v4f_zero());
-        v4b x0 = z2, x1 = z0, y0 = z1, y1 = z2;
-        r->kx0[k] = v4b_or(v4b_and(neg, y0), v4b_and(v4b_not(neg), x0));
-        r->kx1[k] = v4b_or(v4b_and(neg, y1), v4b_and(v4b_not(neg), x1));
-        r->ky0[k] = v4b_or(v4b_and(neg, x0), v4b_and(v4b_not(neg), y0));
-        r->ky1[k] = v4b_or(v4b_and(neg, x1), v4b_and(v4b_not(neg), y1));
+        vwb neg = vwf_lt(pick(z0, z1, dx, dy, dz), vwf_zero());
+        vwb x0 = z2, x1 = z0, y0 = z1, y1 = z2;
+        r->kx0[k] = vwb_or(vwb_and(neg, y0), vwb_and(vwb_not(neg), x0));
+        r->kx1[k] = vwb_or(vwb_and(neg, y1), vwb_and(vwb_not(neg), x1));
+        r->ky0[k] = vwb_or(vwb_and(neg, x0), vwb_and(vwb_not(neg), y0));
+        r->ky1[k] = vwb_or(vwb_and(neg, x1), vwb_and(vwb_not(neg), y1));
         r->kz0[k] = z0;
         r->kz1[k] = z1;
-        v4f dkz = pick(z0, z1, dx, dy, dz);
-        r->shear[0][k] = v4f_div(pick(r->kx0[k], r->kx1[k], dx, dy, dz), dkz);
-        r->shear[1][k] = v4f_div(pick(r->ky0[k], r->ky1[k], dx, dy, dz), dkz);
-        r->shear[2][k] = v4f_div(v4f_splat(1.0f), dkz);
+        vwf dkz = pick(z0, z1, dx, dy, dz);
+        r->shear[0][k] = vwf_div(pick(r->kx0[k], r->kx1[k], dx, dy, dz), dkz);
+        r->shear[1][k] = vwf_div(pick(r->ky0[k], r->ky1[k], dx, dy, dz), dkz);
+        r->shear[2][k] = vwf_div(vwf_splat(1.0f), dkz);
     }
 }
 
 /* One coordinate of a vertex relative to the rays' origins, permuted. */
-static inline struct v4x3 wt_vertex(const struct bih_rays *r, unsigned k, const float v[3],
-                                    struct v4x3 o)
+static inline struct vwx3 wt_vertex(const struct bih_rays *r, unsigned k, const float v[3],
+                                    struct vwx3 o)
 {
-    v4f x = v4f_sub(v4f_splat(v[0]), o.x), y = v4f_sub(v4f_splat(v[1]), o.y),
-        z = v4f_sub(v4f_splat(v[2]), o.z);
-    return (struct v4x3){pick(r->kx0[k], r->kx1[k], x, y, z), pick(r->ky0[k], r->ky1[k], x, y, z),
+    vwf x = vwf_sub(vwf_splat(v[0]), o.x), y = vwf_sub(vwf_splat(v[1]), o.y),
+        z = vwf_sub(vwf_splat(v[2]), o.z);
+    return (struct vwx3){pick(r->kx0[k], r->kx1[k], x, y, z), pick(r->ky0[k], r->ky1[k], x, y, z),
                          pick(r->kz0[k], r->kz1[k], x, y, z)};
 }
 
 static inline __attribute__((always_inline)) void
-isect4(struct bih_rays *r, unsigned k, v4b act, const struct bih_tri *tri, const bool co,
-       const v4f *o, const bool watertight)
+isect_vec(struct bih_rays *r, unsigned k, vwb act, const struct bih_tri *tri, const bool co,
+       const vwf *o, const bool watertight)
 {
-    struct v4x3 ro = {co ? o[0] : r->o[0][k], co ? o[1] : r->o[1][k], co ? o[2] : r->o[2][k]};
-    struct isect4 x;
+    struct vwx3 ro = {co ? o[0] : r->o[0][k], co ? o[1] : r->o[1][k], co ? o[2] : r->o[2][k]};
+    struct isectw x;
     if (watertight) {
-        struct v4x3 s = {r->shear[0][k], r->shear[1][k], r->shear[2][k]};
-        x = isect_wt4(wt_vertex(r, k, tri->v0, ro), wt_vertex(r, k, tri->e1, ro),
+        struct vwx3 s = {r->shear[0][k], r->shear[1][k], r->shear[2][k]};
+        x = isect_wtw(wt_vertex(r, k, tri->v0, ro), wt_vertex(r, k, tri->e1, ro),
                       wt_vertex(r, k, tri->e2, ro), s, r->tmin[k], r->t[k]);
     } else {
-        struct v4x3 d = {r->d[0][k], r->d[1][k], r->d[2][k]};
-        struct v4x3 v0 = {v4f_splat(tri->v0[0]), v4f_splat(tri->v0[1]), v4f_splat(tri->v0[2])};
-        struct v4x3 e1 = {v4f_splat(tri->e1[0]), v4f_splat(tri->e1[1]), v4f_splat(tri->e1[2])};
-        struct v4x3 e2 = {v4f_splat(tri->e2[0]), v4f_splat(tri->e2[1]), v4f_splat(tri->e2[2])};
-        x = isect_mt4(ro, d, v0, e1, e2, r->tmin[k], r->t[k]);
+        struct vwx3 d = {r->d[0][k], r->d[1][k], r->d[2][k]};
+        struct vwx3 v0 = {vwf_splat(tri->v0[0]), vwf_splat(tri->v0[1]), vwf_splat(tri->v0[2])};
+        struct vwx3 e1 = {vwf_splat(tri->e1[0]), vwf_splat(tri->e1[1]), vwf_splat(tri->e1[2])};
+        struct vwx3 e2 = {vwf_splat(tri->e2[0]), vwf_splat(tri->e2[1]), vwf_splat(tri->e2[2])};
+        x = isect_mtw(ro, d, v0, e1, e2, r->tmin[k], r->t[k]);
     }
-    v4b hit = v4b_and(act, x.ok);
-    if (v4b_any(hit)) {
-        r->t[k] = v4f_select(hit, x.t, r->t[k]);
-        r->u[k] = v4f_select(hit, x.u, r->u[k]);
-        r->v[k] = v4f_select(hit, x.v, r->v[k]);
-        r->prim[k] = v4i_select(hit, v4i_splat((int32_t)tri->prim), r->prim[k]);
+    vwb hit = vwb_and(act, x.ok);
+    if (vwb_any(hit)) {
+        r->t[k] = vwf_select(hit, x.t, r->t[k]);
+        r->u[k] = vwf_select(hit, x.u, r->u[k]);
+        r->v[k] = vwf_select(hit, x.v, r->v[k]);
+        r->prim[k] = vwi_select(hit, vwi_splat((int32_t)tri->prim), r->prim[k]);
     }
 }
 
-/* A pass's event counts, kept out of memory until the pass ends. */
+/* A pass's event counts, kept out of memory until the pass ends. They count
+ * the SPU's 4-wide work at any host width: packet_tests one per 4 lanes
+ * with a live ray, as the 4-wide build tests them, so counts and the cost
+ * model (cell/cost.h) do not depend on the build. */
 struct pass_count {
     uint64_t nodes, leaves, packet_tests, tri_tests;
 };
 
+/* The SPU vectors (4 lanes each) of one vector's lane mask that hold a live lane. */
+static inline unsigned spu_vectors(unsigned mask)
+{
+    unsigned n = 0;
+    for (unsigned q = 0; q < VW_LANES; q += 4)
+        n += ((mask >> q) & 15u) != 0;
+    return n;
+}
+
 /* Tests the leaf's triangles against the rays (of the first nv vectors)
  * whose interval is not empty; vectors without one are skipped. */
 static inline __attribute__((always_inline)) void
-leaf_visit(struct worker *w, struct bih_rays *r, uint32_t first, uint32_t count, const v4f *tn,
-           const v4f *tf, struct pass_count *pc, const unsigned nv, const bool co, const v4f *o)
+leaf_visit(struct worker *w, struct bih_rays *r, uint32_t first, uint32_t count, const vwf *tn,
+           const vwf *tf, struct pass_count *pc, const unsigned nv, const bool co, const vwf *o)
 {
-    v4b act[BIH_VECS];
-    unsigned nact[BIH_VECS];
+    vwb act[BIH_VECS];
+    unsigned nact[BIH_VECS], quads[BIH_VECS];
     const bool watertight = w->p->watertight; /* read once a leaf, not once a test */
     for (unsigned k = 0; k < nv; k++) {
-        act[k] = v4f_le(tn[k], tf[k]);
-        nact[k] = (unsigned)v4b_count(act[k]);
+        act[k] = vwf_le(tn[k], tf[k]);
+        nact[k] = (unsigned)vwb_count(act[k]);
+        quads[k] = spu_vectors((unsigned)vwb_movemask(act[k]));
     }
     pc->leaves++;
     uint32_t i = first, end = first + count;
@@ -251,8 +268,8 @@ leaf_visit(struct worker *w, struct bih_rays *r, uint32_t first, uint32_t count,
             for (unsigned k = 0; k < nv; k++) {
                 if (!nact[k])
                     continue;
-                isect4(r, k, act[k], tri, co, o, watertight);
-                pc->packet_tests++;
+                isect_vec(r, k, act[k], tri, co, o, watertight);
+                pc->packet_tests += quads[k];
                 pc->tri_tests += nact[k];
             }
         }
@@ -273,45 +290,46 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
 {
     const struct bih_params *p = w->p;
     struct pass_count pc = {0};
-    v4f tn[BIH_VECS], tf[BIH_VECS], cut[BIH_VECS];
+    vwf tn[BIH_VECS], tf[BIH_VECS], cut[BIH_VECS];
     /* Watertight needs a traversal that never loses a leaf to rounding:
      * every distance where a ray leaves a box is scaled by 1 + 2 gamma(3)
      * (Ize, "Robust BVH ray traversal", JCGT 2013), gamma(3) = 3 u / (1 -
      * 3 u), u = 2^-24. Without it a ray aimed at a box's corner or at a clip
      * plane could skip the leaf its hit is in. By default the factor is 1,
      * which changes no distance (x * 1 = x exactly). */
-    const v4f far_scale = v4f_splat(p->watertight ? 1.0f + 2.0f * (3.0f * 0x1p-24f) /
+    const vwf far_scale = vwf_splat(p->watertight ? 1.0f + 2.0f * (3.0f * 0x1p-24f) /
                                                            (1.0f - 3.0f * 0x1p-24f)
                                                   : 1.0f);
-    v4f inf = v4f_splat(INFINITY), ninf = v4f_splat(-INFINITY);
-    v4b any_lanes[BIH_VECS];
+    vwf inf = vwf_splat(INFINITY), ninf = vwf_splat(-INFINITY);
+    vwb any_lanes[BIH_VECS];
 
     /* Clip every ray to the scene's box. Slab distances are NaN for a zero
      * direction component on a slab plane; putting them first in min/max
      * lets the other operand win, so such a slab imposes nothing. */
     bool live = false;
     for (unsigned k = 0; k < nv; k++) {
-        v4b lm = v4b_from_movemask((int)((lanes >> (4 * k)) & 15u));
-        any_lanes[k] = v4b_from_movemask((int)((anyhit >> (4 * k)) & 15u));
-        v4f n = r->tmin[k], f = r->t[k];
+        vwb lm = vwb_from_movemask((int)((lanes >> (VW_LANES * k)) & VW_MASK));
+        any_lanes[k] = vwb_from_movemask((int)((anyhit >> (VW_LANES * k)) & VW_MASK));
+        vwf n = r->tmin[k], f = r->t[k];
         for (unsigned a = 0; a < 3; a++) {
-            v4f near = v4f_splat(sign[a] ? p->hi[a] : p->lo[a]);
-            v4f far = v4f_splat(sign[a] ? p->lo[a] : p->hi[a]);
-            n = v4f_max(v4f_mul(v4f_sub(near, r->o[a][k]), r->rd[a][k]), n);
-            f = v4f_min(v4f_mul(v4f_mul(v4f_sub(far, r->o[a][k]), r->rd[a][k]), far_scale), f);
+            vwf near = vwf_splat(sign[a] ? p->hi[a] : p->lo[a]);
+            vwf far = vwf_splat(sign[a] ? p->lo[a] : p->hi[a]);
+            n = vwf_max(vwf_mul(vwf_sub(near, r->o[a][k]), r->rd[a][k]), n);
+            f = vwf_min(vwf_mul(vwf_mul(vwf_sub(far, r->o[a][k]), r->rd[a][k]), far_scale), f);
         }
-        tn[k] = v4f_select(lm, n, inf);
-        tf[k] = v4f_select(lm, f, ninf);
+        tn[k] = vwf_select(lm, n, inf);
+        tf[k] = vwf_select(lm, f, ninf);
         cut[k] = r->t[k];
-        live |= v4b_any(v4f_le(tn[k], tf[k]));
+        live |= vwb_any(vwf_le(tn[k], tf[k]));
     }
     if (!live)
         return;
-    v4f o[3];
+    vwf o[3];
     for (unsigned a = 0; a < 3; a++)
-        o[a] = v4f_splat(v4f_extract(r->o[a][0], 0));
+        o[a] = vwf_splat(vwf_extract(r->o[a][0], 0));
 
     struct stack_entry *stack = w->stack;
+    uint32_t *stack_node = w->stack_node;
     uint32_t sp = 0;
     uint32_t node = 0;
     for (;;) {
@@ -324,22 +342,22 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
             unsigned s = sign[axis];
             /* Near child: the ray leaves it at its clip plane; far child:
              * the ray enters it at its clip plane. */
-            v4f cn = v4f_splat(n->clip[s]), cf = v4f_splat(n->clip[s ^ 1u]);
-            v4f nx[BIH_VECS], fe[BIH_VECS];
-            v4b nm = v4b_false(), fm = v4b_false();
-            v4f dn = v4f_sub(cn, o[axis]), df = v4f_sub(cf, o[axis]);
+            vwf cn = vwf_splat(n->clip[s]), cf = vwf_splat(n->clip[s ^ 1u]);
+            vwf nx[BIH_VECS], fe[BIH_VECS];
+            vwb nm = vwb_false(), fm = vwb_false();
+            vwf dn = vwf_sub(cn, o[axis]), df = vwf_sub(cf, o[axis]);
             for (unsigned k = 0; k < nv; k++) {
-                v4f rd = r->rd[axis][k];
+                vwf rd = r->rd[axis][k];
                 if (!co) {
-                    dn = v4f_sub(cn, r->o[axis][k]);
-                    df = v4f_sub(cf, r->o[axis][k]);
+                    dn = vwf_sub(cn, r->o[axis][k]);
+                    df = vwf_sub(cf, r->o[axis][k]);
                 }
-                nx[k] = v4f_min(v4f_mul(v4f_mul(dn, rd), far_scale), tf[k]);
-                fe[k] = v4f_max(v4f_mul(df, rd), tn[k]);
-                nm = v4b_or(nm, v4f_le(tn[k], nx[k]));
-                fm = v4b_or(fm, v4f_le(fe[k], tf[k]));
+                nx[k] = vwf_min(vwf_mul(vwf_mul(dn, rd), far_scale), tf[k]);
+                fe[k] = vwf_max(vwf_mul(df, rd), tn[k]);
+                nm = vwb_or(nm, vwf_le(tn[k], nx[k]));
+                fm = vwb_or(fm, vwf_le(fe[k], tf[k]));
             }
-            bool go_near = v4b_any(nm), go_far = v4b_any(fm);
+            bool go_near = vwb_any(nm), go_far = vwb_any(fm);
             if (go_near) {
                 if (go_far) {
                     struct stack_entry *e = &stack[sp++];
@@ -347,7 +365,7 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
                         e->tn[k] = fe[k];
                         e->tf[k] = tf[k];
                     }
-                    e->node = child + (s ^ 1u);
+                    stack_node[sp - 1] = child + (s ^ 1u);
                 }
                 for (unsigned k = 0; k < nv; k++)
                     tf[k] = nx[k];
@@ -365,9 +383,9 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
             for (unsigned k = 0; k < nv; k++) {
                 cut[k] = r->t[k];
                 if (anyhit) {
-                    v4b done = v4b_and(any_lanes[k],
-                                       v4b_not(v4i_eq(r->prim[k], v4i_splat((int32_t)HIT_NONE))));
-                    cut[k] = v4f_select(done, ninf, cut[k]);
+                    vwb done = vwb_and(any_lanes[k],
+                                       vwb_not(vwi_eq(r->prim[k], vwi_splat((int32_t)HIT_NONE))));
+                    cut[k] = vwf_select(done, ninf, cut[k]);
                 }
             }
         }
@@ -382,14 +400,14 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
                 return;
             }
             const struct stack_entry *e = &stack[--sp];
-            v4b need = v4b_false();
+            vwb need = vwb_false();
             for (unsigned k = 0; k < nv; k++) {
                 tn[k] = e->tn[k];
-                tf[k] = v4f_min(e->tf[k], cut[k]);
-                need = v4b_or(need, v4f_le(tn[k], tf[k]));
+                tf[k] = vwf_min(e->tf[k], cut[k]);
+                need = vwb_or(need, vwf_le(tn[k], tf[k]));
             }
-            if (v4b_any(need)) {
-                node = e->node;
+            if (vwb_any(need)) {
+                node = stack_node[sp];
                 break;
             }
         }
@@ -404,9 +422,11 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
     }
 TRACE_PASS_N(trace_pass1, 1, false)
 TRACE_PASS_N(trace_pass2, 2, false)
+#if BIH_VECS == 4
 TRACE_PASS_N(trace_pass3, 3, false)
 TRACE_PASS_N(trace_pass4, 4, false)
-TRACE_PASS_N(trace_pass4_common_origin, 4, true)
+#endif
+TRACE_PASS_N(trace_pass_full_common_origin, BIH_VECS, true)
 
 /* The traversal instance for lanes within the first nv vectors; co: they
  * all start at one point. */
@@ -415,16 +435,19 @@ static inline void trace_pass_nv(struct worker *w, struct bih_rays *r, unsigned 
 {
     if (w->p->watertight)
         shear_prepare(r, nv);
+    if (nv == BIH_VECS && co) {
+        trace_pass_full_common_origin(w, r, lanes, anyhit, sign);
+        return;
+    }
     switch (nv) {
     case 1: trace_pass1(w, r, lanes, anyhit, sign); break;
+#if BIH_VECS == 4
     case 2: trace_pass2(w, r, lanes, anyhit, sign); break;
     case 3: trace_pass3(w, r, lanes, anyhit, sign); break;
-    default:
-        if (co)
-            trace_pass4_common_origin(w, r, lanes, anyhit, sign);
-        else
-            trace_pass4(w, r, lanes, anyhit, sign);
-        break;
+    default: trace_pass4(w, r, lanes, anyhit, sign); break;
+#else
+    default: trace_pass2(w, r, lanes, anyhit, sign); break;
+#endif
     }
 }
 
@@ -434,42 +457,42 @@ static bool common_origin(const struct bih_rays *r, unsigned lanes)
     unsigned l = (unsigned)__builtin_ctz(lanes);
     unsigned same = LANES_ALL;
     for (unsigned a = 0; a < 3; a++) {
-        _Alignas(16) float f[BIH_PACKET];
+        _Alignas(sizeof(vwf)) float f[BIH_PACKET];
         for (unsigned k = 0; k < BIH_VECS; k++)
-            v4f_store(&f[4 * k], r->o[a][k]);
+            vwf_store(&f[VW_LANES * k], r->o[a][k]);
         int32_t bits;
         memcpy(&bits, &f[l], sizeof bits);
-        v4i ol = v4i_splat(bits);
+        vwi ol = vwi_splat(bits);
         for (unsigned k = 0; k < BIH_VECS; k++)
-            same &= ~(((unsigned)v4b_movemask(v4i_neq(v4f_as_v4i(r->o[a][k]), ol))) << (4 * k));
+            same &= ~(((unsigned)vwb_movemask(vwi_neq(vwf_as_vwi(r->o[a][k]), ol))) << (VW_LANES * k));
     }
     return (same & lanes) == lanes;
 }
 
 /* Lane-wise views of a packet for gathering and scattering lanes. */
 struct lanes_f {
-    _Alignas(16) float f[BIH_PACKET];
+    _Alignas(sizeof(vwf)) float f[BIH_PACKET];
 };
 
-static inline void lanes_get(struct lanes_f *out, const v4f *v)
+static inline void lanes_get(struct lanes_f *out, const vwf *v)
 {
     for (unsigned k = 0; k < BIH_VECS; k++)
-        v4f_store(&out->f[4 * k], v[k]);
+        vwf_store(&out->f[VW_LANES * k], v[k]);
 }
 
-static inline void lanes_put(v4f *v, const struct lanes_f *in)
+static inline void lanes_put(vwf *v, const struct lanes_f *in)
 {
     for (unsigned k = 0; k < BIH_VECS; k++)
-        v[k] = v4f_load(&in->f[4 * k]);
+        v[k] = vwf_load(&in->f[VW_LANES * k]);
 }
 
 /* dst's first m lanes = src's lanes idx[0..m) (every field); the rest copy lane idx[0]. */
 static void rays_gather(struct bih_rays *dst, const struct bih_rays *src, const unsigned *idx,
                         unsigned m)
 {
-    const v4f *sf[] = {src->o[0], src->o[1], src->o[2], src->d[0], src->d[1], src->d[2],
+    const vwf *sf[] = {src->o[0], src->o[1], src->o[2], src->d[0], src->d[1], src->d[2],
                        src->rd[0], src->rd[1], src->rd[2], src->tmin, src->t, src->u, src->v};
-    v4f *df[] = {dst->o[0], dst->o[1], dst->o[2], dst->d[0], dst->d[1], dst->d[2],
+    vwf *df[] = {dst->o[0], dst->o[1], dst->o[2], dst->d[0], dst->d[1], dst->d[2],
                  dst->rd[0], dst->rd[1], dst->rd[2], dst->tmin, dst->t, dst->u, dst->v};
     struct lanes_f a, b;
     for (unsigned f = 0; f < sizeof sf / sizeof sf[0]; f++) {
@@ -478,21 +501,21 @@ static void rays_gather(struct bih_rays *dst, const struct bih_rays *src, const 
             b.f[i] = a.f[idx[i < m ? i : 0]];
         lanes_put(df[f], &b);
     }
-    _Alignas(16) int32_t pa[BIH_PACKET], pb[BIH_PACKET];
+    _Alignas(sizeof(vwf)) int32_t pa[BIH_PACKET], pb[BIH_PACKET];
     for (unsigned k = 0; k < BIH_VECS; k++)
-        v4i_store(&pa[4 * k], src->prim[k]);
+        vwi_store(&pa[VW_LANES * k], src->prim[k]);
     for (unsigned i = 0; i < BIH_PACKET; i++)
         pb[i] = pa[idx[i < m ? i : 0]];
     for (unsigned k = 0; k < BIH_VECS; k++)
-        dst->prim[k] = v4i_load(&pb[4 * k]);
+        dst->prim[k] = vwi_load(&pb[VW_LANES * k]);
 }
 
 /* dst's lanes idx[0..m) = src's first m lanes, results only (t, u, v, prim). */
 static void rays_scatter(struct bih_rays *dst, const struct bih_rays *src, const unsigned *idx,
                          unsigned m)
 {
-    v4f *df[] = {dst->t, dst->u, dst->v};
-    const v4f *sf[] = {src->t, src->u, src->v};
+    vwf *df[] = {dst->t, dst->u, dst->v};
+    const vwf *sf[] = {src->t, src->u, src->v};
     struct lanes_f a, b;
     for (unsigned f = 0; f < 3; f++) {
         lanes_get(&a, sf[f]);
@@ -501,16 +524,19 @@ static void rays_scatter(struct bih_rays *dst, const struct bih_rays *src, const
             b.f[idx[i]] = a.f[i];
         lanes_put(df[f], &b);
     }
-    _Alignas(16) int32_t pa[BIH_PACKET], pb[BIH_PACKET];
+    _Alignas(sizeof(vwf)) int32_t pa[BIH_PACKET], pb[BIH_PACKET];
     for (unsigned k = 0; k < BIH_VECS; k++) {
-        v4i_store(&pa[4 * k], src->prim[k]);
-        v4i_store(&pb[4 * k], dst->prim[k]);
+        vwi_store(&pa[VW_LANES * k], src->prim[k]);
+        vwi_store(&pb[VW_LANES * k], dst->prim[k]);
     }
     for (unsigned i = 0; i < m; i++)
         pb[idx[i]] = pa[i];
     for (unsigned k = 0; k < BIH_VECS; k++)
-        dst->prim[k] = v4i_load(&pb[4 * k]);
+        dst->prim[k] = vwi_load(&pb[VW_LANES * k]);
 }
+
+/* The vectors that hold lanes 0..m-1. */
+static inline unsigned vectors_for(unsigned m) { return (m + VW_LANES - 1) / VW_LANES; }
 
 void bih_trace_packet(void *worker, struct bih_rays *r, unsigned lanes, unsigned anyhit,
                       unsigned depth)
@@ -522,7 +548,7 @@ void bih_trace_packet(void *worker, struct bih_rays *r, unsigned lanes, unsigned
     unsigned sgn[3] = {0, 0, 0};
     for (unsigned a = 0; a < 3; a++)
         for (unsigned k = 0; k < BIH_VECS; k++)
-            sgn[a] |= (unsigned)v4b_movemask(v4f_signbit(r->d[a][k])) << (4 * k);
+            sgn[a] |= (unsigned)vwb_movemask(vwf_signbit(r->d[a][k])) << (VW_LANES * k);
     struct spe_counters *c = w->ctr;
     while (lanes) {
         unsigned l = (unsigned)__builtin_ctz(lanes);
@@ -533,12 +559,14 @@ void bih_trace_packet(void *worker, struct bih_rays *r, unsigned lanes, unsigned
         }
         unsigned m = (unsigned)__builtin_popcount(same);
         unsigned prefix = (1u << m) - 1u;
+        /* The SPU's rule (4-lane vectors) decides whether to gather, at
+         * any width, so the counts do not depend on the build. */
         if (same == prefix || (same >> 4 * ((m + 3) / 4)) == 0) {
             /* The live lanes already sit in the first vectors. */
             unsigned last = 32u - (unsigned)__builtin_clz(same);
             /* The common-origin instance reads the origin from lane 0. */
             bool co = (same & 1u) && common_origin(r, same);
-            trace_pass_nv(w, r, same, anyhit & same, sign, (last + 3) / 4, co);
+            trace_pass_nv(w, r, same, anyhit & same, sign, vectors_for(last), co);
         } else {
             /* Gather them into the first vectors of a scratch packet. */
             unsigned idx[BIH_PACKET], ah = 0;
@@ -548,7 +576,7 @@ void bih_trace_packet(void *worker, struct bih_rays *r, unsigned lanes, unsigned
                 ah |= ((anyhit >> idx[i]) & 1u) << i;
             }
             rays_gather(w->scratch, r, idx, m);
-            trace_pass_nv(w, w->scratch, prefix, ah, sign, (m + 3) / 4,
+            trace_pass_nv(w, w->scratch, prefix, ah, sign, vectors_for(m),
                           common_origin(w->scratch, prefix));
             rays_scatter(r, w->scratch, idx, m);
         }
@@ -564,30 +592,36 @@ void bih_trace_packet(void *worker, struct bih_rays *r, unsigned lanes, unsigned
 void bih_rays_load(struct bih_rays *r, const struct ray *rays, unsigned n)
 {
     static const struct ray dummy = {.dir = {0.0f, 0.0f, 1.0f}, .tmax = 0.0f};
-    v4f one = v4f_splat(1.0f);
-    for (unsigned k = 0; k < BIH_VECS; k++) {
+    /* Four rays at a time are transposed into lanes (ox, oy, oz, tmin and
+     * dx, dy, dz, tmax), then read as vectors of the build's width. */
+    _Alignas(sizeof(vwf)) float f[8][BIH_PACKET];
+    for (unsigned g = 0; g < BIH_PACKET; g += 4) {
         const struct ray *q[4];
         for (unsigned i = 0; i < 4; i++)
-            q[i] = 4 * k + i < n ? &rays[4 * k + i] : &dummy;
-        v4f o0 = v4f_load(q[0]->org), o1 = v4f_load(q[1]->org);
-        v4f o2 = v4f_load(q[2]->org), o3 = v4f_load(q[3]->org);
-        v4f d0 = v4f_load(q[0]->dir), d1 = v4f_load(q[1]->dir);
-        v4f d2 = v4f_load(q[2]->dir), d3 = v4f_load(q[3]->dir);
-        v4f_transpose(&o0, &o1, &o2, &o3); /* ox, oy, oz, tmin */
-        v4f_transpose(&d0, &d1, &d2, &d3); /* dx, dy, dz, tmax */
-        r->o[0][k] = o0;
-        r->o[1][k] = o1;
-        r->o[2][k] = o2;
-        r->tmin[k] = o3;
-        r->d[0][k] = d0;
-        r->d[1][k] = d1;
-        r->d[2][k] = d2;
-        r->t[k] = d3;
-        r->rd[0][k] = v4f_div(one, d0);
-        r->rd[1][k] = v4f_div(one, d1);
-        r->rd[2][k] = v4f_div(one, d2);
-        r->u[k] = r->v[k] = v4f_zero();
-        r->prim[k] = v4i_splat((int32_t)HIT_NONE);
+            q[i] = g + i < n ? &rays[g + i] : &dummy;
+        v4f o[4], d[4];
+        for (unsigned i = 0; i < 4; i++) {
+            o[i] = v4f_load(q[i]->org);
+            d[i] = v4f_load(q[i]->dir);
+        }
+        v4f_transpose(&o[0], &o[1], &o[2], &o[3]);
+        v4f_transpose(&d[0], &d[1], &d[2], &d[3]);
+        for (unsigned a = 0; a < 4; a++) {
+            v4f_store(&f[a][g], o[a]);
+            v4f_store(&f[4 + a][g], d[a]);
+        }
+    }
+    vwf one = vwf_splat(1.0f);
+    for (unsigned k = 0; k < BIH_VECS; k++) {
+        for (unsigned a = 0; a < 3; a++) {
+            r->o[a][k] = vwf_load(&f[a][VW_LANES * k]);
+            r->d[a][k] = vwf_load(&f[4 + a][VW_LANES * k]);
+            r->rd[a][k] = vwf_div(one, r->d[a][k]);
+        }
+        r->tmin[k] = vwf_load(&f[3][VW_LANES * k]);
+        r->t[k] = vwf_load(&f[7][VW_LANES * k]);
+        r->u[k] = r->v[k] = vwf_zero();
+        r->prim[k] = vwi_splat((int32_t)HIT_NONE);
     }
 }
 
@@ -596,13 +630,13 @@ void bih_rays_load(struct bih_rays *r, const struct ray *rays, unsigned n)
 static void rays_results(const struct bih_rays *r, const struct ray *rays, unsigned n,
                          struct hit *h)
 {
-    _Alignas(16) float t[BIH_PACKET], u[BIH_PACKET], v[BIH_PACKET];
-    _Alignas(16) int32_t prim[BIH_PACKET];
+    _Alignas(sizeof(vwf)) float t[BIH_PACKET], u[BIH_PACKET], v[BIH_PACKET];
+    _Alignas(sizeof(vwf)) int32_t prim[BIH_PACKET];
     for (unsigned k = 0; k < BIH_VECS; k++) {
-        v4f_store(&t[4 * k], r->t[k]);
-        v4f_store(&u[4 * k], r->u[k]);
-        v4f_store(&v[4 * k], r->v[k]);
-        v4i_store(&prim[4 * k], r->prim[k]);
+        vwf_store(&t[VW_LANES * k], r->t[k]);
+        vwf_store(&u[VW_LANES * k], r->u[k]);
+        vwf_store(&v[VW_LANES * k], r->v[k]);
+        vwi_store(&prim[VW_LANES * k], r->prim[k]);
     }
     for (unsigned i = 0; i < n; i++) {
         uint32_t pr = (uint32_t)prim[i];
@@ -833,12 +867,15 @@ static void *bih_worker_begin(struct tracer *t, struct spe *spe, const struct jo
     w->ncache = swc_create(spe, "bih node cache", &nd);
     w->tcache = swc_create(spe, "bih triangle cache", &td);
     w->scache = swc_create(spe, "bih shading cache", &sd);
-    w->rays = ls_alloc(spe, "bih packet", sizeof *w->rays, 16);
-    w->scratch = ls_alloc(spe, "bih gathered lanes", sizeof *w->scratch, 16);
-    w->stack = ls_alloc(spe, "bih traversal stack", BIH_MAX_DEPTH * sizeof *w->stack, 16);
+    w->rays = ls_alloc(spe, "bih packet", sizeof *w->rays, _Alignof(struct bih_rays));
+    w->scratch = ls_alloc(spe, "bih gathered lanes", sizeof *w->scratch, _Alignof(struct bih_rays));
+    w->stack = ls_alloc(spe, "bih traversal stack", BIH_MAX_DEPTH * sizeof *w->stack,
+                        _Alignof(struct stack_entry));
+    w->stack_node = ls_alloc(spe, "bih traversal stack nodes",
+                             BIH_MAX_DEPTH * sizeof *w->stack_node, 16);
     w->hits = ls_alloc(spe, "bih packet hits", BIH_PACKET * sizeof *w->hits, 16);
     if (!w->ncache || !w->tcache || !w->scache || !w->rays || !w->scratch || !w->stack ||
-        !w->hits)
+        !w->stack_node || !w->hits)
         return NULL;
 
     if (job->kind == JOB_RENDER) {

@@ -1,20 +1,26 @@
 /* rtbench bench: a tracer against an opponent (Embree single rays by
  * default, or Embree's 16-wide packets with --vs embree16) on the same work
- * in one run, as ratios of medians (its JSON: docs/ARCHITECTURE.md).
+ * in one run, as ratios of medians (its JSON: docs/ARCHITECTURE.md). The
+ * opponent runs twice: at its widest instruction set (what a user would
+ * pick instead) and held to the tracer's own (embree_max_isa: sse4.2 for
+ * the default build, avx2 or avx512 for the wide ones), side by side; with
+ * --embree-max-isa it runs once, at the set asked.
  *
- *   build   both builds, repeated and interleaved;
- *   render  the same image, repeats interleaved A B / B A so drift and
- *           turbo effects fall on both alike;
+ *   build   every side's build, repeated and interleaved;
+ *   render  the same image, the order turning each round (A B M, B M A,
+ *           M A B) so drift and turbo effects fall on all sides alike;
  *   trace   tracing alone: every ray of one render of the tracer (primary,
  *           secondary, shadow; in the tracer's own order, so a packet
- *           tracer's packets stay packets) re-traced by both, interleaved.
+ *           tracer's packets stay packets) re-traced by every side.
  * ratio = opponent_ms / tracer_ms: above 1 the tracer is faster. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "cell/isa_check.h"
 #include "harness/cli.h"
 #include "harness/commands.h"
+#include "harness/embree_scene.h"
 #include "harness/run.h"
 #include "harness/stats.h"
 #include "scenes/scene.h"
@@ -23,6 +29,7 @@
 
 struct side {
     const char *name;
+    const struct tracer_desc *desc;
     struct run_setup s;
     double *build_ms, *render_ms, *trace_ms;
     struct stats build, render, trace;
@@ -78,40 +85,61 @@ static cJSON *side_json(const struct side *sd)
 
 static double ratio(double opponent, double tracer) { return tracer > 0 ? opponent / tracer : 0; }
 
+/* The side to run i-th in round r: the order turns with the round (A B M,
+ * B M A, M A B; A B, B A), so drift falls on all sides alike. */
+static struct side *side_at(struct side *const *sides, unsigned n, unsigned r, unsigned i)
+{
+    return sides[(r + i) % n];
+}
+
+/* The instruction set of Embree's kernels that matches this build's own:
+ * sse4.2 for the default x86-64-v2 build, avx2 and avx512 for the wide
+ * builds (cell/isa_check.h). */
+static const char *own_isa(void)
+{
+    return cellrt_isa_level >= 4 ? "avx512" : cellrt_isa_level == 3 ? "avx2" : "sse4.2";
+}
+
 enum err_status cmd_bench(const struct cli *c, struct err *e)
 {
     unsigned repeats = c->repeats ? c->repeats : DEFAULT_REPEATS;
-    struct side a = {.name = c->tracer}, b = {.name = c->vs};
-    double *times = calloc(6 * (size_t)repeats, sizeof *times);
+    /* a: the tracer; b: the opponent at its widest (or at --embree-max-isa);
+     * m: the opponent held to the tracer's own instruction set, unless the
+     * user chose one for it. */
+    struct tracer_desc matched = c->desc;
+    matched.embree_max_isa = own_isa();
+    struct side a = {.name = c->tracer, .desc = &c->desc}, b = {.name = c->vs, .desc = &c->desc},
+                m = {.name = c->vs, .desc = &matched};
+    struct side *sides[3] = {&a, &b, &m};
+    unsigned nsides = c->desc.embree_max_isa ? 2 : 3;
+    double *times = calloc(9 * (size_t)repeats, sizeof *times);
     if (!times)
         return err_set(e, ERR_NOMEM, "out of memory");
-    a.build_ms = times, a.render_ms = times + repeats, a.trace_ms = times + 2 * repeats;
-    b.build_ms = times + 3 * repeats, b.render_ms = times + 4 * repeats;
-    b.trace_ms = times + 5 * repeats;
+    for (unsigned i = 0; i < 3; i++) {
+        sides[i]->build_ms = times + (3 * i) * repeats;
+        sides[i]->render_ms = times + (3 * i + 1) * repeats;
+        sides[i]->trace_ms = times + (3 * i + 2) * repeats;
+    }
     enum err_status st = run_setup(c->scene, &c->load, a.name, &c->desc, &a.s, e);
-    if (st == ERR_OK)
-        st = run_setup_same_scene(&a.s, b.name, &c->desc, &b.s, e);
+    for (unsigned i = 1; st == ERR_OK && i < nsides; i++)
+        st = run_setup_same_scene(&a.s, sides[i]->name, sides[i]->desc, &sides[i]->s, e);
     struct render_opts o = c->render;
     frame_opts_defaults(&o);
     uint64_t rays = 0;
-    for (unsigned r = 0; st == ERR_OK && r < repeats; r++) {
-        st = time_build(&a.s, a.name, &c->desc, &a.build_ms[r], e);
-        if (st == ERR_OK)
-            st = time_build(&a.s, b.name, &c->desc, &b.build_ms[r], e);
-    }
     double dummy;
-    for (unsigned r = 0; st == ERR_OK && r < c->warmup; r++) {
-        st = time_render(&a, &o, c->spes, &dummy, NULL, e);
-        if (st == ERR_OK)
-            st = time_render(&b, &o, c->spes, &dummy, NULL, e);
-    }
-    for (unsigned r = 0; st == ERR_OK && r < repeats; r++) {
-        struct side *first = r % 2 ? &b : &a, *second = r % 2 ? &a : &b;
-        st = time_render(first, &o, c->spes, &first->render_ms[r], first == &a ? &rays : NULL, e);
-        if (st == ERR_OK)
-            st = time_render(second, &o, c->spes, &second->render_ms[r],
-                             second == &a ? &rays : NULL, e);
-    }
+    for (unsigned r = 0; r < repeats; r++)
+        for (unsigned i = 0; st == ERR_OK && i < nsides; i++) {
+            struct side *sd = side_at(sides, nsides, r, i);
+            st = time_build(&a.s, sd->name, sd->desc, &sd->build_ms[r], e);
+        }
+    for (unsigned r = 0; r < c->warmup; r++)
+        for (unsigned i = 0; st == ERR_OK && i < nsides; i++)
+            st = time_render(side_at(sides, nsides, r, i), &o, c->spes, &dummy, NULL, e);
+    for (unsigned r = 0; r < repeats; r++)
+        for (unsigned i = 0; st == ERR_OK && i < nsides; i++) {
+            struct side *sd = side_at(sides, nsides, r, i);
+            st = time_render(sd, &o, c->spes, &sd->render_ms[r], sd == &a ? &rays : NULL, e);
+        }
     /* The tracer's own rays of one render, for tracing alone. */
     struct ray *batch = NULL;
     struct hit *hits = NULL;
@@ -134,20 +162,16 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
         }
         run_render_free(&r);
     }
-    for (unsigned r = 0; st == ERR_OK && r < c->warmup; r++) {
-        st = time_trace(&a, batch, hits, n, &o, &dummy, e);
-        if (st == ERR_OK)
-            st = time_trace(&b, batch, hits, n, &o, &dummy, e);
-    }
-    for (unsigned r = 0; st == ERR_OK && r < repeats; r++) {
-        struct side *first = r % 2 ? &b : &a, *second = r % 2 ? &a : &b;
-        st = time_trace(first, batch, hits, n, &o, &first->trace_ms[r], e);
-        if (st == ERR_OK)
-            st = time_trace(second, batch, hits, n, &o, &second->trace_ms[r], e);
-    }
+    for (unsigned r = 0; r < c->warmup; r++)
+        for (unsigned i = 0; st == ERR_OK && i < nsides; i++)
+            st = time_trace(side_at(sides, nsides, r, i), batch, hits, n, &o, &dummy, e);
+    for (unsigned r = 0; r < repeats; r++)
+        for (unsigned i = 0; st == ERR_OK && i < nsides; i++) {
+            struct side *sd = side_at(sides, nsides, r, i);
+            st = time_trace(sd, batch, hits, n, &o, &sd->trace_ms[r], e);
+        }
     if (st == ERR_OK) {
-        struct side *sides[2] = {&a, &b};
-        for (int i = 0; i < 2; i++) {
+        for (unsigned i = 0; i < nsides; i++) {
             sides[i]->build = stats_of(sides[i]->build_ms, repeats);
             sides[i]->render = stats_of(sides[i]->render_ms, repeats);
             sides[i]->trace = stats_of(sides[i]->trace_ms, repeats);
@@ -156,12 +180,15 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
         double r_trace = ratio(b.trace.median, a.trace.median);
         double r_build = ratio(b.build.median, a.build.median);
         double tti_a = a.build.median + a.render.median, tti_b = b.build.median + b.render.median;
+        const char *b_isa = embree_isa_chosen(c->desc.embree_max_isa);
+        const char *m_isa = embree_isa_chosen(matched.embree_max_isa);
         if (c->json) {
             cJSON *j = cJSON_CreateObject();
             cJSON_AddStringToObject(j, "scene", a.s.scene->name);
             cJSON_AddStringToObject(j, "tracer", a.name);
             cJSON_AddStringToObject(j, "vs", b.name);
             run_stamp_json(j, c);
+            cJSON_AddStringToObject(j, "tracer_isa", own_isa());
             cJSON_AddNumberToObject(j, "width", o.width);
             cJSON_AddNumberToObject(j, "height", o.height);
             cJSON_AddNumberToObject(j, "depth", o.shade.max_depth);
@@ -184,25 +211,53 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddNumberToObject(j, "tti_ratio", ratio(tti_b, tti_a));
             cJSON_AddItemToObject(j, "tracer_detail", side_json(&a));
             cJSON_AddItemToObject(j, "vs_detail", side_json(&b));
+            if (nsides == 3) {
+                cJSON *mj = side_json(&m);
+                cJSON_AddStringToObject(mj, "max_isa", matched.embree_max_isa);
+                cJSON_AddStringToObject(mj, "isa", m_isa);
+                cJSON_AddNumberToObject(mj, "ratio", ratio(m.render.median, a.render.median));
+                cJSON_AddNumberToObject(mj, "trace_ratio",
+                                        ratio(m.trace.median, a.trace.median));
+                cJSON_AddNumberToObject(mj, "build_ratio",
+                                        ratio(m.build.median, a.build.median));
+                cJSON_AddItemToObject(j, "vs_matched", mj);
+            } else {
+                cJSON_AddNullToObject(j, "vs_matched");
+            }
             run_print_json(j, stdout);
             cJSON_Delete(j);
         } else {
-            printf("%s: %s against %s%s%s, %ux%u, depth %u, %u workers, tile %ux%u, %u repeats "
-                   "(medians; ratio = %s / %s, above 1 means %s is faster)\n",
-                   a.s.scene->name, a.name, b.name,
-                   c->desc.embree_max_isa ? " at most " : "",
-                   c->desc.embree_max_isa ? c->desc.embree_max_isa : "", o.width, o.height,
+            printf("%s: %s (%s) against %s (%s%s), %ux%u, depth %u, %u workers, tile %ux%u, "
+                   "%u repeats (medians; ratio = %s / %s, above 1 means %s is faster)\n",
+                   a.s.scene->name, a.name, own_isa(), b.name, b_isa,
+                   c->desc.embree_max_isa ? ", as asked" : ", its widest", o.width, o.height,
                    o.shade.max_depth, o.spe.workers, o.tile_w, o.tile_h, repeats, b.name, a.name,
                    a.name);
-            printf("  %-14s %12s %12s %8s\n", "", a.name, b.name, "ratio");
-            printf("  %-14s %9.2f ms %9.2f ms %8.3f\n", "build", a.build.median, b.build.median,
-                   r_build);
-            printf("  %-14s %9.2f ms %9.2f ms %8.3f   (%llu rays)\n", "render",
-                   a.render.median, b.render.median, r_render, (unsigned long long)rays);
-            printf("  %-14s %9.2f ms %9.2f ms %8.3f\n", "time-to-image", tti_a, tti_b,
-                   ratio(tti_b, tti_a));
-            printf("  %-14s %9.2f ms %9.2f ms %8.3f   (%u recorded rays)\n", "trace alone",
-                   a.trace.median, b.trace.median, r_trace, n);
+            char mhead[48] = "";
+            if (nsides == 3)
+                snprintf(mhead, sizeof mhead, "%s at %s", m.name, m_isa);
+            printf("  %-14s %12s %12s %8s", "", a.name, b.name, "ratio");
+            if (nsides == 3)
+                printf(" %18s %8s", mhead, "ratio");
+            printf("\n");
+            const char *rows[] = {"build", "render", "time-to-image", "trace alone"};
+            for (unsigned k = 0; k < 4; k++) {
+                const struct stats *sa = k == 0 ? &a.build : k == 3 ? &a.trace : &a.render;
+                double va = sa->median + (k == 2 ? a.build.median : 0);
+                printf("  %-14s %9.2f ms", rows[k], va);
+                for (unsigned i = 1; i < nsides; i++) {
+                    const struct side *sd = sides[i];
+                    const struct stats *so = k == 0 ? &sd->build : k == 3 ? &sd->trace
+                                                                           : &sd->render;
+                    double v = so->median + (k == 2 ? sd->build.median : 0);
+                    printf(i == 1 ? " %9.2f ms %8.3f" : " %15.2f ms %8.3f", v, ratio(v, va));
+                }
+                if (k == 1)
+                    printf("   (%llu rays)", (unsigned long long)rays);
+                if (k == 3)
+                    printf("   (%u recorded rays)", n);
+                printf("\n");
+            }
             printf("  spread (min-max): render %.1f-%.1f / %.1f-%.1f ms, trace %.1f-%.1f / "
                    "%.1f-%.1f ms\n",
                    a.render.min, a.render.max, b.render.min, b.render.max, a.trace.min,
@@ -212,7 +267,7 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
     free(batch);
     free(hits);
     free(times);
-    run_teardown(&b.s);
-    run_teardown(&a.s);
+    for (unsigned i = nsides; i-- > 0;)
+        run_teardown(&sides[i]->s);
     return st;
 }

@@ -144,6 +144,53 @@ Test(rtbench, render_json_has_the_contract_keys, .timeout = 120)
     cJSON_Delete(j);
 }
 
+/* Runs bench --json with extra options; the parsed object (the caller frees it). */
+static cJSON *bench_json(const char *extra)
+{
+    static char out[1 << 20], err[1 << 14];
+    char args[512];
+    snprintf(args, sizeof args,
+             "bench --scene spherebox:tris=4000 --tracer bih --vs embree16 --width 64 "
+             "--height 64 --depth 2 --repeats 2 --json %s",
+             extra);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 0, "rtbench %s: exit %d: %s", args, rc, err);
+    cJSON *j = cJSON_Parse(out);
+    cr_assert_not_null(j, "stdout is not one JSON object: %.200s", out);
+    return j;
+}
+
+/* bench runs the opponent at its widest and held to the build's own
+ * instruction set, and names both; --embree-max-isa leaves one opponent. */
+Test(rtbench, bench_names_both_embree_widths, .timeout = 120)
+{
+    cJSON *j = bench_json("");
+    const char *own = cJSON_GetObjectItem(j, "tracer_isa")->valuestring;
+    cr_assert(strcmp(own, "sse4.2") == 0 || strcmp(own, "avx2") == 0 ||
+                  strcmp(own, "avx512") == 0,
+              "tracer_isa '%s'", own);
+    cJSON *m = cJSON_GetObjectItem(j, "vs_matched");
+    cr_assert(cJSON_IsObject(m), "vs_matched missing");
+    cr_assert_str_eq(cJSON_GetObjectItem(m, "max_isa")->valuestring, own);
+    cr_assert_str_eq(cJSON_GetObjectItem(m, "tracer")->valuestring, "embree16");
+    /* Embree runs no wider than asked (on a CPU with less, narrower). */
+    const char *isa = cJSON_GetObjectItem(m, "isa")->valuestring;
+    if (strcmp(own, "sse4.2") == 0)
+        cr_assert(strcmp(isa, "sse4.2") == 0 || strcmp(isa, "sse2") == 0, "isa '%s'", isa);
+    static const char *const ratios[] = {"ratio", "trace_ratio", "build_ratio"};
+    for (size_t i = 0; i < sizeof ratios / sizeof ratios[0]; i++)
+        cr_assert_gt(cJSON_GetObjectItem(m, ratios[i])->valuedouble, 0.0, "%s", ratios[i]);
+    cr_assert_gt(cJSON_GetObjectItem(cJSON_GetObjectItem(m, "trace_ms"), "median")->valuedouble,
+                 0.0);
+    cJSON_Delete(j);
+
+    j = bench_json("--embree-max-isa sse2");
+    cr_assert(cJSON_IsNull(cJSON_GetObjectItem(j, "vs_matched")), "one opponent when asked");
+    cr_assert_str_eq(cJSON_GetObjectItem(j, "embree_max_isa")->valuestring, "sse2");
+    cr_assert_str_eq(cJSON_GetObjectItem(j, "embree_isa")->valuestring, "sse2");
+    cJSON_Delete(j);
+}
+
 Test(rtbench, an_existing_image_survives_a_failed_render, .timeout = 60)
 {
     char path[] = "/tmp/rtbench-keep-XXXXXX.png";

@@ -38,7 +38,8 @@
  * is NaN; always 0..7)
  * v8f_as_v8i, v8f_to_v8i (truncate), v8f_floor_v8i
  * ---- v8i ----
- * v8i_splat, v8i_zero, v8i_load/loadu/store/storeu, v8i_add/sub/mullo,
+ * v8i_splat, v8i_zero, v8i_load/loadu/store/storeu, v8i_from_v4i(lo, hi),
+ * v8i_lo(v), v8i_hi(v), v8i_add/sub/mullo,
  * v8i_min/max (signed), v8i_and/or/xor/andnot, v8i_sll/srl/sra(a, n),
  * v8i_eq/neq/lt/le/gt/ge -> v8b (signed), v8i_select, v8i_extract,
  * v8i_as_v8f, v8i_to_v8f (nearest, ties to even)

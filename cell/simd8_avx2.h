@@ -36,26 +36,11 @@ static inline v8f v8f_load(const float *p) { return v8f_wrap_(_mm256_load_ps(p))
 static inline v8f v8f_loadu(const float *p) { return v8f_wrap_(_mm256_loadu_ps(p)); }
 static inline void v8f_store(float *p, v8f v) { _mm256_store_ps(p, v.m); }
 static inline void v8f_storeu(float *p, v8f v) { _mm256_storeu_ps(p, v.m); }
-/* Lanes 0..3 from lo, 4..7 from hi. */
-static inline v8f v8f_from_v4f(v4f lo, v4f hi)
-{
-    float t[8];
-    v4f_storeu(t, lo);
-    v4f_storeu(t + 4, hi);
-    return v8f_loadu(t);
-}
-static inline v4f v8f_lo(v8f v)
-{
-    float t[8];
-    v8f_storeu(t, v);
-    return v4f_loadu(t);
-}
-static inline v4f v8f_hi(v8f v)
-{
-    float t[8];
-    v8f_storeu(t, v);
-    return v4f_loadu(t + 4);
-}
+/* Lanes 0..3 from lo, 4..7 from hi. The SSE layer's registers are used as
+ * they are (cell/simd_sse.h: the low half of an AVX register). */
+static inline v8f v8f_from_v4f(v4f lo, v4f hi) { return v8f_wrap_(_mm256_set_m128(hi.m, lo.m)); }
+static inline v4f v8f_lo(v8f v) { v4f r; r.m = _mm256_castps256_ps128(v.m); return r; }
+static inline v4f v8f_hi(v8f v) { v4f r; r.m = _mm256_extractf128_ps(v.m, 1); return r; }
 
 /* ---- v8f: arithmetic ---- */
 
@@ -134,6 +119,9 @@ static inline v8i v8i_load(const int32_t *p) { return v8i_wrap_(_mm256_load_si25
 static inline v8i v8i_loadu(const int32_t *p) { return v8i_wrap_(_mm256_loadu_si256((const __m256i *)p)); }
 static inline void v8i_store(int32_t *p, v8i v) { _mm256_store_si256((__m256i *)p, v.m); }
 static inline void v8i_storeu(int32_t *p, v8i v) { _mm256_storeu_si256((__m256i *)p, v.m); }
+static inline v8i v8i_from_v4i(v4i lo, v4i hi) { return v8i_wrap_(_mm256_set_m128i(hi.m, lo.m)); }
+static inline v4i v8i_lo(v8i v) { v4i r; r.m = _mm256_castsi256_si128(v.m); return r; }
+static inline v4i v8i_hi(v8i v) { v4i r; r.m = _mm256_extracti128_si256(v.m, 1); return r; }
 static inline v8i v8i_add(v8i a, v8i b) { return v8i_wrap_(_mm256_add_epi32(a.m, b.m)); }
 static inline v8i v8i_sub(v8i a, v8i b) { return v8i_wrap_(_mm256_sub_epi32(a.m, b.m)); }
 static inline v8i v8i_mullo(v8i a, v8i b) { return v8i_wrap_(_mm256_mullo_epi32(a.m, b.m)); }

@@ -147,6 +147,15 @@ static inline void v8i_store(int32_t *p, v8i v)
     memcpy(p, v.i, sizeof v.i);
 }
 static inline void v8i_storeu(int32_t *p, v8i v) { memcpy(p, v.i, sizeof v.i); }
+static inline v8i v8i_from_v4i(v4i lo, v4i hi)
+{
+    v8i r;
+    v4i_storeu(r.i, lo);
+    v4i_storeu(r.i + 4, hi);
+    return r;
+}
+static inline v4i v8i_lo(v8i v) { return v4i_loadu(v.i); }
+static inline v4i v8i_hi(v8i v) { return v4i_loadu(v.i + 4); }
 /* Wrapping arithmetic through uint32_t (signed overflow is undefined in C). */
 static inline v8i v8i_add(v8i a, v8i b) { v8i r; V8S_MAP_(v8i, i, (int32_t)((uint32_t)a.i[k] + (uint32_t)b.i[k])); return r; }
 static inline v8i v8i_sub(v8i a, v8i b) { v8i r; V8S_MAP_(v8i, i, (int32_t)((uint32_t)a.i[k] - (uint32_t)b.i[k])); return r; }

@@ -38,6 +38,7 @@ static inline v8i w8_i_load_store(v8i a)
     v8i_store(buf, a);
     return v8i_load(buf);
 }
+static inline v8i w8_i_halves(v8i a) { return v8i_from_v4i(v8i_hi(a), v8i_lo(a)); }
 static inline v8i w8_sll1(v8i a) { return v8i_sll(a, 1); }
 static inline v8i w8_sll31(v8i a) { return v8i_sll(a, 31); }
 static inline v8i w8_sll32(v8i a) { return v8i_sll(a, 32); }
@@ -92,8 +93,9 @@ static inline v8i w8_i_zero_or(v8i a) { return v8i_or(a, v8i_zero()); }
 #define SIMD8_F_I(X) X(v8f_as_v8i, 1) X(v8f_to_v8i, 1) X(v8f_floor_v8i, 1) X(w8_argmin, 1)
 #define SIMD8_I_F(X) X(v8i_as_v8f, 1) X(v8i_to_v8f, 1)
 #define SIMD8_I_I(X)                                                                       \
-    X(w8_i_load_store, 1) X(w8_sll1, 1) X(w8_sll31, 1) X(w8_sll32, 1) X(w8_srl3, 1)         \
-    X(w8_srl40, 1) X(w8_sra5, 1) X(w8_sra33, 1) X(w8_i_splat5, 1) X(w8_i_zero_or, 1)
+    X(w8_i_load_store, 1) X(w8_i_halves, 1) X(w8_sll1, 1) X(w8_sll31, 1) X(w8_sll32, 1)      \
+    X(w8_srl3, 1) X(w8_srl40, 1) X(w8_sra5, 1) X(w8_sra33, 1) X(w8_i_splat5, 1)            \
+    X(w8_i_zero_or, 1)
 #define SIMD8_II_I(X)                                                                      \
     X(v8i_add, 1) X(v8i_sub, 1) X(v8i_mullo, 1) X(v8i_min, 1) X(v8i_max, 1) X(v8i_and, 1)   \
     X(v8i_or, 1) X(v8i_xor, 1) X(v8i_andnot, 1) X(w8_shifts_var, 1) X(w8_i_extract, 1)

@@ -111,6 +111,71 @@ static inline void isect_watertight(const struct grid_packet *p, const struct ra
     hit4_keep(h, x.ok, x.t, x.u, x.v, v4i_load((const int32_t *)p->prim));
 }
 
+#if VW_LANES == 8
+/* Two packets in one 8-wide test (ours, AVX2 builds): lanes 0-3 test packet
+ * p, lanes 4-7 packet q, and each half keeps its own nearest per lane, as the
+ * two accumulators of the unrolled 4-wide loop do (grid_trace.c), so the
+ * results are the same bits. */
+struct ray8 {
+    v8f ox, oy, oz, dx, dy, dz, tmin;
+};
+
+struct hit8 {
+    v8f t, u, v;
+    v8i prim;
+};
+
+static inline v8f v8f_twice(v4f a) { return v8f_from_v4f(a, a); }
+
+static inline struct ray8 ray8_of(const struct ray4 *r)
+{
+    return (struct ray8){v8f_twice(r->ox), v8f_twice(r->oy), v8f_twice(r->oz),
+                         v8f_twice(r->dx), v8f_twice(r->dy), v8f_twice(r->dz),
+                         v8f_twice(r->tmin)};
+}
+
+/* lo in lanes 0-3, hi in lanes 4-7. */
+static inline struct hit8 hit8_of(const struct hit4 *lo, const struct hit4 *hi)
+{
+    return (struct hit8){v8f_from_v4f(lo->t, hi->t), v8f_from_v4f(lo->u, hi->u),
+                         v8f_from_v4f(lo->v, hi->v), v8i_from_v4i(lo->prim, hi->prim)};
+}
+
+static inline void hit8_halves(const struct hit8 *h, struct hit4 *lo, struct hit4 *hi)
+{
+    *lo = (struct hit4){v8f_lo(h->t), v8f_lo(h->u), v8f_lo(h->v), v8i_lo(h->prim)};
+    *hi = (struct hit4){v8f_hi(h->t), v8f_hi(h->u), v8f_hi(h->v), v8i_hi(h->prim)};
+}
+
+/* Row a of packet p beside row a of packet q. */
+static inline v8f pair_row(const float p[4], const float q[4])
+{
+    return v8f_from_v4f(v4f_load(p), v4f_load(q));
+}
+
+/* One ray against the eight triangles of p and q, by Möller-Trumbore. */
+static inline void isect_mt_pair(const struct grid_packet *p, const struct grid_packet *q,
+                                 const struct ray8 *r, struct hit8 *h)
+{
+    struct v8x3 o = {r->ox, r->oy, r->oz}, d = {r->dx, r->dy, r->dz};
+    struct v8x3 v0 = {pair_row(p->v0[0], q->v0[0]), pair_row(p->v0[1], q->v0[1]),
+                      pair_row(p->v0[2], q->v0[2])};
+    struct v8x3 e1 = {pair_row(p->e1[0], q->e1[0]), pair_row(p->e1[1], q->e1[1]),
+                      pair_row(p->e1[2], q->e1[2])};
+    struct v8x3 e2 = {pair_row(p->e2[0], q->e2[0]), pair_row(p->e2[1], q->e2[1]),
+                      pair_row(p->e2[2], q->e2[2])};
+    struct isect8 x = isect_mt8(o, d, v0, e1, e2, r->tmin, h->t);
+    if (v8b_any(x.ok)) {
+        v8i prim = v8i_from_v4i(v4i_load((const int32_t *)p->prim),
+                                v4i_load((const int32_t *)q->prim));
+        h->t = v8f_select(x.ok, x.t, h->t);
+        h->u = v8f_select(x.ok, x.u, h->u);
+        h->v = v8f_select(x.ok, x.v, h->v);
+        h->prim = v8i_select(x.ok, prim, h->prim);
+    }
+}
+#endif
+
 /* The lane with the nearest candidate, or -1 if none beats t_best. */
 static inline int hit4_nearest(const struct hit4 *h, float t_best)
 {

@@ -335,10 +335,19 @@ static void intersect_packets(struct grid_worker *w, struct gray *g, const struc
         /* Two packets per iteration (§3.6): two accumulators, two independent
          * dependency chains, merged once at the end. */
         struct hit4 h2 = h;
+#if VW_LANES == 8
+        /* ... held in one 8-wide register, both packets in one test (ours). */
+        struct ray8 r8 = ray8_of(&r);
+        struct hit8 h8 = hit8_of(&h, &h2);
+        for (; i + 1 < n; i += 2)
+            isect_mt_pair(&buf[i], &buf[i + 1], &r8, &h8);
+        hit8_halves(&h8, &h, &h2);
+#else
         for (; i + 1 < n; i += 2) {
             isect_mt(&buf[i], &r, &h);
             isect_mt(&buf[i + 1], &r, &h2);
         }
+#endif
         hit4_keep(&h, v4f_lt(h2.t, h.t), h2.t, h2.u, h2.v, h2.prim);
     }
     for (; i < n; i++)

@@ -110,28 +110,14 @@ static inline v8i w8_i_zero_or(v8i a) { return v8i_or(a, v8i_zero()); }
 #define SIMD8_M_F(X) X(w8_b_as_f, 1)
 #define SIMD8_I_M(X) X(w8_from_movemask, 1)
 
-/* Array forms: PFX##op(inputs..., out). */
-#define S8_LDF(p) v8f_loadu(p)
-#define S8_LDI(p) v8i_loadu(p)
-#define S8_LDM(p) v8i_eq(v8i_loadu(p), v8i_splat(-1))
-#define S8_STF(p, v) v8f_storeu(p, v)
-#define S8_STI(p, v) v8i_storeu(p, v)
-#define S8_STM(p, v) v8i_storeu(p, v8b_as_v8i(v))
-/* PFX (a macro naming the prefix) expanded, then pasted to op. */
-#define S8_CAT_(a, b) a##b
-#define S8_CAT(a, b) S8_CAT_(a, b)
-#define S8_GEN_1(PFX, op, TA, LA, TO, SO)                                                  \
-    void S8_CAT(PFX, op)(const TA *a, TO *out);                                           \
-    void S8_CAT(PFX, op)(const TA *a, TO *out) { SO(out, op(LA(a))); }
-#define S8_GEN_2(PFX, op, TA, LA, TB, LB, TO, SO)                                          \
-    void S8_CAT(PFX, op)(const TA *a, const TB *b, TO *out);                              \
-    void S8_CAT(PFX, op)(const TA *a, const TB *b, TO *out) { SO(out, op(LA(a), LB(b))); }
-#define S8_GEN_3(PFX, op, TA, LA, TB, LB, TC, LC, TO, SO)                                  \
-    void S8_CAT(PFX, op)(const TA *a, const TB *b, const TC *c, TO *out);                 \
-    void S8_CAT(PFX, op)(const TA *a, const TB *b, const TC *c, TO *out)                  \
-    {                                                                                      \
-        SO(out, op(LA(a), LB(b), LC(c)));                                                  \
-    }
+/* Array forms, loaded and stored at this width (tests/simd_wide_gen.h). */
+#define SW_LDF(p) v8f_loadu(p)
+#define SW_LDI(p) v8i_loadu(p)
+#define SW_LDM(p) v8i_eq(v8i_loadu(p), v8i_splat(-1))
+#define SW_STF(p, v) v8f_storeu(p, v)
+#define SW_STI(p, v) v8i_storeu(p, v)
+#define SW_STM(p, v) v8i_storeu(p, v8b_as_v8i(v))
+#include "tests/simd_wide_gen.h"
 
 /* All the lists through one generator family G##_<sig>(op). */
 #define SIMD8_ALL(G)                                                                       \
@@ -140,25 +126,5 @@ static inline v8i w8_i_zero_or(v8i a) { return v8i_or(a, v8i_zero()); }
     SIMD8_II_I(G##_II_I) SIMD8_II_M(G##_II_M) SIMD8_MFF_F(G##_MFF_F)                       \
     SIMD8_MII_I(G##_MII_I) SIMD8_M_M(G##_M_M) SIMD8_MM_M(G##_MM_M) SIMD8_MMM_M(G##_MMM_M)  \
     SIMD8_M_I(G##_M_I) SIMD8_M_F(G##_M_F) SIMD8_I_M(G##_I_M)
-
-/* The generators for prefix PFX (define S8_PFX first). */
-#define S8D_F_F(op, e) S8_GEN_1(S8_PFX, op, float, S8_LDF, float, S8_STF)
-#define S8D_FF_F(op, e) S8_GEN_2(S8_PFX, op, float, S8_LDF, float, S8_LDF, float, S8_STF)
-#define S8D_FFF_F(op, e) S8_GEN_3(S8_PFX, op, float, S8_LDF, float, S8_LDF, float, S8_LDF, float, S8_STF)
-#define S8D_FF_M(op, e) S8_GEN_2(S8_PFX, op, float, S8_LDF, float, S8_LDF, int32_t, S8_STM)
-#define S8D_F_M(op, e) S8_GEN_1(S8_PFX, op, float, S8_LDF, int32_t, S8_STM)
-#define S8D_F_I(op, e) S8_GEN_1(S8_PFX, op, float, S8_LDF, int32_t, S8_STI)
-#define S8D_I_F(op, e) S8_GEN_1(S8_PFX, op, int32_t, S8_LDI, float, S8_STF)
-#define S8D_I_I(op, e) S8_GEN_1(S8_PFX, op, int32_t, S8_LDI, int32_t, S8_STI)
-#define S8D_II_I(op, e) S8_GEN_2(S8_PFX, op, int32_t, S8_LDI, int32_t, S8_LDI, int32_t, S8_STI)
-#define S8D_II_M(op, e) S8_GEN_2(S8_PFX, op, int32_t, S8_LDI, int32_t, S8_LDI, int32_t, S8_STM)
-#define S8D_MFF_F(op, e) S8_GEN_3(S8_PFX, op, int32_t, S8_LDM, float, S8_LDF, float, S8_LDF, float, S8_STF)
-#define S8D_MII_I(op, e) S8_GEN_3(S8_PFX, op, int32_t, S8_LDM, int32_t, S8_LDI, int32_t, S8_LDI, int32_t, S8_STI)
-#define S8D_M_M(op, e) S8_GEN_1(S8_PFX, op, int32_t, S8_LDM, int32_t, S8_STM)
-#define S8D_MM_M(op, e) S8_GEN_2(S8_PFX, op, int32_t, S8_LDM, int32_t, S8_LDM, int32_t, S8_STM)
-#define S8D_MMM_M(op, e) S8_GEN_3(S8_PFX, op, int32_t, S8_LDM, int32_t, S8_LDM, int32_t, S8_LDM, int32_t, S8_STM)
-#define S8D_M_I(op, e) S8_GEN_1(S8_PFX, op, int32_t, S8_LDM, int32_t, S8_STI)
-#define S8D_M_F(op, e) S8_GEN_1(S8_PFX, op, int32_t, S8_LDM, float, S8_STF)
-#define S8D_I_M(op, e) S8_GEN_1(S8_PFX, op, int32_t, S8_LDI, int32_t, S8_STM)
 
 #endif

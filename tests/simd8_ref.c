@@ -11,5 +11,5 @@
 const char *ref8_impl(void);
 const char *ref8_impl(void) { return CELLRT_SIMD8_IMPL; }
 
-#define S8_PFX ref8_
-SIMD8_ALL(S8D)
+#define SW_PFX ref8_
+SIMD8_ALL(SWD)

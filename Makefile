@@ -137,7 +137,8 @@ FORCE:
 
 # The scalar SIMD references are compiled as scalar in every build, so the
 # SIMD tests can hold the two implementations against each other.
-$(BUILD)/tests/simd_scalar_ref.o $(BUILD)/tests/simd8_ref.o: CPPFLAGS += -DCELLRT_SIMD_SCALAR
+$(BUILD)/tests/simd_scalar_ref.o $(BUILD)/tests/simd8_ref.o $(BUILD)/tests/simd16_ref.o: \
+  CPPFLAGS += -DCELLRT_SIMD_SCALAR
 
 # The instruction-set check runs before anything else and must not use the
 # instructions it checks for: baseline x86-64 (the last -march wins).
@@ -145,8 +146,9 @@ $(ISA_OBJ): CFLAGS += -march=x86-64
 $(ISA_OBJ): CPPFLAGS += -DCELLRT_ISA_LEVEL=$(ISA_LEVEL)
 
 # Every header must compile on its own (it includes what it needs); the
-# AVX2 layer only in a build with AVX2.
-HEADER_CHECK := $(if $(filter 2,$(ISA_LEVEL)),$(filter-out cell/simd8_avx2.h,$(HEADERS)),$(HEADERS))
+# AVX2 layer only in a build with AVX2, the AVX-512 layer only with AVX-512.
+HEADER_CHECK := $(filter-out $(if $(filter 2,$(ISA_LEVEL)),cell/simd8_avx2.h) \
+                  $(if $(filter 4,$(ISA_LEVEL)),,cell/simd16_avx512.h),$(HEADERS))
 headers: | deps
 	@mkdir -p $(BUILD)/headers
 	@for h in $(HEADER_CHECK); do \
@@ -227,19 +229,10 @@ $(BUILD)/stress_runtime: $(BUILD)/tests/tsan/stress_runtime.o $(BUILD)/libcellrt
 scalar:
 	$(MAKE) BUILD=build/scalar SIMD=scalar test
 
-# The wide builds' SIMD tests where this CPU has their instructions, and a
-# line saying so where it does not (CI runs it).
+# The wide builds' tests where this CPU has their instructions, and a line
+# saying so where it does not (CI runs it): scripts/wide-check.
 wide-check: | deps
-	@for w in avx2:3 avx512:4; do isa=$${w%:*}; lvl=$${w#*:}; \
-	  if $(MAKE) -s build/isa-probe >/dev/null && build/isa-probe $$lvl; then \
-	    $(MAKE) BUILD=build/$$isa SIMD=$$isa build/$$isa/tests/test_simd8 \
-	      build/$$isa/tests/test_simd build/$$isa/rtbench || exit 1; \
-	    for t in test_simd8 test_simd; do echo "== build/$$isa/tests/$$t"; \
-	      build/$$isa/tests/$$t || exit 1; done; \
-	    build/$$isa/rtbench --version || exit 1; \
-	    CELLRT_ISA_PRETEND_LACKING=$$isa build/$$isa/rtbench --version 2>/dev/null; rc=$$?; \
-	    [ $$rc = 2 ] || { echo "wide-check: a CPU without $$isa must exit 2, not $$rc"; exit 1; }; \
-	  else echo "wide-check: skipped SIMD=$$isa: this CPU lacks x86-64-v$$lvl"; fi; done
+	scripts/wide-check "$(MAKE)"
 
 # Says whether this CPU runs x86-64 level $1 (exit 0) or not (1).
 build/isa-probe: scripts/isa_probe.c cell/isa_check.c cell/isa_check.h

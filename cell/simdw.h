@@ -2,13 +2,14 @@
  * vwf, vwi, vwb and their operations, and gets the widest vector the build
  * has instructions for:
  *
- *   SIMD=avx2 or avx512 (__AVX2__)   v8f, v8i, v8b (cell/simd8.h)   VW_LANES 8
- *   otherwise                        v4f, v4i, v4b (cell/simd.h)    VW_LANES 4
+ *   SIMD=avx512 (__AVX512F__)   v16f, v16i, v16b (cell/simd16.h)   VW_LANES 16
+ *   SIMD=avx2 (__AVX2__)        v8f, v8i, v8b (cell/simd8.h)       VW_LANES 8
+ *   otherwise                   v4f, v4i, v4b (cell/simd.h)        VW_LANES 4
  *
  * The semantics are the same at both widths, lane for lane (cell/simd.h,
  * cell/simd8.h), so a tracer written over vw gives bitwise the same results
- * at either width. A build forced to the scalar twins (CELLRT_SIMD_SCALAR)
- * stays at 4: the 8-wide twin is a loop per lane and would only be slower.
+ * at any width. A build forced to the scalar twins (CELLRT_SIMD_SCALAR)
+ * stays at 4: the wide twins are loops per lane and would only be slower.
  * VW_IMPL names the width for provenance. Only the operations a tracer uses
  * are named here; add one beside its 4- and 8-wide definitions. */
 #ifndef CELLRT_SIMDW_H
@@ -16,7 +17,11 @@
 
 #include "cell/simd.h"
 
-#if defined(__AVX2__) && !defined(CELLRT_SIMD_SCALAR)
+#if defined(__AVX512F__) && !defined(CELLRT_SIMD_SCALAR)
+#include "cell/simd16.h"
+#define VW_LANES 16
+#define VW_(name) v16##name
+#elif defined(__AVX2__) && !defined(CELLRT_SIMD_SCALAR)
 #include "cell/simd8.h"
 #define VW_LANES 8
 #define VW_(name) v8##name
@@ -74,7 +79,10 @@ typedef VW_(b) vwb;
 #define vwb_count VW_(b_count)
 
 /* The one name that carries the width twice. */
-#if VW_LANES == 8
+#if VW_LANES == 16
+#define vwf_as_vwi v16f_as_v16i
+#define VW_IMPL "16-wide " CELLRT_SIMD16_IMPL
+#elif VW_LANES == 8
 #define vwf_as_vwi v8f_as_v8i
 #define VW_IMPL "8-wide " CELLRT_SIMD8_IMPL
 #else

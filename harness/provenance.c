@@ -7,7 +7,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cell/simd8.h"
+#include "cell/simdw.h"
 #include "commit.h"
 
 #ifndef CELLRT_FLAGS
@@ -20,12 +20,12 @@ void provenance_get(struct provenance *p)
     p->commit = CELLRT_COMMIT;
     p->compiler = "gcc " __VERSION__;
     p->flags = CELLRT_FLAGS;
-    /* The 4-wide layer's implementation, and the 8-wide one's where the
-     * build has it (make SIMD=avx2 or avx512). */
+    /* The 4-wide layer's implementation, and the wide packets' where the
+     * build has them (make SIMD=avx2 or avx512, cell/simdw.h). */
 #if defined(CELLRT_SIMD_SCALAR)
     p->simd = "scalar";
 #elif defined(__AVX2__)
-    p->simd = "sse4.1, 8-wide " CELLRT_SIMD8_IMPL;
+    p->simd = "sse4.1, packets " VW_IMPL;
 #elif defined(__SSE4_1__)
     p->simd = "sse4.1";
 #else

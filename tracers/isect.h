@@ -4,8 +4,8 @@
  * edge hit differs between tracers only when their structures hand them
  * different triangles, never because of the test's own rounding.
  *
- * Four lanes (isect_mt4, isect_wt4: the SPU's width), and eight in builds
- * with AVX2 (isect_mt8, isect_wt8, ours): lane i tests ray i against
+ * Four lanes (isect_mt4, isect_wt4: the SPU's width), eight in builds with
+ * AVX2 (isect_mt8, isect_wt8, ours) and sixteen with AVX-512 (isect_mt16): lane i tests ray i against
  * triangle i, either side may be the same in every lane (a splat). Both
  * widths are one body (tracers/isect_w.inc); isect_mtw and isect_wtw name the
  * build's packet width (cell/simdw.h). Each function returns the lanes that hit
@@ -33,10 +33,21 @@
 #include "tracers/isect_w.inc"
 #undef ISECT_W
 
-#if VW_LANES == 8
+#if VW_LANES >= 8
 #define ISECT_W 8
 #include "tracers/isect_w.inc"
 #undef ISECT_W
+#endif
+
+#if VW_LANES == 16
+#define ISECT_W 16
+#include "tracers/isect_w.inc"
+#undef ISECT_W
+#define vwx3 v16x3
+#define isectw isect16
+#define isect_mtw isect_mt16
+#define isect_wtw isect_wt16
+#elif VW_LANES == 8
 #define vwx3 v8x3
 #define isectw isect8
 #define isect_mtw isect_mt8

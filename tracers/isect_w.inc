@@ -1,7 +1,8 @@
-/* The body of tracers/isect.h at one width, ISECT_W (4 or 8) lanes: that
+/* The body of tracers/isect.h at one width, ISECT_W (4, 8 or 16) lanes: that
  * header includes it once per width, so the arithmetic is written once.
- * IW(a, b) pastes a, the width and b: IW(isect_mt, ) is isect_mt4 or
- * isect_mt8; vf and vf_add stand for v4f and v4f_add, or v8f and v8f_add.
+ * IW(a, b) pastes a, the width and b: IW(isect_mt, ) is isect_mt4,
+ * isect_mt8 or isect_mt16; vf and vf_add stand for v4f and v4f_add, v8f
+ * and v8f_add, or v16f and v16f_add.
  * Not a header of its own (hence .inc): no include guard, and it needs
  * ISECT_W and the SIMD layer of that width defined first. */
 #define IW_(a, w, b) a##w##b

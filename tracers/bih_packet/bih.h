@@ -61,7 +61,7 @@ struct spe;
 #define BIH_MAX_DEPTH 64u         /* deepest node; also the traversal stack's entries */
 #define BIH_DEFAULT_LEAF_SIZE 2u  /* triangles per leaf unless tracer_desc says otherwise */
 #define BIH_PACKET 16u            /* rays per packet: 4x4 pixels */
-#define BIH_VECS (BIH_PACKET / VW_LANES) /* vectors per packet: 4 on the SPU, 2 with AVX2 */
+#define BIH_VECS (BIH_PACKET / VW_LANES) /* vectors per packet: 4 on the SPU, 2 with AVX2, 1 with AVX-512 */
 
 /* One BIH node (12 bytes; see the byte layout above). */
 struct bih_node {

@@ -3,9 +3,10 @@
  * 4x4 packets, as in [BMH09], on the emulated Cell runtime.
  *
  * Packets. 16 rays travel as four 4-wide SIMD vectors in structure-of-arrays
- * form, as on the SPU; a build with AVX2 holds them in two 8-wide vectors
- * (ours, cell/simdw.h): the same arithmetic lane for lane, so the same
- * results and the same counts, which stay the SPU's 4-wide work. The traversal is the kd-tree-style packet traversal of Wald et al.
+ * form, as on the SPU; a build with AVX2 holds them in two 8-wide vectors,
+ * one with AVX-512 in one 16-wide vector (ours, cell/simdw.h): the same
+ * arithmetic lane for lane, so the same results and the same counts, which
+ * stay the SPU's 4-wide work. The traversal is the kd-tree-style packet traversal of Wald et al.
  * (2001, "Interactive Rendering with Coherent Ray Tracing") that W&K §2.2
  * adapt to the BIH's two clip planes: every ray keeps its own interval
  * [tnear, tfar]; at an inner node each ray's interval is cut by the near
@@ -19,7 +20,7 @@
  * triangle against a vector of rays at a time (Möller & Trumbore 1997),
  * skipping vectors without an active ray. Each octant pass gathers its live lanes
  * into the leading vectors and runs a traversal instance specialised on
- * their number (1..4, or 1..2 at 8 wide), so a sparse packet pays only for
+ * their number (1..4; 1..2 at 8 wide, 1 at 16), so a sparse packet pays only for
  * its live vectors; camera packets, whose rays share one origin, get their
  * own instance.
  *
@@ -421,7 +422,9 @@ trace_pass(struct worker *w, struct bih_rays *r, unsigned lanes, unsigned anyhit
         trace_pass(w, r, lanes, anyhit, sign, nv, co);                                        \
     }
 TRACE_PASS_N(trace_pass1, 1, false)
+#if BIH_VECS >= 2
 TRACE_PASS_N(trace_pass2, 2, false)
+#endif
 #if BIH_VECS == 4
 TRACE_PASS_N(trace_pass3, 3, false)
 TRACE_PASS_N(trace_pass4, 4, false)
@@ -445,7 +448,7 @@ static inline void trace_pass_nv(struct worker *w, struct bih_rays *r, unsigned 
     case 2: trace_pass2(w, r, lanes, anyhit, sign); break;
     case 3: trace_pass3(w, r, lanes, anyhit, sign); break;
     default: trace_pass4(w, r, lanes, anyhit, sign); break;
-#else
+#elif BIH_VECS == 2
     default: trace_pass2(w, r, lanes, anyhit, sign); break;
 #endif
     }

@@ -111,8 +111,8 @@ static inline void isect_watertight(const struct grid_packet *p, const struct ra
     hit4_keep(h, x.ok, x.t, x.u, x.v, v4i_load((const int32_t *)p->prim));
 }
 
-#if VW_LANES == 8
-/* Two packets in one 8-wide test (ours, AVX2 builds): lanes 0-3 test packet
+#if VW_LANES >= 8
+/* Two packets in one 8-wide test (ours, AVX2 and AVX-512 builds): lanes 0-3 test packet
  * p, lanes 4-7 packet q, and each half keeps its own nearest per lane, as the
  * two accumulators of the unrolled 4-wide loop do (grid_trace.c), so the
  * results are the same bits. */

@@ -335,7 +335,7 @@ static void intersect_packets(struct grid_worker *w, struct gray *g, const struc
         /* Two packets per iteration (§3.6): two accumulators, two independent
          * dependency chains, merged once at the end. */
         struct hit4 h2 = h;
-#if VW_LANES == 8
+#if VW_LANES >= 8
         /* ... held in one 8-wide register, both packets in one test (ours). */
         struct ray8 r8 = ray8_of(&r);
         struct hit8 h8 = hit8_of(&h, &h2);

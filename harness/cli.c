@@ -37,7 +37,6 @@ enum err_status cli_parse(int argc, char **argv, struct cli *c, struct err *e)
     c->tracer = "grid";
     c->vs = "embree";
     c->spes = 6;
-    c->warmup = 1;
     if (argc < 2)
         return err_set(e, ERR_USAGE, "no command given (try rtbench --help)");
     const char *cmd = argv[1];
@@ -54,6 +53,9 @@ enum err_status cli_parse(int argc, char **argv, struct cli *c, struct err *e)
             c->command = commands[i].cmd;
             c->command_name = commands[i].name;
         }
+    /* One untimed run before the timed ones, but a render is one render
+     * unless asked. */
+    c->warmup = c->command == CMD_RENDER ? 0 : 1;
     if (!c->command)
         return err_set(e, ERR_USAGE,
                        "unknown command '%s' (render, verify, bench, figures, tiles, table1, "

@@ -303,21 +303,73 @@ static bool option_given(const struct cli *c, enum opt_id id)
     }
 }
 
-enum err_status options_check_tracer(const struct cli *c, struct err *e)
+/* Whether tracer honours option id (options honoured_by does not list
+ * are every tracer's). */
+static bool tracer_has(const char *tracer, enum opt_id id)
 {
     for (size_t i = 0; i < sizeof honoured_by / sizeof honoured_by[0]; i++) {
-        if (!option_given(c, honoured_by[i].id))
+        if (honoured_by[i].id != id)
             continue;
         const char *list = honoured_by[i].tracers;
-        size_t n = strlen(c->tracer);
-        bool ok = false;
-        for (const char *p = list; (p = strstr(p, c->tracer)); p += n)
+        size_t n = strlen(tracer);
+        for (const char *p = list; (p = strstr(p, tracer)); p += n)
             if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
-                ok = true;
-        if (!ok)
-            return err_set(e, ERR_USAGE, "--%s: the tracer %s does not have it (only: %s)",
-                           opts[honoured_by[i].id].name, c->tracer, list);
+                return true;
+        return false;
     }
+    return true;
+}
+
+/* Every option's name as a command line has it, "--no-unroll". */
+static const char *const dashed[] = {
+#define OPTIONS_DASHED(id, name, ...) "--" name,
+    OPTIONS_LIST(OPTIONS_DASHED)
+#undef OPTIONS_DASHED
+};
+
+unsigned options_desc_words(const struct tracer_desc *desc, const char *tracer,
+                            const char *words[], unsigned max, char (*num)[32], unsigned max_num,
+                            unsigned *nnum)
+{
+    struct cli tmp;
+    memset(&tmp, 0, sizeof tmp);
+    tmp.desc = *desc;
+    const size_t lo = offsetof(struct cli, desc), hi = lo + sizeof tmp.desc;
+    unsigned n = 0, nn = 0;
+    for (unsigned k = 0; k < OPT_COUNT; k++) {
+        enum opt_id id = (enum opt_id)k;
+        if (opts[k].offset < lo || opts[k].offset >= hi || !tracer_has(tracer, id))
+            continue;
+        const char *value = NULL;
+        if (k == OPT_EMBREE_MAX_ISA)
+            value = desc->embree_max_isa;
+        else if (option_given(&tmp, id) && opts[k].kind != FLAG && nn < max_num) {
+            const void *p = cfield_of(&tmp, id);
+            if (opts[k].kind == UINT)
+                snprintf(num[nn], sizeof num[nn], "%u", *(const unsigned *)p);
+            else
+                snprintf(num[nn], sizeof num[nn], "%.9g", (double)*(const float *)p);
+            value = num[nn++];
+        } else if (!(option_given(&tmp, id) && opts[k].kind == FLAG))
+            continue;
+        if (k == OPT_EMBREE_MAX_ISA && !value)
+            continue;
+        if (n + 2 > max)
+            break;
+        words[n++] = dashed[k];
+        if (value)
+            words[n++] = value;
+    }
+    *nnum = nn;
+    return n;
+}
+
+enum err_status options_check_tracer(const struct cli *c, struct err *e)
+{
+    for (size_t i = 0; i < sizeof honoured_by / sizeof honoured_by[0]; i++)
+        if (option_given(c, honoured_by[i].id) && !tracer_has(c->tracer, honoured_by[i].id))
+            return err_set(e, ERR_USAGE, "--%s: the tracer %s does not have it (only: %s)",
+                           opts[honoured_by[i].id].name, c->tracer, honoured_by[i].tracers);
     return ERR_OK;
 }
 
@@ -335,6 +387,7 @@ static const struct {
     {OPT_OUT, CMD_VERIFY, "FILE", "the render's image (.png, .exr, ...; default: none)"},
     {OPT_QUICK, CMD_TABLE1, NULL, "a 4 MiB buffer, 4096 loads and 3 repeats a pattern"},
     {OPT_QUICK, CMD_HARDCASES, NULL, "50 000 rays a point instead of 1 000 000 (under a minute)"},
+    {OPT_WARMUP, CMD_RENDER, "N", "untimed renders before the timed one (default 0)"},
     {OPT_REPEATS, CMD_BASELINE, "N", "rounds of the suite (default 5)"},
     {OPT_REPEATS, CMD_BENCH, "N", "timed repeats of each side (default 5; medians reported)"},
     {OPT_REPEATS, CMD_TABLE1, "N", "timed repeats of each load pattern (default 5)"},

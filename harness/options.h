@@ -103,7 +103,8 @@
       UINT, repeats,                                                                             \
       1, 1000, 0, 0, "timed repeats (medians are reported); figures: rounds every point starts "\
       "with (default 6)")                                     \
-    X(WARMUP, "warmup", "N", CMD_BENCH | CMD_FIGURES | CMD_TILES, UINT, warmup, 0, 1000, 0, 0,    \
+    X(WARMUP, "warmup", "N", CMD_RENDER | CMD_BENCH | CMD_FIGURES | CMD_TILES, UINT, warmup, 0,  \
+      1000, 0, 0,                                                                                \
       "untimed warm-up runs (default 1)")                                                        \
     X(QUICK, "quick", NULL, CMD_FIGURES | CMD_TABLE1 | CMD_HARDCASES, FLAG, quick, 0, 0, 0, 0,                    \
       "smaller images and fewer repeats")                                                        \
@@ -159,6 +160,17 @@ enum opt_id {
  * honour: a grid switch for bih or Embree, --bih-leaf for a grid, and so
  * on. An option is never silently ignored. */
 enum err_status options_check_tracer(const struct cli *c, struct err *e);
+
+/* The words of a command line that give a child rtbench desc's tracer
+ * options (switches, grid and BIH parameters, build threads, Embree's
+ * instruction-set limit), those tracer honours, so that it builds and traces
+ * as desc says: at most max words into words (pointing at static strings
+ * and at num, room for max_num numbers, *nnum of which it used). Returns
+ * the count of words. */
+struct tracer_desc;
+unsigned options_desc_words(const struct tracer_desc *desc, const char *tracer,
+                            const char *words[], unsigned max, char (*num)[32], unsigned max_num,
+                            unsigned *nnum);
 
 /* The option's name as the command line has it ("no-microcache"). */
 const char *options_name(enum opt_id id);

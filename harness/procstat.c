@@ -5,7 +5,9 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <stddef.h>
 #include <spawn.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "harness/options.h"
 #include "tracers/tracer.h"
 
 extern char **environ;
@@ -71,47 +74,21 @@ static double json_number(const cJSON *j, const char *key, double fallback)
     return cJSON_IsNumber(x) ? x->valuedouble : fallback;
 }
 
-enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
-                                const struct tracer_desc *desc, struct cold_build *out,
-                                struct err *e)
+enum err_status proc_self_exe(char *out, size_t size, struct err *e)
 {
-    *out = (struct cold_build){-1.0, -1.0, -1.0};
-    char exe[PATH_MAX];
-    ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (len <= 0)
-        return err_set(e, ERR_IO, "cold build: cannot find rtbench itself (/proc/self/exe)");
-    exe[len] = '\0';
-    /* The tracer options that shape a build, as the command line gives them. */
-    char vals[6][32];
-    char *argv[32] = {exe, "render", "--scene", (char *)scene_spec, "--tracer", (char *)tracer,
-                      "--workers", "1", "--width", "8", "--height", "8", "--json"};
-    unsigned n = 13, v = 0;
-#define ARG_UINT(name, x)                                                                  \
-    if (x) {                                                                               \
-        snprintf(vals[v], sizeof vals[v], "%u", (unsigned)(x));                            \
-        argv[n++] = name;                                                                  \
-        argv[n++] = vals[v++];                                                             \
-    }
-    ARG_UINT("--build-threads", desc->build_threads);
-    ARG_UINT("--grid-max-cells", desc->grid_max_cells);
-    ARG_UINT("--hgrid-threshold", desc->hgrid_threshold);
-    ARG_UINT("--bih-leaf", desc->bih_leaf_size);
-#undef ARG_UINT
-    if (desc->grid_lambda > 0) {
-        snprintf(vals[v], sizeof vals[v], "%.9g", (double)desc->grid_lambda);
-        argv[n++] = "--grid-lambda";
-        argv[n++] = vals[v++];
-    }
-    if (desc->watertight)
-        argv[n++] = "--watertight";
-    if (desc->embree_max_isa) {
-        argv[n++] = "--embree-max-isa";
-        argv[n++] = (char *)desc->embree_max_isa;
-    }
-    argv[n] = NULL;
+    ssize_t len = readlink("/proc/self/exe", out, size - 1);
+    if (len <= 0 || (size_t)len >= size - 1)
+        return err_set(e, ERR_IO, "cannot find rtbench itself (/proc/self/exe)");
+    out[len] = '\0';
+    return ERR_OK;
+}
+
+enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e)
+{
+    *out = NULL;
     int fd[2];
     if (pipe2(fd, O_CLOEXEC) != 0)
-        return err_set(e, ERR_IO, "cold build: no pipe");
+        return err_set(e, ERR_IO, "%s: no pipe", argv[0]);
     posix_spawn_file_actions_t actions;
     pid_t pid = -1;
     int rc = posix_spawn_file_actions_init(&actions);
@@ -119,13 +96,13 @@ enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
         /* dup2 clears close-on-exec on the copy: the child's stdout is the pipe. */
         rc = posix_spawn_file_actions_adddup2(&actions, fd[1], STDOUT_FILENO);
         if (rc == 0)
-            rc = posix_spawn(&pid, exe, &actions, NULL, argv, environ);
+            rc = posix_spawn(&pid, argv[0], &actions, NULL, argv, environ);
         posix_spawn_file_actions_destroy(&actions);
     }
     close(fd[1]);
     if (rc != 0) {
         close(fd[0]);
-        return err_set(e, ERR_IO, "cold build: cannot start %s", exe);
+        return err_set(e, ERR_IO, "cannot start %s", argv[0]);
     }
     size_t got_bytes = 0, cap = 1 << 16;
     char *text = malloc(cap);
@@ -152,15 +129,60 @@ enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
     if (!text)
-        return err_set(e, ERR_NOMEM, "cold build: out of memory");
+        return err_set(e, ERR_NOMEM, "%s: out of memory for its output", argv[0]);
     text[got_bytes] = '\0';
-    cJSON *j = WIFEXITED(status) && WEXITSTATUS(status) == 0 ? cJSON_Parse(text) : NULL;
+    bool exited = WIFEXITED(status);
+    int code = exited ? WEXITSTATUS(status) : -1;
+    *out = exited && code == 0 ? cJSON_Parse(text) : NULL;
     free(text);
-    if (!j)
-        return err_set(e, ERR_IO, "cold build of %s over '%s' in a fresh process failed (%s)",
-                       tracer, scene_spec,
-                       WIFEXITED(status) ? "its output is not the JSON of render --json"
-                                         : "it was killed by a signal");
+    if (*out)
+        return ERR_OK;
+    if (!exited)
+        return err_set(e, ERR_IO, "%s %s was killed by signal %d", argv[0], argv[1] ? argv[1] : "",
+                       WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    return err_set(e, ERR_IO, "%s %s %s", argv[0], argv[1] ? argv[1] : "",
+                   code ? "failed (non-zero exit)" : "printed no JSON object");
+}
+
+void proc_args_add(struct proc_args *a, const char *arg)
+{
+    if (a->n + 1 < PROC_MAX_ARGS)
+        a->argv[a->n++] = (char *)arg;
+    a->argv[a->n] = NULL;
+}
+
+void proc_args_desc(struct proc_args *a, const struct tracer_desc *desc, const char *tracer)
+{
+    const char *words[PROC_MAX_ARGS];
+    unsigned used = 0;
+    unsigned n = options_desc_words(desc, tracer, words, PROC_MAX_ARGS, a->num + a->nv,
+                                    PROC_MAX_NUMBERS - a->nv, &used);
+    a->nv += used;
+    for (unsigned k = 0; k < n; k++)
+        proc_args_add(a, words[k]);
+}
+
+enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
+                                const struct tracer_desc *desc, struct cold_build *out,
+                                struct err *e)
+{
+    *out = (struct cold_build){-1.0, -1.0, -1.0};
+    char exe[PATH_MAX];
+    enum err_status st = proc_self_exe(exe, sizeof exe, e);
+    if (st != ERR_OK)
+        return st;
+    struct proc_args a = {.n = 0};
+    const char *head[] = {exe, "render", "--scene", scene_spec, "--tracer", tracer,
+                          "--workers", "1", "--width", "8", "--height", "8", "--json"};
+    for (size_t k = 0; k < sizeof head / sizeof head[0]; k++)
+        proc_args_add(&a, head[k]);
+    proc_args_desc(&a, desc, tracer);
+    cJSON *j;
+    st = proc_run_json(a.argv, &j, e);
+    if (st != ERR_OK) {
+        err_prefix(e, "cold build of %s over '%s' in a fresh process: ", tracer, scene_spec);
+        return st;
+    }
     out->build_ms = json_number(j, "build_ms", -1.0);
     out->kernel_ms = json_number(j, "build_kernel_ms", -1.0);
     out->peak_bytes = json_number(j, "build_peak_bytes", -1.0);

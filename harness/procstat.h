@@ -6,6 +6,8 @@
 #ifndef CELLRT_HARNESS_PROCSTAT_H
 #define CELLRT_HARNESS_PROCSTAT_H
 
+#include <cjson/cJSON.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "cell/err.h"
@@ -27,6 +29,34 @@ double proc_stretch_kernel_ms(const struct proc_mark *m);
  * -1 if the peak could not be reset or read. */
 int64_t proc_stretch_peak(const struct proc_mark *m);
 
+/* The path of this program (/proc/self/exe). */
+enum err_status proc_self_exe(char *out, size_t size, struct err *e);
+
+/* Runs argv (argv[0] a path, NULL-terminated) in a child process and parses
+ * what it prints as one JSON object into *out (the caller frees it). An
+ * error names the program and whether it could not start, failed (exit
+ * status), was killed, or printed no JSON. */
+enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e);
+
+/* A child's command line, built up argument by argument (NULL-terminated;
+ * arguments past PROC_MAX_ARGS are dropped). */
+#define PROC_MAX_ARGS 64
+#define PROC_MAX_NUMBERS 8
+struct proc_args {
+    char *argv[PROC_MAX_ARGS];
+    unsigned n, nv;
+    char num[PROC_MAX_NUMBERS][32]; /* room for the numbers in argv */
+};
+
+/* Appends one argument (kept by pointer: it must outlive the args). */
+void proc_args_add(struct proc_args *a, const char *arg);
+
+/* Appends the options that give desc's tracer options, switches and build
+ * threads to tracer on the command line (options_desc_words: those it
+ * honours), so a child builds and traces as this process would. */
+struct tracer_desc;
+void proc_args_desc(struct proc_args *a, const struct tracer_desc *desc, const char *tracer);
+
 /* A build in a fresh process, as a user's first build meets the machine:
  * rtbench itself (/proc/self/exe) renders a tiny image of scene_spec with
  * tracer, built under desc (its tracer options and build threads), and
@@ -39,7 +69,6 @@ struct cold_build {
 
 /* Runs the cold build; an error names what failed (the child's exit, its
  * output). */
-struct tracer_desc;
 enum err_status proc_cold_build(const char *scene_spec, const char *tracer,
                                 const struct tracer_desc *desc, struct cold_build *out,
                                 struct err *e);

@@ -118,13 +118,19 @@ static enum err_status cmd_render(const struct cli *c, struct err *e)
     enum err_status st = run_setup(c->scene, &c->load, c->tracer, &c->desc, &s, e);
     if (st != ERR_OK)
         return st;
-    struct run_render r;
-    st = run_render(&s, &c->render, c->spes, &r, e);
+    struct run_render r = {0};
+    for (unsigned w = 0; st == ERR_OK && w < c->warmup; w++) {
+        st = run_render(&s, &c->render, c->spes, &r, e);
+        run_render_free(&r);
+    }
+    if (st == ERR_OK)
+        st = run_render(&s, &c->render, c->spes, &r, e);
     if (st == ERR_OK && c->out)
         st = run_write_image(&r, c->out, e);
     if (st == ERR_OK) {
         if (c->json) {
             cJSON *j = run_render_json(&s, &c->render, &r);
+            cJSON_AddNumberToObject(j, "warmup_renders", c->warmup);
             if (c->out)
                 cJSON_AddStringToObject(j, "out", c->out);
             run_stamp_json(j, c);

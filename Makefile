@@ -87,7 +87,7 @@ RTBENCH  := $(BUILD)/rtbench
 # Linked into every program, before the library (cell/isa_check.c).
 ISA_OBJ  := $(BUILD)/cell/isa_check.o
 
-.PHONY: FORCE all deps test test-run headers figures figures-quick perf-check rebaseline \
+.PHONY: FORCE all deps test test-run headers figures figures-quick wide-builds perf-check rebaseline \
         asan tsan scalar wide-check fuzz \
         fuzz-build clean
 
@@ -171,8 +171,17 @@ test: headers $(RTBENCH) $(TEST_BIN)
 	done; rm -f $$log $$log.rc; \
 	if [ -n "$$failed" ]; then echo "FAILED:$$failed"; exit 1; fi; echo "all tests passed"
 
-figures: $(RTBENCH)
+# The simd part runs the wide builds beside this one ($(BUILD)/avx2,
+# $(BUILD)/avx512), so they are built first where the CPU has them.
+figures: $(RTBENCH) wide-builds
 	$(RTBENCH) figures --out results
+
+wide-builds: | deps
+	@$(MAKE) -s build/isa-probe >/dev/null
+	@for w in avx2:3 avx512:4; do isa=$${w%:*}; lvl=$${w#*:}; \
+	  if build/isa-probe $$lvl; then \
+	    $(MAKE) -s BUILD=$(BUILD)/$$isa SIMD=$$isa $(BUILD)/$$isa/rtbench || exit 1; \
+	  else echo "wide-builds: no SIMD=$$isa build: this CPU lacks x86-64-v$$lvl"; fi; done
 
 # The perf gate (.ci/run): the baseline suite now, against results/baseline/,
 # counts exact, timings reported. make rebaseline rewrites results/baseline/
@@ -184,7 +193,7 @@ perf-check: $(RTBENCH)
 rebaseline: $(RTBENCH)
 	$(RTBENCH) baseline --out results/baseline
 
-figures-quick: $(RTBENCH)
+figures-quick: $(RTBENCH) wide-builds
 	$(RTBENCH) figures --quick --out $(BUILD)/results-quick
 
 # Undefined behaviour stops the test that meets it (so it fails), and leaks

@@ -55,6 +55,7 @@ struct cli {
     const char *tiles;        /* --tiles: tile shapes rtbench tiles sweeps (default the paper's) */
     uint32_t scaling_sizes[CLI_MAX_SCALING_SIZES]; /* --scaling-sizes, increasing */
     unsigned nscaling_sizes;  /* 0: the figure's default */
+    unsigned simd_scenes;     /* --simd-scenes: bit i for figures_scenes[i]; 0: all */
     const char *worst;        /* --worst: where verify writes its worst rays */
     unsigned repeats;         /* --repeats (bench, figures) */
     unsigned warmup;          /* --warmup */

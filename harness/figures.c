@@ -28,6 +28,7 @@
 #include "harness/judge.h"
 #include "harness/options.h"
 #include "harness/paired.h"
+#include "harness/procstat.h"
 #include "harness/provenance.h"
 #include "harness/results.h"
 #include "harness/run.h"
@@ -69,6 +70,8 @@ static const struct figure figures[] = {
      figures_hardcases, 14, 220},
     {"scaling", "Scaling over scene size: build, render, bytes and the grid's cell limit",
      figures_scaling, 90, 420},
+    {"simd", "SIMD width: what 8 and 16 lanes buy single rays and packets", figures_simd, 300,
+     900},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 
@@ -376,16 +379,24 @@ void figures_point_free(struct figures_point *p)
     samples_free(&p->util);
     samples_free(&p->load);
     img_free(&p->image);
+    cJSON_Delete(p->json);
+    p->json = NULL;
 }
 
-/* Process CPU time (all threads) in milliseconds. */
+/* CPU time (all threads) in milliseconds of this process and of the
+ * children it has waited for (external points, cold builds): its own work,
+ * not other processes' load. */
 static double cpu_ms(void)
 {
-    struct rusage u;
-    if (getrusage(RUSAGE_SELF, &u) != 0)
-        return 0;
-    return (double)(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
-           (double)(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+    double ms = 0;
+    const int who[2] = {RUSAGE_SELF, RUSAGE_CHILDREN};
+    for (int k = 0; k < 2; k++) {
+        struct rusage u;
+        if (getrusage(who[k], &u) == 0)
+            ms += (double)(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+                  (double)(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+    }
+    return ms;
 }
 
 /* CPU time every process has used, in milliseconds (from /proc/stat's
@@ -406,16 +417,24 @@ static double machine_busy_ms(void)
     return hz > 0 ? (double)busy * 1e3 / (double)hz : -1.0;
 }
 
-/* One run of a point: a render, or a fresh build. */
+/* One run of a point: a render, a fresh build, or an external render. */
 struct one_run {
     struct run_render r;
     struct run_setup fresh;
+    cJSON *json;
 };
 
 static enum err_status run_point(const struct figures_ctx *f, struct figures_point *p,
                                  struct one_run *o, struct err *e)
 {
     memset(o, 0, sizeof *o);
+    if (p->argv) {
+        enum err_status st = proc_run_json(p->argv, &o->json, e);
+        const cJSON *ms = cJSON_GetObjectItemCaseSensitive(o->json, "render_ms");
+        if (st == ERR_OK && !cJSON_IsNumber(ms))
+            st = err_set(e, ERR_IO, "%s printed no render_ms", p->argv[0]);
+        return st;
+    }
     return p->build_tracer
                ? run_setup_same_scene(p->setup, p->build_tracer, p->build_desc, &o->fresh, e)
                : run_render(p->setup, &p->opts, f->spes, &o->r, e);
@@ -429,7 +448,14 @@ static enum err_status keep_round(struct figures_point *p, const struct one_run 
 {
     enum err_status st = ERR_OK;
     if (p->ms.n == 0) {
-        if (p->build_tracer) {
+        if (p->argv) {
+            const cJSON *m = cJSON_GetObjectItemCaseSensitive(o->json, "modelled_cell_ms");
+            p->modelled_cell_ms = cJSON_IsNumber(m) ? m->valuedouble : -1.0;
+            cJSON_Delete(p->json);
+            p->json = cJSON_Duplicate(o->json, 1);
+            if (!p->json)
+                st = err_set(e, ERR_NOMEM, "out of memory");
+        } else if (p->build_tracer) {
             p->build = o->fresh.build;
         } else {
             p->ctr = o->r.res.spe.sum;
@@ -447,12 +473,16 @@ static enum err_status keep_round(struct figures_point *p, const struct one_run 
 
 static double run_ms(const struct figures_point *p, const struct one_run *o)
 {
+    if (p->argv)
+        return cJSON_GetObjectItemCaseSensitive(o->json, "render_ms")->valuedouble;
     return p->build_tracer ? o->fresh.build.build_ms : o->r.render_ms;
 }
 
 static void run_free(const struct figures_point *p, struct one_run *o)
 {
-    if (p->build_tracer)
+    if (p->argv)
+        cJSON_Delete(o->json);
+    else if (p->build_tracer)
         run_teardown(&o->fresh);
     else
         run_render_free(&o->r);
@@ -688,10 +718,12 @@ enum err_status figures_time_more(struct figures_ctx *f, struct figures_point *p
  * nothing the rounds do not. */
 static bool warms_up(const struct figures_point *p, unsigned np, unsigned i)
 {
-    if (p[i].build_tracer)
+    /* An external point's warm-up brings its binary and libraries into the
+     * page cache (the process renders untimed first itself). */
+    if (p[i].build_tracer || p[i].argv)
         return true;
     for (unsigned j = 0; j < np; j++) {
-        if (j == i || p[j].build_tracer || p[j].setup->scene != p[i].setup->scene)
+        if (j == i || p[j].build_tracer || p[j].argv || p[j].setup->scene != p[i].setup->scene)
             continue;
         unsigned dj = p[j].opts.shade.max_depth, di = p[i].opts.shade.max_depth;
         if (dj > di || (dj == di && j < i))

@@ -92,6 +92,10 @@ struct figures_point {
     const struct tracer_desc *build_desc;
     bool at_once_with_next;        /* with ctx->at_once: this point and the next render at the
                                       same time, one per core (both must render with 1 worker) */
+    char *const *argv;             /* an external point (ours): each run is this command, a
+                                      render --json of some rtbench binary (NULL-terminated),
+                                      in a fresh process; its ms is the render_ms it prints.
+                                      setup and opts are not used */
     /* filled by figures_time */
     struct samples ms;             /* render (or build) ms, one a round */
     struct samples util;           /* process CPU time / wall time of each round's render:
@@ -105,6 +109,7 @@ struct figures_point {
     uint32_t ntiles;
     struct img image;              /* RGB in [0, 1], if keep_image */
     double cpu_util;               /* median of util */
+    cJSON *json;                   /* an external point: the first timed run's JSON */
 };
 
 /* Other processes' CPU, in cores, at or above which a round counts as
@@ -249,5 +254,6 @@ enum err_status figures_ablations(struct figures_ctx *f, struct err *e);
 enum err_status figures_accuracy(struct figures_ctx *f, struct err *e);
 enum err_status figures_hardcases(struct figures_ctx *f, struct err *e);
 enum err_status figures_scaling(struct figures_ctx *f, struct err *e);
+enum err_status figures_simd(struct figures_ctx *f, struct err *e);
 
 #endif

@@ -1976,3 +1976,200 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
 #undef SC_ADD
     return k;
 }
+
+/* ---- simd ---- */
+
+static const struct simd_row *simd_find(const struct simd_row *rows, unsigned n,
+                                        const char *scene, const char *tracer, unsigned depth,
+                                        unsigned lanes)
+{
+    for (unsigned i = 0; i < n; i++)
+        if (!strcmp(rows[i].scene, scene) && !strcmp(rows[i].tracer, tracer) &&
+            rows[i].depth == depth && rows[i].lanes == lanes && rows[i].ms.n)
+            return &rows[i];
+    return NULL;
+}
+
+/* A row's point, or -1 without the row. */
+static int simd_point(const struct simd_row *r) { return r ? r->point : -1; }
+
+/* The widest lanes every one of tracers has at this scene and depth (0: none beyond 4). */
+static unsigned simd_widest(const struct simd_row *rows, unsigned n, const char *scene,
+                            unsigned depth, const char *const *tracers, unsigned nt)
+{
+    static const unsigned widths[] = {16, 8};
+    for (unsigned w = 0; w < 2; w++) {
+        bool all = true;
+        for (unsigned t = 0; t < nt; t++)
+            all &= simd_find(rows, n, scene, tracers[t], depth, widths[w]) != NULL;
+        if (all)
+            return widths[w];
+    }
+    return 0;
+}
+
+/* The scenes of the rows, in their order. */
+static unsigned simd_scenes(const struct simd_row *rows, unsigned n, const char **out)
+{
+    unsigned k = 0;
+    for (unsigned i = 0; i < n; i++) {
+        bool seen = false;
+        for (unsigned j = 0; j < k; j++)
+            seen |= !strcmp(out[j], rows[i].scene);
+        if (!seen && k < 8)
+            out[k++] = rows[i].scene;
+    }
+    return k;
+}
+
+/* Claim: the packet tracer gains more from width than each single-ray
+ * tracer, at depth 0, at the widest width all of them have, every scene. */
+static void simd_packets_gain_more(const struct simd_row *rows, unsigned n,
+                                   struct report_claim *x, const char *packet,
+                                   const char *const *single, unsigned nsingle)
+{
+    const char *scenes[8];
+    unsigned ns = simd_scenes(rows, n, scenes), seen = 0;
+    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0};
+    struct test any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
+    uint64_t points = 0;
+    for (unsigned s = 0; s < ns; s++) {
+        const char *tr[4] = {packet, single[0], nsingle > 1 ? single[1] : single[0]};
+        unsigned w = simd_widest(rows, n, scenes[s], 0, tr, 3);
+        if (!w)
+            continue;
+        const struct simd_row *p = simd_find(rows, n, scenes[s], packet, 0, w);
+        say_more(x->measured, sizeof x->measured, "%s%s at %u lanes: %s %.2fx", seen ? "; " : "",
+                 scenes[s], w, packet, est_of(&p->speedup).median);
+        points |= bit(p->point) | bit(simd_point(simd_find(rows, n, scenes[s], packet, 0, 4)));
+        for (unsigned k = 0; k < nsingle; k++) {
+            const struct simd_row *q = simd_find(rows, n, scenes[s], single[k], 0, w);
+            struct estimate r = judge_ratio(&q->speedup, &p->speedup);
+            struct test t = at_least(r, 1.0);
+            all = and_test(all, t);
+            any = or_test(any, t);
+            seen++;
+            points |= bit(q->point) | bit(simd_point(simd_find(rows, n, scenes[s], single[k], 0, 4)));
+            say_more(x->measured, sizeof x->measured, ", %s %.2fx", single[k],
+                     est_of(&q->speedup).median);
+        }
+    }
+    if (!seen)
+        unmeasured(x, "no width beyond 4 lanes was measured for all of them (a wide build, or "
+                      "Embree's wider instruction sets, missing on this machine)");
+    else
+        decide(x, all, any, true, points);
+}
+
+/* Claim: depth 9 gains less from width than depth 0, for each tracer at
+ * its widest, every scene. */
+static void simd_deep_gains_less(const struct simd_row *rows, unsigned n, struct report_claim *x,
+                                 const char *const *tracers, unsigned nt)
+{
+    const char *scenes[8];
+    unsigned ns = simd_scenes(rows, n, scenes), seen = 0;
+    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0};
+    struct test any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
+    uint64_t points = 0;
+    for (unsigned s = 0; s < ns; s++)
+        for (unsigned t = 0; t < nt; t++) {
+            unsigned w0 = simd_widest(rows, n, scenes[s], 0, &tracers[t], 1);
+            unsigned w9 = simd_widest(rows, n, scenes[s], 9, &tracers[t], 1);
+            unsigned w = w0 < w9 ? w0 : w9;
+            if (!w)
+                continue;
+            const struct simd_row *a = simd_find(rows, n, scenes[s], tracers[t], 0, w),
+                                  *b = simd_find(rows, n, scenes[s], tracers[t], 9, w);
+            struct estimate r = judge_ratio(&a->speedup, &b->speedup);
+            struct test x9 = at_most(r, 1.0);
+            all = and_test(all, x9);
+            any = or_test(any, x9);
+            points |= bit(a->point) | bit(b->point) |
+                      bit(simd_point(simd_find(rows, n, scenes[s], tracers[t], 0, 4))) |
+                      bit(simd_point(simd_find(rows, n, scenes[s], tracers[t], 9, 4)));
+            say_more(x->measured, sizeof x->measured, "%s%s %s at %u: %.2fx / %.2fx",
+                     seen++ ? "; " : "", scenes[s], tracers[t], w, est_of(&b->speedup).median,
+                     est_of(&a->speedup).median);
+        }
+    if (!seen)
+        unmeasured(x, "no width beyond 4 lanes was measured at both depths");
+    else
+        decide(x, all, any, true, points);
+}
+
+/* Claim: tracer at each width is within SIMD_GRID_VS_EMBREE of Embree's
+ * single rays at the same width, at depth, every scene. */
+static void simd_equal_width(const struct simd_row *rows, unsigned n, struct report_claim *x,
+                             const char *tracer, unsigned depth)
+{
+    const char *scenes[8];
+    unsigned ns = simd_scenes(rows, n, scenes), seen = 0;
+    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0};
+    struct test any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
+    uint64_t points = 0;
+    static const unsigned widths[] = {4, 8, 16};
+    for (unsigned s = 0; s < ns; s++)
+        for (unsigned w = 0; w < 3; w++) {
+            const struct simd_row *g = simd_find(rows, n, scenes[s], tracer, depth, widths[w]),
+                                  *m = simd_find(rows, n, scenes[s], "embree", depth, widths[w]);
+            if (!g || !m)
+                continue;
+            struct estimate r = judge_ratio(&g->ms, &m->ms);
+            struct test t = at_least(r, SIMD_GRID_VS_EMBREE);
+            all = and_test(all, t);
+            any = or_test(any, t);
+            points |= bit(g->point) | bit(m->point);
+            say_more(x->measured, sizeof x->measured, "%s%s %u lanes (Embree %s): %.2f",
+                     seen++ ? "; " : "", scenes[s], widths[w], m->isa, r.median);
+        }
+    if (!seen)
+        unmeasured(x, "no width had both this tracer and Embree single rays");
+    else
+        decide(x, all, any, true, points);
+}
+
+unsigned judge_simd(const struct simd_row *rows, unsigned n, struct report_claim *c)
+{
+    unsigned k = 0;
+    static const char *const singles[2] = {"grid", "hgrid"};
+    static const char *const ours[3] = {"grid", "hgrid", "bih"};
+    static const char *const embrees[2] = {"embree", "embree16"};
+    struct report_claim *x = claim(
+        c, &k, "packets gain more from width than single rays: our BIH's 16-ray packets against "
+               "the streamed grids (depth 0)",
+        "speed-up over the 4-wide build, t(4 lanes) / t(W lanes) at the widest W all three have, a "
+        "round each: bih's over grid's and over hgrid's >= 1 in every scene: holds if all hold; "
+        "partly if some do");
+    simd_packets_gain_more(rows, n, x, "bih", singles, 2);
+    x = claim(c, &k, "packets gain more from width than single rays: Embree's 16-wide packets "
+                     "against its single rays (depth 0)",
+              "speed-up over Embree held to sse4.2, at the widest instruction set both ran, a "
+              "round each: embree16's over embree's >= 1 in every scene: holds if all hold; "
+              "partly if some do");
+    const char *one[1] = {"embree"};
+    simd_packets_gain_more(rows, n, x, "embree16", one, 1);
+    x = claim(c, &k, "secondary rays (depth 9) gain less from width than primary rays (ours)",
+              "speed-up over the 4-wide build at depth 9 over that at depth 0, a round each, at "
+              "the widest width, <= 1 for grid, hgrid and bih in every scene: holds if all hold; "
+              "partly if some do");
+    simd_deep_gains_less(rows, n, x, ours, 3);
+    x = claim(c, &k, "secondary rays (depth 9) gain less from width than primary rays (Embree)",
+              "as the claim before, for embree and embree16 over Embree held to sse4.2");
+    simd_deep_gains_less(rows, n, x, embrees, 2);
+    for (unsigned d = 0; d < 2; d++) {
+        for (unsigned t = 0; t < 2; t++) {
+            x = claim(c, &k, "",
+                      "t(embree at the same width) / t(%s) >= %.2f, a round each, at every width "
+                      "measured (ours at 4, 8, 16 lanes against Embree at sse4.2, avx2, avx512) "
+                      "in every scene: holds if all hold; partly if some do",
+                      singles[t], SIMD_GRID_VS_EMBREE);
+            snprintf(x->claim, sizeof x->claim,
+                     "at equal width, the streamed %s is within %.1f of Embree's single rays "
+                     "(depth %u)",
+                     singles[t], SIMD_GRID_VS_EMBREE, d ? 9u : 0u);
+            simd_equal_width(rows, n, x, singles[t], d ? 9 : 0);
+        }
+    }
+    return k;
+}
+

@@ -246,4 +246,25 @@ struct scaling_row {
  * decides what that size alone decides (the rest comes out unmeasured). */
 unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report_claim *c);
 
+/* ---- simd: what SIMD width buys single rays and packets (ours) ---- */
+
+struct simd_row {
+    const char *scene, *tracer;
+    unsigned scene_index, tracer_index, depth;
+    unsigned lanes;         /* ours: the build's packet width (4, 8, 16); Embree: its
+                               instruction set's (sse4.2 4, avx2 8, avx512 16) */
+    const char *isa;        /* the instruction set the render ran: the build's, or Embree's */
+    bool ours;
+    struct samples ms;      /* render ms, a round each (render_ms of a fresh process) */
+    struct samples speedup; /* t(the same tracer at 4 lanes) / t(this), a round each */
+    double modelled_ms;     /* MODELLED Cell ms: the SPU's 4-wide work, the same at every
+                               width; NaN for Embree */
+    const char *simd;       /* the binary's SIMD (its provenance) */
+    int point;
+};
+/* Embree single rays' time over the streamed grid's at the same width, at least. */
+#define SIMD_GRID_VS_EMBREE 0.5
+/* rows: scene x depth x tracer x lanes, any order; depths 0 and 9. */
+unsigned judge_simd(const struct simd_row *rows, unsigned n, struct report_claim *c);
+
 #endif

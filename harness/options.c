@@ -12,6 +12,7 @@
 #include "cell/counters.h"
 #include "cell/spe.h"
 #include "harness/embree_scene.h"
+#include "harness/figures.h"
 #include "harness/registry.h"
 #include "scenes/scene.h"
 #include "tracers/bih_packet/bih.h"
@@ -186,6 +187,28 @@ static enum err_status parse_sizes(const char *v, struct cli *c, struct err *e)
     }
 }
 
+/* --simd-scenes: names of the figures' scenes, comma-separated. */
+static enum err_status parse_simd_scenes(const char *v, struct cli *c, struct err *e)
+{
+    c->simd_scenes = 0;
+    for (const char *p = v;;) {
+        size_t n = strcspn(p, ",");
+        unsigned k = 0;
+        while (k < FIGURES_NSCENES &&
+               (strlen(figures_scenes[k]) != n || strncmp(p, figures_scenes[k], n) != 0))
+            k++;
+        if (k == FIGURES_NSCENES)
+            return err_set(e, ERR_USAGE,
+                           "--simd-scenes: '%.*s' is not one of the figures' scenes (spherebox, "
+                           "eye, forest)",
+                           (int)n, p);
+        c->simd_scenes |= 1u << k;
+        if (!p[n])
+            return ERR_OK;
+        p += n + 1;
+    }
+}
+
 static enum err_status apply_custom(struct cli *c, enum opt_id id, const char *v, struct err *e)
 {
     struct render_opts *r = &c->render;
@@ -248,6 +271,7 @@ static enum err_status apply_custom(struct cli *c, enum opt_id id, const char *v
             return err_set(e, ERR_USAGE, "--pairs: unknown mode '%s' (at-once, back-to-back)", v);
         return ERR_OK;
     case OPT_SCALING_SIZES: return parse_sizes(v, c, e);
+    case OPT_SIMD_SCENES: return parse_simd_scenes(v, c, e);
     case OPT_IMPORT_TIMEOUT:
         if (parse_double(opts[id].name, v, 0.1, 86400.0, &x, e) != ERR_OK)
             return e->status;

@@ -113,6 +113,8 @@
     X(SCALING_SIZES, "scaling-sizes", "LIST", CMD_FIGURES, CUSTOM, scaling_sizes, 0, 0, 0, 0,     \
       "scaling: the triangle counts to measure, e.g. 50000,200000 (default 50000 to 3200000, "  \
       "4x apart; --quick: to 800000)")                                                           \
+    X(SIMD_SCENES, "simd-scenes", "LIST", CMD_FIGURES, CUSTOM, simd_scenes, 0, 0, 0, 0,         \
+      "simd: the scenes to measure, e.g. spherebox,forest (default: all three)")                 \
     X(TILES, "tiles", "LIST", CMD_TILES, TEXT, tiles, 0, 0, 0, 0,                                 \
       "tile shapes to sweep, e.g. 8x8,32x32,640x2 (default: the paper's Fig. 3 set)")            \
     X(VS, "vs", "NAME", CMD_BENCH, CUSTOM, vs, 0, 0, 0, 0,                                        \

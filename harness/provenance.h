@@ -9,7 +9,7 @@ struct provenance {
     const char *commit;   /* git describe --always --dirty at build time */
     const char *compiler; /* compiler name and version */
     const char *flags;    /* C compiler flags of this build */
-    const char *simd;     /* "sse4.1", "sse2" or "scalar" */
+    const char *simd;     /* "sse4.1", "sse2" or "scalar"; wide builds add their packets' */
     char cpu[128];        /* model name from /proc/cpuinfo */
     unsigned cores;       /* online cores */
     char date[32];        /* UTC, ISO 8601 */

@@ -399,3 +399,105 @@ Test(figures, quick_scaling_writes_a_row_per_scene_size_and_tracer, .timeout = 2
     cr_assert_eq(rc, 2, "not a number: exit 2 (%s)", err);
     cr_assert(strstr(err, "'5k'"), "the message names the value: %s", err);
 }
+
+/* The simd part on one scene, from a copy of rtbench whose "avx2 build"
+ * beside it is a script that claims another commit: the part must refuse
+ * it, say why in the JSON and the report, and still measure the 4-lane
+ * builds and every instruction set Embree runs here, each point a render
+ * in a fresh process, a speed-up over 4 lanes per round. A bad
+ * --simd-scenes is a usage error that names it. */
+Test(figures, quick_simd_measures_what_it_has_and_refuses_a_stale_wide_build, .timeout = 240)
+{
+    char dir[] = "/tmp/rtbench-simd-XXXXXX";
+    cr_assert_not_null(mkdtemp(dir));
+    const char *self = getenv("RTBENCH") ? getenv("RTBENCH") : "build/rtbench";
+    char self_copy[1024];
+    snprintf(self_copy, sizeof self_copy, "%s", self);
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd,
+             "mkdir -p '%s/bin/avx2' && cp '%s' '%s/bin/rtbench' && "
+             "printf '#!/bin/sh\\necho \"{\\\\\"provenance\\\\\": {\\\\\"commit\\\\\": "
+             "\\\\\"0000000\\\\\"}}\"\\n' > '%s/bin/avx2/rtbench' && chmod +x '%s/bin/avx2/rtbench'",
+             dir, self, dir, dir, dir);
+    cr_assert_eq(system(cmd), 0, "%s", cmd);
+    char bin[1100];
+    snprintf(bin, sizeof bin, "%s/bin/rtbench", dir);
+    setenv("RTBENCH", bin, 1);
+    static char out[1 << 16], err[1 << 16];
+    char args[512];
+    snprintf(args, sizeof args,
+             "figures --quick --only simd --simd-scenes spherebox --repeats 2 --max-rounds 2 "
+             "--warmup 0 --width 32 --height 32 --workers 2 --out %s/out",
+             dir);
+    int rc = rtbench_run(args, out, sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 0, "rtbench %s: exit %d (stderr: %s)", args, rc, err);
+    char sub[1100];
+    snprintf(sub, sizeof sub, "%s/out", dir);
+    char *text = slurp(sub, "simd.json", NULL);
+    cJSON *j = cJSON_Parse(text);
+    cr_assert_not_null(j, "simd.json parses");
+    const cJSON *builds = cJSON_GetObjectItem(j, "builds");
+    cr_assert_eq(cJSON_GetArraySize(builds), 3, "4, 8 and 16 lanes");
+    const cJSON *b8 = cJSON_GetArrayItem(builds, 1);
+    const cJSON *why = cJSON_GetObjectItem(b8, "missing");
+    cr_assert(cJSON_IsString(why), "the stale avx2 build is not used");
+    if (strstr(why->valuestring, "lacks") == NULL)
+        cr_assert(strstr(why->valuestring, "0000000") && strstr(why->valuestring, "rebuild"),
+                  "it says the avx2 build is from another commit: %s", why->valuestring);
+    bool embree_at[3];
+    for (unsigned w = 0; w < 3; w++)
+        embree_at[w] = cJSON_IsTrue(cJSON_GetObjectItem(cJSON_GetArrayItem(builds, w),
+                                                        "embree_runs_it"));
+    cr_assert(embree_at[0], "Embree runs sse4.2 on any x86-64-v2 CPU");
+    const cJSON *rows = cJSON_GetObjectItem(j, "rows");
+    unsigned ours4 = 0, embree = 0;
+    for (const cJSON *r = rows->child; r; r = r->next) {
+        const char *tracer = cJSON_GetObjectItem(r, "tracer")->valuestring;
+        unsigned lanes = (unsigned)cJSON_GetObjectItem(r, "lanes")->valuedouble;
+        bool ours = cJSON_IsTrue(cJSON_GetObjectItem(r, "ours"));
+        cr_assert_str_eq(cJSON_GetObjectItem(r, "scene")->valuestring, "spherebox");
+        cr_assert(!(ours && lanes == 8), "%s: no row from the refused avx2 build", tracer);
+        const cJSON *ms = cJSON_GetObjectItem(r, "render_ms");
+        cr_assert_gt(cJSON_GetObjectItem(ms, "median")->valuedouble, 0, "%s renders", tracer);
+        cr_assert_eq(cJSON_GetArraySize(cJSON_GetObjectItem(ms, "samples")), 2, "a round each");
+        const cJSON *sp = cJSON_GetObjectItem(r, "speedup_over_4_lanes");
+        if (lanes == 4)
+            cr_assert_eq(cJSON_GetObjectItem(sp, "median")->valuedouble, 1.0,
+                         "%s: 4 lanes over itself", tracer);
+        else
+            cr_assert_gt(cJSON_GetObjectItem(sp, "median")->valuedouble, 0);
+        if (ours) {
+            ours4 += lanes == 4;
+            cr_assert_gt(cJSON_GetObjectItem(r, "modelled_cell_ms")->valuedouble, 0,
+                         "%s: MODELLED from the child's JSON", tracer);
+        } else {
+            embree++;
+            cr_assert(embree_at[lanes == 4 ? 0 : lanes == 8 ? 1 : 2], "Embree at what it runs");
+            cr_assert_str_eq(cJSON_GetObjectItem(r, "isa")->valuestring,
+                             lanes == 4 ? "sse4.2" : lanes == 8 ? "avx2" : "avx512");
+        }
+    }
+    cr_assert_eq(ours4, 3 * 2, "grid, hgrid, bih at 4 lanes, depths 0 and 9");
+    cr_assert_eq(embree, 2u * 2u * (embree_at[0] + embree_at[1] + embree_at[2]));
+    cJSON_Delete(j);
+    free(text);
+    char *report = slurp(sub, "REPORT.md", NULL);
+    const char *sec = strstr(report, "<a id=\"simd\"></a>");
+    cr_assert_not_null(sec, "the report has the simd section");
+    cr_assert(strstr(sec, "Not measured: our 8-lane build"), "it says what it did not measure");
+    cr_assert(strstr(sec, "packets gain more from width") && strstr(sec, "gain less from width") &&
+                  strstr(sec, "at equal width"),
+              "the issue's three claims");
+    free(report);
+    size_t n = 0;
+    char *png = slurp(sub, "simd.png", &n);
+    cr_assert(n > 1000 && memcmp(png, "\x89PNG\r\n\x1a\n", 8) == 0, "a PNG");
+    free(png);
+    setenv("RTBENCH", self_copy, 1);
+    remove_tree(dir);
+
+    rc = rtbench_run("figures --only simd --simd-scenes spherebox,moon --out /tmp/x", out,
+                     sizeof out, err, sizeof err);
+    cr_assert_eq(rc, 2, "an unknown scene: exit 2 (%s)", err);
+    cr_assert(strstr(err, "--simd-scenes") && strstr(err, "'moon'"), "%s", err);
+}

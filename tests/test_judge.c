@@ -2662,3 +2662,126 @@ Test(judge_scaling, one_size_one_thread_or_no_limit_leaves_claims_unmeasured)
     for (unsigned i = 0; i < nc; i++)
         VERDICT(&c[i], REPORT_UNMEASURED);
 }
+
+/* ---- simd ---- */
+
+/* A simd table where every claim holds: 3 scenes x 2 depths x 5 tracers x
+ * 3 widths. At depth 0 the BIH's packets gain 1.6x at 16 lanes, the grids
+ * 1.15x; Embree's packets 1.5x, its single rays 1.2x; at depth 9 every
+ * tracer gains half as much; the grids take 10 ms where Embree takes 6 at
+ * the same width (0.6 >= 0.5). Speed-ups are exact per round, as
+ * noisy() rows measured in the same rounds give them. */
+static const char *const sd_scenes[3] = {"spherebox", "eye", "forest"};
+static const unsigned sd_lanes[3] = {4, 8, 16};
+static const char *const sd_isas[3] = {"sse4.2", "avx2", "avx512"};
+
+static unsigned sd_table(struct simd_row *rows)
+{
+    static const double gain0[5][3] = {{1, 1.1, 1.15}, {1, 1.1, 1.15}, {1, 1.4, 1.6},
+                                       {1, 1.1, 1.2}, {1, 1.3, 1.5}};
+    static const double base[5] = {10, 10, 12, 6, 5};
+    unsigned n = 0;
+    for (unsigned s = 0; s < 3; s++)
+        for (unsigned d = 0; d < 2; d++)
+            for (unsigned t = 0; t < 5; t++)
+                for (unsigned w = 0; w < 3; w++) {
+                    double g = d ? 1 + (gain0[t][w] - 1) / 2 : gain0[t][w];
+                    rows[n] = (struct simd_row){
+                        .scene = sd_scenes[s], .tracer = sc_tracers[t], .scene_index = s,
+                        .tracer_index = t, .depth = d ? 9 : 0, .lanes = sd_lanes[w],
+                        .isa = sd_isas[w], .ours = t < 3, .ms = noisy(base[t] / g),
+                        .speedup = consts(g), .modelled_ms = t < 3 ? 20.0 : (double)NAN,
+                        .simd = "", .point = -1};
+                    n++;
+                }
+    return n;
+}
+
+static struct simd_row *sd_row(struct simd_row *rows, unsigned n, const char *scene,
+                               const char *tracer, unsigned depth, unsigned lanes)
+{
+    for (unsigned i = 0; i < n; i++)
+        if (!strcmp(rows[i].scene, scene) && !strcmp(rows[i].tracer, tracer) &&
+            rows[i].depth == depth && rows[i].lanes == lanes)
+            return &rows[i];
+    cr_assert_fail("no row %s %s %u %u", scene, tracer, depth, lanes);
+    return NULL;
+}
+
+/* Sets a row's speed-up and its time from the 4-lane row's. */
+static void sd_gain(struct simd_row *rows, unsigned n, const char *scene, const char *tracer,
+                    unsigned depth, unsigned lanes, double g)
+{
+    struct simd_row *r = sd_row(rows, n, scene, tracer, depth, lanes);
+    const struct simd_row *four = sd_row(rows, n, scene, tracer, depth, 4);
+    r->speedup = consts(g);
+    r->ms = noisy(four->ms.v[0] / g);
+}
+
+static const char *const sd_words[8] = {
+    "our BIH's 16-ray packets", "Embree's 16-wide packets", "primary rays (ours)",
+    "primary rays (Embree)",    "streamed grid is within",  "streamed hgrid is within",
+    "streamed grid is within",  "streamed hgrid is within"};
+
+Test(judge_simd, packets_gaining_more_and_secondary_rays_less_hold)
+{
+    pool_reset();
+    struct simd_row rows[90];
+    unsigned n = sd_table(rows);
+    struct report_claim c[ROOM];
+    unsigned nc = judge_simd(rows, n, c);
+    cr_assert_eq(nc, 8);
+    for (unsigned i = 0; i < 8; i++)
+        DECIDED(pick(c, nc, i, sd_words[i]), REPORT_HOLDS);
+    cr_assert(strstr(c[4].claim, "depth 0") && strstr(c[6].claim, "depth 9"), "%s / %s",
+              c[4].claim, c[6].claim);
+    cr_assert(strstr(c[0].measured, "at 16 lanes"), "read at the widest: %s", c[0].measured);
+}
+
+Test(judge_simd, a_scene_where_packets_gain_less_or_the_grid_falls_behind_holds_partly)
+{
+    pool_reset();
+    struct simd_row rows[90];
+    unsigned n = sd_table(rows);
+    /* forest: the BIH gains 1.05x at 16 lanes, less than the grids' 1.15x */
+    sd_gain(rows, n, "forest", "bih", 0, 16, 1.05);
+    /* eye: the grid gains more at depth 9 than at depth 0 */
+    sd_gain(rows, n, "eye", "grid", 9, 16, 1.4);
+    /* forest: the grid takes 4x Embree's time at every width, depth 0 */
+    for (unsigned w = 0; w < 3; w++) {
+        struct simd_row *g = sd_row(rows, n, "forest", "grid", 0, sd_lanes[w]);
+        const struct simd_row *m = sd_row(rows, n, "forest", "embree", 0, sd_lanes[w]);
+        g->ms = noisy(4 * m->ms.v[0]);
+    }
+    struct report_claim c[ROOM];
+    unsigned nc = judge_simd(rows, n, c);
+    DECIDED(pick(c, nc, 0, sd_words[0]), REPORT_PARTLY);
+    DECIDED(pick(c, nc, 1, sd_words[1]), REPORT_HOLDS);
+    DECIDED(pick(c, nc, 2, sd_words[2]), REPORT_PARTLY);
+    DECIDED(pick(c, nc, 4, sd_words[4]), REPORT_PARTLY);
+    cr_assert(strstr(c[4].measured, "forest 4 lanes (Embree sse4.2): 0.25"), "%s",
+              c[4].measured);
+    DECIDED(pick(c, nc, 6, sd_words[6]), REPORT_HOLDS);
+}
+
+Test(judge_simd, without_wide_builds_our_width_claims_are_unmeasured)
+{
+    pool_reset();
+    struct simd_row rows[90];
+    unsigned n = sd_table(rows), m = 0;
+    /* A machine without AVX2: ours at 4 lanes only; Embree at all three. */
+    struct simd_row kept[90];
+    for (unsigned i = 0; i < n; i++)
+        if (!rows[i].ours || rows[i].lanes == 4)
+            kept[m++] = rows[i];
+    struct report_claim c[ROOM];
+    unsigned nc = judge_simd(kept, m, c);
+    VERDICT(pick(c, nc, 0, sd_words[0]), REPORT_UNMEASURED);
+    cr_assert(strstr(c[0].measured, "wide build"), "%s", c[0].measured);
+    VERDICT(pick(c, nc, 2, sd_words[2]), REPORT_UNMEASURED);
+    DECIDED(pick(c, nc, 1, sd_words[1]), REPORT_HOLDS);
+    DECIDED(pick(c, nc, 3, sd_words[3]), REPORT_HOLDS);
+    /* Equal width still compares the 4-lane builds with Embree at sse4.2. */
+    DECIDED(pick(c, nc, 4, sd_words[4]), REPORT_HOLDS);
+    cr_assert(!strstr(c[4].measured, "8 lanes"), "%s", c[4].measured);
+}

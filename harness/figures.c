@@ -25,6 +25,7 @@
 #include "cell/spe.h"
 #include "harness/cli.h"
 #include "harness/commands.h"
+#include "harness/embree_scene.h"
 #include "harness/judge.h"
 #include "harness/options.h"
 #include "harness/paired.h"
@@ -1082,6 +1083,10 @@ static void report_header(const struct figures_ctx *f, double total_s, struct fi
     figures_cat(t, "| machine | %s, %u cores online |\n", p.cpu, p.cores);
     figures_cat(t, "| compiler | %s |\n| flags | `%s` |\n| SIMD | %s |\n", p.compiler, p.flags,
                 p.simd);
+    figures_cat(t,
+                "| Embree | %s, at its widest instruction set here (%s; single rays and "
+                "16-wide packets), unless a section says it held Embree to another |\n",
+                embree_version(), embree_isa_chosen(NULL));
     figures_cat(t, "| commit | %s |\n| date | %s (last `rtbench figures` run) |\n", p.commit,
                 p.date);
     figures_cat(t, "| DMA mode | %s |\n", spe_dma_mode_name(f->cli->render.spe.dma));

@@ -331,8 +331,9 @@ static enum err_status sd_plot(struct figures_ctx *f, const struct sd_state *s,
 static void sd_table(struct report_section *r, const struct simd_row *rows, unsigned n)
 {
     fprintf(r->f, "| scene | depth | tracer | lanes | instruction set | render ms | speed-up over "
-                  "4 lanes [interval] | t(embree at this width) / t | MODELLED Cell ms |\n"
-                  "|---|---|---|---|---|---|---|---|---|\n");
+                  "4 lanes [interval] | t(embree at this width) / t | t(embree at its widest) "
+                  "/ t | MODELLED Cell ms |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|\n");
     for (unsigned i = 0; i < n; i++) {
         const struct simd_row *w = &rows[i];
         if (w->point < 0)
@@ -340,17 +341,24 @@ static void sd_table(struct report_section *r, const struct simd_row *rows, unsi
         struct estimate x = paired_estimate(w->speedup.v, w->speedup.n);
         fprintf(r->f, "| %s | %u | %s | %u | %s | %.1f | %.2f [%.2f, %.2f] | ", w->scene, w->depth,
                 w->tracer, w->lanes, w->isa, figures_median(&w->ms), x.median, x.lo, x.hi);
-        const struct simd_row *m = NULL;
+        /* Embree single rays at this width, and at the widest it ran. */
+        const struct simd_row *m = NULL, *widest = NULL;
         for (unsigned j = 0; j < n && w->ours; j++)
             if (rows[j].scene_index == w->scene_index && rows[j].depth == w->depth &&
-                !strcmp(rows[j].tracer, "embree") && rows[j].lanes == w->lanes &&
-                rows[j].point >= 0)
-                m = &rows[j];
-        if (m) {
-            struct estimate q = judge_ratio(&w->ms, &m->ms);
-            fprintf(r->f, "%.2f [%.2f, %.2f] | ", q.median, q.lo, q.hi);
-        } else {
-            fprintf(r->f, "- | ");
+                !strcmp(rows[j].tracer, "embree") && rows[j].point >= 0) {
+                if (rows[j].lanes == w->lanes)
+                    m = &rows[j];
+                if (!widest || rows[j].lanes > widest->lanes)
+                    widest = &rows[j];
+            }
+        const struct simd_row *vs[2] = {m, widest};
+        for (unsigned v = 0; v < 2; v++) {
+            if (vs[v]) {
+                struct estimate q = judge_ratio(&w->ms, &vs[v]->ms);
+                fprintf(r->f, "%.2f [%.2f, %.2f] | ", q.median, q.lo, q.hi);
+            } else {
+                fprintf(r->f, "- | ");
+            }
         }
         if (w->ours)
             fprintf(r->f, "%.1f |\n", w->modelled_ms);

@@ -126,9 +126,12 @@ $(BUILD)/tests/%: $(BUILD)/tests/%.o $(TEST_AUX_OBJ) $(ISA_OBJ) $(BUILD)/libcell
 
 # The commit baked into results' provenance; rewritten only when it changes,
 # so a build does not relink for nothing.
+# The commit, and for a tree with changes a checksum of them, so that two
+# builds of different uncommitted states never carry the same name.
 $(BUILD)/commit.h: FORCE
 	@mkdir -p $(BUILD)
 	@c=$$(git describe --always --dirty 2>/dev/null || echo unknown); \
+	  case $$c in *-dirty) c=$$c-$$(git diff HEAD | cksum | cut -c1-8);; esac; \
 	  echo "#define CELLRT_COMMIT \"$$c\"" > $@.tmp; \
 	  cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@
 $(BUILD)/harness/provenance.o: $(BUILD)/commit.h

@@ -3,9 +3,9 @@
  * build with AVX-512 (make SIMD=avx512). One 512-bit register holds the
  * BIH's whole 4x4 packet.
  *
- *   __AVX512F__ and not CELLRT_SIMD_SCALAR   cell/simd16_avx512.h ("avx512")
- *   otherwise                                cell/simd16_scalar.h ("scalar"):
- *                                            two 8-wide halves, the twin
+ *   AVX-512 F and DQ, not CELLRT_SIMD_SCALAR   cell/simd16_avx512.h ("avx512")
+ *   otherwise                                  cell/simd16_scalar.h ("scalar"):
+ *                                              two 8-wide halves, the twin
  *
  * CELLRT_SIMD16_IMPL names the one in use. The semantics are cell/simd8.h's,
  * lane for lane (SSE's min/max rule, ordered compares false on NaN and neq
@@ -14,7 +14,8 @@
  * results for every input (NaN payloads excepted), which tests/test_simd16.c
  * checks.
  *
- * Types (64-byte aligned; members private):
+ * Types (members private; load and store need 64-byte aligned memory in
+ * both implementations, the AVX-512 types are 64-byte aligned):
  *   v16f  16 x float   v16i  16 x int32   v16b  16 x lane mask
  * Lane 0 is the lowest address and bit 0 of v16b_movemask.
  *
@@ -41,7 +42,7 @@
 
 #include "cell/simd8.h"
 
-#if defined(__AVX512F__) && !defined(CELLRT_SIMD_SCALAR)
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && !defined(CELLRT_SIMD_SCALAR)
 #include "cell/simd16_avx512.h"
 #else
 #include "cell/simd16_scalar.h"

@@ -2,22 +2,24 @@
  * vwf, vwi, vwb and their operations, and gets the widest vector the build
  * has instructions for:
  *
- *   SIMD=avx512 (__AVX512F__)   v16f, v16i, v16b (cell/simd16.h)   VW_LANES 16
+ *   SIMD=avx512 (AVX-512 F, DQ) v16f, v16i, v16b (cell/simd16.h)   VW_LANES 16
  *   SIMD=avx2 (__AVX2__)        v8f, v8i, v8b (cell/simd8.h)       VW_LANES 8
  *   otherwise                   v4f, v4i, v4b (cell/simd.h)        VW_LANES 4
  *
- * The semantics are the same at both widths, lane for lane (cell/simd.h,
- * cell/simd8.h), so a tracer written over vw gives bitwise the same results
- * at any width. A build forced to the scalar twins (CELLRT_SIMD_SCALAR)
+ * The semantics are the same at every width, lane for lane (cell/simd.h,
+ * cell/simd8.h, cell/simd16.h), so a tracer written over vw gives bitwise
+ * the same results at any width. The width follows what the compiler may
+ * use, so make NATIVE=1 or ARCH= widen it too (provenance_packet_lanes()
+ * tells). A build forced to the scalar twins (CELLRT_SIMD_SCALAR)
  * stays at 4: the wide twins are loops per lane and would only be slower.
  * VW_IMPL names the width for provenance. Only the operations a tracer uses
- * are named here; add one beside its 4- and 8-wide definitions. */
+ * are named here; add one beside its 4-, 8- and 16-wide definitions. */
 #ifndef CELLRT_SIMDW_H
 #define CELLRT_SIMDW_H
 
 #include "cell/simd.h"
 
-#if defined(__AVX512F__) && !defined(CELLRT_SIMD_SCALAR)
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && !defined(CELLRT_SIMD_SCALAR)
 #include "cell/simd16.h"
 #define VW_LANES 16
 #define VW_(name) v16##name

@@ -17,10 +17,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cell/isa_check.h"
 #include "harness/cli.h"
 #include "harness/commands.h"
 #include "harness/embree_scene.h"
+#include "harness/provenance.h"
 #include "harness/run.h"
 #include "harness/stats.h"
 #include "scenes/scene.h"
@@ -85,20 +85,21 @@ static cJSON *side_json(const struct side *sd)
 
 static double ratio(double opponent, double tracer) { return tracer > 0 ? opponent / tracer : 0; }
 
-/* The side to run i-th in round r: the order turns with the round (A B M,
- * B M A, M A B; A B, B A), so drift falls on all sides alike. */
+/* The side to run i-th in round r: every order of the sides in turn (A B M,
+ * B M A, M A B, M B A, A M B, B A M; A B, B A), so over whole cycles each
+ * side runs first, middle and last equally often and drift falls on all
+ * sides alike. */
 static struct side *side_at(struct side *const *sides, unsigned n, unsigned r, unsigned i)
 {
-    return sides[(r + i) % n];
+    static const unsigned three[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1},
+                                         {2, 1, 0}, {0, 2, 1}, {1, 0, 2}};
+    return n == 3 ? sides[three[r % 6][i]] : sides[(r + i) % n];
 }
 
-/* The instruction set of Embree's kernels that matches this build's own:
- * sse4.2 for the default x86-64-v2 build, avx2 and avx512 for the wide
- * builds (cell/isa_check.h). */
-static const char *own_isa(void)
-{
-    return cellrt_isa_level >= 4 ? "avx512" : cellrt_isa_level == 3 ? "avx2" : "sse4.2";
-}
+/* The instruction set of Embree's kernels that matches this build's own
+ * (harness/provenance.h: sse4.2 for the default 4-lane build, avx2 and
+ * avx512 for the 8- and 16-lane builds, sse2 for the scalar twins). */
+static const char *own_isa(void) { return provenance_embree_isa(0); }
 
 enum err_status cmd_bench(const struct cli *c, struct err *e)
 {
@@ -111,7 +112,11 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
     struct side a = {.name = c->tracer, .desc = &c->desc}, b = {.name = c->vs, .desc = &c->desc},
                 m = {.name = c->vs, .desc = &matched};
     struct side *sides[3] = {&a, &b, &m};
-    unsigned nsides = c->desc.embree_max_isa ? 2 : 3;
+    /* Where Embree's widest is the tracer's own set, the matched side would
+     * only repeat b: b's numbers then stand for both. */
+    bool matched_is_widest =
+        !strcmp(embree_isa_chosen(NULL), embree_isa_chosen(matched.embree_max_isa));
+    unsigned nsides = c->desc.embree_max_isa || matched_is_widest ? 2 : 3;
     double *times = calloc(9 * (size_t)repeats, sizeof *times);
     if (!times)
         return err_set(e, ERR_NOMEM, "out of memory");
@@ -211,15 +216,17 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
             cJSON_AddNumberToObject(j, "tti_ratio", ratio(tti_b, tti_a));
             cJSON_AddItemToObject(j, "tracer_detail", side_json(&a));
             cJSON_AddItemToObject(j, "vs_detail", side_json(&b));
-            if (nsides == 3) {
-                cJSON *mj = side_json(&m);
+            if (!c->desc.embree_max_isa) {
+                const struct side *ms = nsides == 3 ? &m : &b;
+                cJSON *mj = side_json(ms);
                 cJSON_AddStringToObject(mj, "max_isa", matched.embree_max_isa);
                 cJSON_AddStringToObject(mj, "isa", m_isa);
-                cJSON_AddNumberToObject(mj, "ratio", ratio(m.render.median, a.render.median));
+                cJSON_AddBoolToObject(mj, "same_as_widest", nsides == 2);
+                cJSON_AddNumberToObject(mj, "ratio", ratio(ms->render.median, a.render.median));
                 cJSON_AddNumberToObject(mj, "trace_ratio",
-                                        ratio(m.trace.median, a.trace.median));
+                                        ratio(ms->trace.median, a.trace.median));
                 cJSON_AddNumberToObject(mj, "build_ratio",
-                                        ratio(m.build.median, a.build.median));
+                                        ratio(ms->build.median, a.build.median));
                 cJSON_AddItemToObject(j, "vs_matched", mj);
             } else {
                 cJSON_AddNullToObject(j, "vs_matched");
@@ -258,10 +265,16 @@ enum err_status cmd_bench(const struct cli *c, struct err *e)
                     printf("   (%u recorded rays)", n);
                 printf("\n");
             }
+            if (!c->desc.embree_max_isa && nsides == 2)
+                printf("  (Embree's widest here is the tracer's own set, %s)\n", m_isa);
             printf("  spread (min-max): render %.1f-%.1f / %.1f-%.1f ms, trace %.1f-%.1f / "
-                   "%.1f-%.1f ms\n",
+                   "%.1f-%.1f ms",
                    a.render.min, a.render.max, b.render.min, b.render.max, a.trace.min,
                    a.trace.max, b.trace.min, b.trace.max);
+            if (nsides == 3)
+                printf("; %s at %s: render %.1f-%.1f ms, trace %.1f-%.1f ms", m.name, m_isa,
+                       m.render.min, m.render.max, m.trace.min, m.trace.max);
+            printf("\n");
         }
     }
     free(batch);

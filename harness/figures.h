@@ -99,7 +99,9 @@ struct figures_point {
     /* filled by figures_time */
     struct samples ms;             /* render (or build) ms, one a round */
     struct samples util;           /* process CPU time / wall time of each round's render:
-                                      about the workers' count when each got a core */
+                                      about the workers' count when each got a core (an
+                                      external point: the child's whole run, start-up and
+                                      build included) */
     struct samples load;           /* CPU other processes used during each round's render, in
                                       cores (from /proc/stat, this process's own taken out) */
     struct stats render;           /* of ms */

@@ -30,13 +30,18 @@
 #define SD_NDEPTHS 2
 static const unsigned sd_depths[SD_NDEPTHS] = {0, 9};
 #define SD_NWIDTHS 3
-/* Per width: lanes, the x86-64 level of its build, the build's folder
- * beside this binary ("": this binary), Embree's instruction set. */
+/* Per width: lanes, the x86-64 level of its build and its name, the
+ * build's folder beside this binary ("": this binary). Embree runs the
+ * matching set, provenance_embree_isa(lanes). */
 static const struct {
     unsigned lanes;
     int level;
-    const char *folder, *embree_isa;
-} sd_widths[SD_NWIDTHS] = {{4, 2, "", "sse4.2"}, {8, 3, "avx2", "avx2"}, {16, 4, "avx512", "avx512"}};
+    const char *march, *folder;
+} sd_widths[SD_NWIDTHS] = {
+    {4, 2, "x86-64-v2", ""}, {8, 3, "x86-64-v3", "avx2"}, {16, 4, "x86-64-v4", "avx512"}};
+
+/* Tracer t of figures_tracers is one of ours (grid, hgrid, bih), not Embree. */
+static bool sd_ours(unsigned t) { return t < 3; }
 /* Points per scene: 2 depths x (3 of ours + 2 Embree) x 3 widths. */
 #define SD_POINTS (SD_NDEPTHS * FIGURES_NTRACERS * SD_NWIDTHS)
 
@@ -89,14 +94,17 @@ static bool sd_same_commit(const char *exe, char *why, size_t size)
     struct provenance mine;
     provenance_get(&mine);
     const char *theirs = NULL;
-    if (proc_run_json(argv, &j, &e) == ERR_OK) {
+    bool ran = proc_run_json(argv, &j, &e) == ERR_OK;
+    if (ran) {
         const cJSON *c = cJSON_GetObjectItemCaseSensitive(
             cJSON_GetObjectItemCaseSensitive(j, "provenance"), "commit");
         theirs = cJSON_IsString(c) ? c->valuestring : NULL;
     }
     bool same = theirs && !strcmp(theirs, mine.commit);
-    if (!theirs)
+    if (!ran)
         snprintf(why, size, "%s did not run (%s)", exe, e.msg);
+    else if (!theirs)
+        snprintf(why, size, "%s reports no commit", exe);
     else if (!same)
         snprintf(why, size, "%s was built from commit %s, this rtbench from %s: rebuild it", exe,
                  theirs, mine.commit);
@@ -114,25 +122,32 @@ static enum err_status sd_find_builds(struct sd_builds *b, struct err *e)
     char *slash = strrchr(self, '/');
     size_t dir_len = slash ? (size_t)(slash - self) : 0;
     for (unsigned w = 0; w < SD_NWIDTHS; w++) {
-        b->embree[w] = !strcmp(embree_isa_chosen(sd_widths[w].embree_isa), sd_widths[w].embree_isa);
+        const char *isa = provenance_embree_isa(sd_widths[w].lanes);
+        b->embree[w] = !strcmp(embree_isa_chosen(isa), isa);
         if (w == 0) {
-            if (cellrt_isa_level != 2)
-                b->missing[w] = "this rtbench is a wide build: run figures from the default "
-                                "build";
+            /* The packet width the compiler was allowed, not the Makefile's
+             * level: make NATIVE=1 or ARCH= can widen a "default" build. */
+            if (provenance_packet_lanes() != 4 || provenance_scalar())
+                snprintf(b->why[w], sizeof b->why[w],
+                         "this rtbench runs %u-lane%s packets, not the default build's 4: run "
+                         "figures from the default build",
+                         provenance_packet_lanes(), provenance_scalar() ? " scalar" : "");
             else
                 snprintf(b->exe[w], sizeof b->exe[w], "%s", self);
+            b->missing[w] = b->exe[w][0] ? NULL : b->why[w];
             continue;
         }
         if (!cellrt_isa_supported(sd_widths[w].level)) {
-            b->missing[w] = sd_widths[w].level == 4 ? "this CPU lacks AVX-512 (x86-64-v4)"
-                                                    : "this CPU lacks AVX2 (x86-64-v3)";
+            snprintf(b->why[w], sizeof b->why[w], "this CPU lacks %s", sd_widths[w].march);
+            b->missing[w] = b->why[w];
             continue;
         }
         int n = snprintf(b->exe[w], sizeof b->exe[w], "%.*s/%s/rtbench", (int)dir_len, self,
                          sd_widths[w].folder);
         if (n < 0 || (size_t)n >= sizeof b->exe[w] || access(b->exe[w], X_OK) != 0) {
-            b->missing[w] = sd_widths[w].level == 4 ? "no make SIMD=avx512 build beside this one"
-                                                    : "no make SIMD=avx2 build beside this one";
+            snprintf(b->why[w], sizeof b->why[w], "no make SIMD=%s build beside this one (%s)",
+                     sd_widths[w].folder, b->exe[w]);
+            b->missing[w] = b->why[w];
             b->exe[w][0] = '\0';
         } else if (!sd_same_commit(b->exe[w], b->why[w], sizeof b->why[w])) {
             b->missing[w] = b->why[w];
@@ -150,7 +165,7 @@ static unsigned sd_index(unsigned d, unsigned t, unsigned w)
 
 static bool sd_present(const struct sd_builds *b, unsigned t, unsigned w)
 {
-    return t < 3 ? b->exe[w][0] != '\0' : b->embree[w] && b->exe[0][0] != '\0';
+    return sd_ours(t) ? b->exe[w][0] != '\0' : b->embree[w] && b->exe[0][0] != '\0';
 }
 
 /* The rows of a group from its points as they are now: render ms, and
@@ -162,9 +177,8 @@ static void sd_refresh(struct sd_group *g)
         if (r->point < 0)
             continue;
         samples_copy(&r->ms, &g->p[r->point].ms);
-        const cJSON *j = g->p[r->point].json;
-        const cJSON *m = cJSON_GetObjectItemCaseSensitive(j, "modelled_cell_ms");
-        r->modelled_ms = cJSON_IsNumber(m) ? m->valuedouble : (double)NAN;
+        double m = g->p[r->point].modelled_cell_ms;
+        r->modelled_ms = m >= 0 ? m : (double)NAN;
     }
     for (unsigned k = 0; k < SD_POINTS; k++) {
         struct simd_row *r = &g->rows[k];
@@ -203,11 +217,13 @@ static void sd_command(const struct figures_ctx *f, const struct sd_state *s, st
         proc_args_add(&m->a, "--embree-max-isa");
         proc_args_add(&m->a, embree_isa);
     }
+    if (f->cli->render.spe.no_pin)
+        proc_args_add(&m->a, "--no-pin");
     proc_args_desc(&m->a, &f->cli->desc, tracer);
 }
 
 static enum err_status sd_group_run(struct figures_ctx *f, struct sd_state *s, struct sd_group *g,
-                                    unsigned sc, struct report_claim *c, unsigned *nc,
+                                    unsigned sc, unsigned gi, struct report_claim *c, unsigned *nc,
                                     struct err *e)
 {
     const char *scene = figures_scenes[sc];
@@ -215,20 +231,25 @@ static enum err_status sd_group_run(struct figures_ctx *f, struct sd_state *s, s
     for (unsigned d = 0; d < SD_NDEPTHS; d++)
         for (unsigned t = 0; t < FIGURES_NTRACERS; t++)
             for (unsigned w = 0; w < SD_NWIDTHS; w++) {
-                struct simd_row *r = &g->rows[sd_index(d, t, w)];
+                unsigned at = gi * SD_POINTS + sd_index(d, t, w);
+                struct simd_row *r = &s->rows[at];
+                bool ours = sd_ours(t);
+                /* What it runs: ours its build's level, Embree the set asked
+                 * (replaced by the one it reports having run). */
+                snprintf(s->isa[at], sizeof s->isa[at], "%s",
+                         ours ? sd_widths[w].march : provenance_embree_isa(sd_widths[w].lanes));
                 *r = (struct simd_row){.scene = scene, .tracer = figures_tracers[t],
                                        .scene_index = sc, .tracer_index = t,
                                        .depth = sd_depths[d], .lanes = sd_widths[w].lanes,
-                                       .ours = t < 3, .point = -1,
-                                       .modelled_ms = (double)NAN};
+                                       .isa = s->isa[at], .ours = ours, .simd = "",
+                                       .point = -1, .modelled_ms = (double)NAN};
                 if (!sd_present(&s->b, t, w))
                     continue;
                 unsigned k = g->np++;
                 r->point = (int)k;
-                bool ours = t < 3;
                 sd_command(f, s, &g->cmd[k], ours ? s->b.exe[w] : s->b.exe[0], scene,
                            figures_tracers[t], sd_depths[d],
-                           ours ? NULL : sd_widths[w].embree_isa);
+                           ours ? NULL : provenance_embree_isa(sd_widths[w].lanes));
                 snprintf(g->label[k], sizeof g->label[k], "%s %s depth %u at %u lanes",
                          figures_tracers[t], scene, sd_depths[d], sd_widths[w].lanes);
                 g->p[k].label = g->label[k];
@@ -248,12 +269,11 @@ static enum err_status sd_group_run(struct figures_ctx *f, struct sd_state *s, s
             const cJSON *isa = cJSON_GetObjectItemCaseSensitive(j, "embree_isa");
             const cJSON *prov = cJSON_GetObjectItemCaseSensitive(j, "provenance");
             const cJSON *simd = cJSON_GetObjectItemCaseSensitive(prov, "simd");
-            unsigned w = k % SD_NWIDTHS, at = sc * SD_POINTS + k;
-            snprintf(s->isa[at], sizeof s->isa[at], "%s",
-                     r->ours || !cJSON_IsString(isa) ? sd_widths[w].embree_isa : isa->valuestring);
+            unsigned at = gi * SD_POINTS + k;
+            if (!r->ours && cJSON_IsString(isa))
+                snprintf(s->isa[at], sizeof s->isa[at], "%s", isa->valuestring);
             snprintf(s->simd[at], sizeof s->simd[at], "%s",
                      cJSON_IsString(simd) ? simd->valuestring : "");
-            r->isa = s->isa[at];
             r->simd = s->simd[at];
         }
     }
@@ -281,6 +301,14 @@ static enum err_status sd_plot(struct figures_ctx *f, const struct sd_state *s,
                                const struct simd_row *rows, unsigned n, struct err *e)
 {
     struct figures_text gp = {0};
+    /* The scenes measured (--simd-scenes may leave some out): a row of panels each. */
+    unsigned sel[FIGURES_NSCENES], ns = 0;
+    for (unsigned sc = 0; sc < FIGURES_NSCENES; sc++)
+        for (unsigned i = 0; i < n; i++)
+            if (rows[i].scene_index == sc) {
+                sel[ns++] = sc;
+                break;
+            }
     for (unsigned sc = 0; sc < FIGURES_NSCENES; sc++)
         for (unsigned d = 0; d < SD_NDEPTHS; d++)
             for (unsigned t = 0; t < FIGURES_NTRACERS; t++) {
@@ -297,15 +325,15 @@ static enum err_status sd_plot(struct figures_ctx *f, const struct sd_state *s,
             }
     figures_cat(&gp,
                 "set termoption noenhanced\n"
-                "set multiplot title 'SIMD width (ours): speed-up over 4 lanes (ours: the "
-                "default build; Embree, dashed: held to sse4.2), %ux%u, %u workers; medians, "
-                "%.0f %% intervals' font ',11'\n"
+                "set multiplot title 'SIMD width (ours): speed-up over 4 lanes (Embree dashed: "
+                "over sse4.2), %ux%u, %u workers; medians, %.0f %% intervals' font ',11'\n"
                 "set logscale x 2\nset xrange [3.4:19]\nset xtics (4, 8, 16)\nset grid\n"
                 "unset key\n",
                 s->width, s->height, f->workers, 100 * PAIRED_LEVEL);
-    for (unsigned sc = 0; sc < FIGURES_NSCENES; sc++)
+    for (unsigned q = 0; q < ns; q++)
         for (unsigned d = 0; d < SD_NDEPTHS; d++) {
-            figures_panel(&gp, FIGURES_NSCENES, SD_NDEPTHS, sc * SD_NDEPTHS + d, 0.06, 0.07);
+            unsigned sc = sel[q];
+            figures_panel(&gp, ns, SD_NDEPTHS, q * SD_NDEPTHS + d, 0.06, 0.07);
             figures_cat(&gp, "set title '%s, depth %u' font ',9'\nset ylabel 'speed-up'\n"
                              "set xlabel 'lanes (Embree: sse4.2, avx2, avx512)'\nplot ",
                         figures_scenes[sc], sd_depths[d]);
@@ -404,7 +432,7 @@ static enum err_status sd_report(struct figures_ctx *f, const struct sd_state *s
                     s->b.missing[w]);
         if (!s->b.embree[w])
             fprintf(r.f, "Not measured: Embree at %s (it would run a narrower set here). ",
-                    sd_widths[w].embree_isa);
+                    provenance_embree_isa(sd_widths[w].lanes));
     }
     fprintf(r.f, "\n\n");
     report_image(&r, "simd.png", "Speed-up over 4 lanes");
@@ -446,7 +474,7 @@ enum err_status figures_simd(struct figures_ctx *f, struct err *e)
         g->rows = &s.rows[gi++ * SD_POINTS];
         struct report_claim c[JUDGE_MAX_CLAIMS];
         unsigned nc = 0;
-        st = sd_group_run(f, &s, g, sc, c, &nc, e);
+        st = sd_group_run(f, &s, g, sc, gi - 1, c, &nc, e);
         for (unsigned i = 0; i < g->np; i++)
             figures_point_free(&g->p[i]);
     }
@@ -484,7 +512,9 @@ enum err_status figures_simd(struct figures_ctx *f, struct err *e)
                 else
                     cJSON_AddStringToObject(b, "binary", s.b.exe[w]);
                 cJSON_AddBoolToObject(b, "embree_runs_it", s.b.embree[w]);
-                cJSON_AddStringToObject(b, "embree_isa", sd_widths[w].embree_isa);
+                cJSON_AddStringToObject(b, "march", sd_widths[w].march);
+                cJSON_AddStringToObject(b, "embree_isa",
+                                        provenance_embree_isa(sd_widths[w].lanes));
                 cJSON_AddItemToArray(builds, b);
             }
             st = figures_emit(f, "simd", &t, head, e);

@@ -1993,15 +1993,18 @@ static const struct simd_row *simd_find(const struct simd_row *rows, unsigned n,
 /* A row's point, or -1 without the row. */
 static int simd_point(const struct simd_row *r) { return r ? r->point : -1; }
 
-/* The widest lanes every one of tracers has at this scene and depth (0: none beyond 4). */
+/* The widest lanes every one of tracers has at this scene and depth, with
+ * its 4-lane row (0: none beyond 4). */
 static unsigned simd_widest(const struct simd_row *rows, unsigned n, const char *scene,
                             unsigned depth, const char *const *tracers, unsigned nt)
 {
     static const unsigned widths[] = {16, 8};
     for (unsigned w = 0; w < 2; w++) {
         bool all = true;
+        /* A speed-up needs the 4-lane row it is over. */
         for (unsigned t = 0; t < nt; t++)
-            all &= simd_find(rows, n, scene, tracers[t], depth, widths[w]) != NULL;
+            all &= simd_find(rows, n, scene, tracers[t], depth, widths[w]) != NULL &&
+                   simd_find(rows, n, scene, tracers[t], depth, 4) != NULL;
         if (all)
             return widths[w];
     }

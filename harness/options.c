@@ -367,7 +367,9 @@ unsigned options_desc_words(const struct tracer_desc *desc, const char *tracer,
         const char *value = NULL;
         if (k == OPT_EMBREE_MAX_ISA)
             value = desc->embree_max_isa;
-        else if (option_given(&tmp, id) && opts[k].kind != FLAG && nn < max_num) {
+        else if (option_given(&tmp, id) && opts[k].kind != FLAG) {
+            if (nn == max_num)
+                return max + 1;
             const void *p = cfield_of(&tmp, id);
             if (opts[k].kind == UINT)
                 snprintf(num[nn], sizeof num[nn], "%u", *(const unsigned *)p);
@@ -379,7 +381,7 @@ unsigned options_desc_words(const struct tracer_desc *desc, const char *tracer,
         if (k == OPT_EMBREE_MAX_ISA && !value)
             continue;
         if (n + 2 > max)
-            break;
+            return max + 1;
         words[n++] = dashed[k];
         if (value)
             words[n++] = value;

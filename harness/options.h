@@ -168,7 +168,8 @@ enum err_status options_check_tracer(const struct cli *c, struct err *e);
  * instruction-set limit), those tracer honours, so that it builds and traces
  * as desc says: at most max words into words (pointing at static strings
  * and at num, room for max_num numbers, *nnum of which it used). Returns
- * the count of words. */
+ * the count of words, or max + 1 if they do not fit. Options not tied to
+ * a tracer (build threads, Embree's limit) go to every tracer. */
 struct tracer_desc;
 unsigned options_desc_words(const struct tracer_desc *desc, const char *tracer,
                             const char *words[], unsigned max, char (*num)[32], unsigned max_num,

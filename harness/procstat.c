@@ -4,6 +4,8 @@
 #include <cjson/cJSON.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <limits.h>
 #include <stddef.h>
 #include <spawn.h>
@@ -13,12 +15,20 @@
 #include <string.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "harness/options.h"
 #include "tracers/tracer.h"
 
 extern char **environ;
+
+static double proc_now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 
 static double sys_ms_now(void)
 {
@@ -86,6 +96,9 @@ enum err_status proc_self_exe(char *out, size_t size, struct err *e)
 enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e)
 {
     *out = NULL;
+    if (!argv[0])
+        return err_set(e, ERR_LIMIT, "a child's command line overflowed (%d words)",
+                       PROC_MAX_ARGS);
     int fd[2];
     if (pipe2(fd, O_CLOEXEC) != 0)
         return err_set(e, ERR_IO, "%s: no pipe", argv[0]);
@@ -104,16 +117,33 @@ enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e)
         close(fd[0]);
         return err_set(e, ERR_IO, "cannot start %s", argv[0]);
     }
+    /* Read until the child closes its output, it prints more than any
+     * result does, or PROC_CHILD_SECONDS pass: the last two kill it. */
     size_t got_bytes = 0, cap = 1 << 16;
     char *text = malloc(cap);
+    const char *killed_why = NULL;
+    double deadline = proc_now_s() + PROC_CHILD_SECONDS;
     while (text) {
-        ssize_t got = read(fd[0], text + got_bytes, cap - got_bytes - 1);
+        struct pollfd pf = {.fd = fd[0], .events = POLLIN};
+        double left = deadline - proc_now_s();
+        int ready = left > 0 ? poll(&pf, 1, (int)(left * 1e3) + 1) : 0;
+        if (ready < 0 && errno == EINTR)
+            continue;
+        if (ready == 0) {
+            killed_why = "it ran past the time limit";
+            break;
+        }
+        ssize_t got = ready < 0 ? -1 : read(fd[0], text + got_bytes, cap - got_bytes - 1);
         if (got < 0 && errno == EINTR)
             continue;
         if (got <= 0)
             break;
         got_bytes += (size_t)got;
         if (got_bytes + 1 == cap) {
+            if (cap >= PROC_MAX_OUTPUT) {
+                killed_why = "it printed more than any result does";
+                break;
+            }
             char *more = realloc(text, 2 * cap);
             if (!more) {
                 free(text);
@@ -124,17 +154,30 @@ enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e)
             cap *= 2;
         }
     }
+    if (killed_why || !text)
+        kill(pid, SIGKILL);
     close(fd[0]);
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+    pid_t w;
+    while ((w = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
         ;
     if (!text)
         return err_set(e, ERR_NOMEM, "%s: out of memory for its output", argv[0]);
     text[got_bytes] = '\0';
+    if (killed_why || w != pid) {
+        free(text);
+        return err_set(e, ERR_IO, "%s %s: %s", argv[0], argv[1] ? argv[1] : "",
+                       killed_why ? killed_why : "its exit status could not be read");
+    }
     bool exited = WIFEXITED(status);
     int code = exited ? WEXITSTATUS(status) : -1;
-    *out = exited && code == 0 ? cJSON_Parse(text) : NULL;
+    const char *end = NULL;
+    *out = exited && code == 0 ? cJSON_ParseWithOpts(text, &end, 1) : NULL;
     free(text);
+    if (*out && !cJSON_IsObject(*out)) {
+        cJSON_Delete(*out);
+        *out = NULL;
+    }
     if (*out)
         return ERR_OK;
     if (!exited)
@@ -146,9 +189,14 @@ enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e)
 
 void proc_args_add(struct proc_args *a, const char *arg)
 {
-    if (a->n + 1 < PROC_MAX_ARGS)
+    if (a->n + 1 < PROC_MAX_ARGS && !a->overflow) {
         a->argv[a->n++] = (char *)arg;
-    a->argv[a->n] = NULL;
+        a->argv[a->n] = NULL;
+    } else {
+        /* An empty command line: proc_run_json refuses it, naming why. */
+        a->overflow = true;
+        a->argv[0] = NULL;
+    }
 }
 
 void proc_args_desc(struct proc_args *a, const struct tracer_desc *desc, const char *tracer)
@@ -158,6 +206,11 @@ void proc_args_desc(struct proc_args *a, const struct tracer_desc *desc, const c
     unsigned n = options_desc_words(desc, tracer, words, PROC_MAX_ARGS, a->num + a->nv,
                                     PROC_MAX_NUMBERS - a->nv, &used);
     a->nv += used;
+    if (n > PROC_MAX_ARGS) {
+        a->overflow = true;
+        a->argv[0] = NULL;
+        return;
+    }
     for (unsigned k = 0; k < n; k++)
         proc_args_add(a, words[k]);
 }

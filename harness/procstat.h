@@ -7,6 +7,7 @@
 #define CELLRT_HARNESS_PROCSTAT_H
 
 #include <cjson/cJSON.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -35,16 +36,20 @@ enum err_status proc_self_exe(char *out, size_t size, struct err *e);
 /* Runs argv (argv[0] a path, NULL-terminated) in a child process and parses
  * what it prints as one JSON object into *out (the caller frees it). An
  * error names the program and whether it could not start, failed (exit
- * status), was killed, or printed no JSON. */
+ * status), was killed, or printed no JSON object. A child that runs past
+ * PROC_CHILD_SECONDS or prints more than PROC_MAX_OUTPUT bytes is killed. */
+#define PROC_CHILD_SECONDS 900.0
+#define PROC_MAX_OUTPUT ((size_t)64 << 20)
 enum err_status proc_run_json(char *const argv[], cJSON **out, struct err *e);
 
 /* A child's command line, built up argument by argument (NULL-terminated;
- * arguments past PROC_MAX_ARGS are dropped). */
+ * one argument too many empties it, which proc_run_json refuses). */
 #define PROC_MAX_ARGS 64
 #define PROC_MAX_NUMBERS 8
 struct proc_args {
     char *argv[PROC_MAX_ARGS];
     unsigned n, nv;
+    bool overflow;                  /* an argument did not fit: argv is emptied */
     char num[PROC_MAX_NUMBERS][32]; /* room for the numbers in argv */
 };
 

@@ -14,6 +14,27 @@
 #define CELLRT_FLAGS "unknown"
 #endif
 
+unsigned provenance_packet_lanes(void) { return VW_LANES; }
+
+bool provenance_scalar(void)
+{
+#if defined(CELLRT_SIMD_SCALAR)
+    return true;
+#else
+    return false;
+#endif
+}
+
+const char *provenance_embree_isa(unsigned lanes)
+{
+    if (!lanes) {
+        if (provenance_scalar())
+            return "sse2";
+        lanes = VW_LANES;
+    }
+    return lanes >= 16 ? "avx512" : lanes >= 8 ? "avx2" : "sse4.2";
+}
+
 void provenance_get(struct provenance *p)
 {
     memset(p, 0, sizeof *p);

@@ -173,6 +173,12 @@ Test(rtbench, bench_names_both_embree_widths, .timeout = 120)
     cr_assert(cJSON_IsObject(m), "vs_matched missing");
     cr_assert_str_eq(cJSON_GetObjectItem(m, "max_isa")->valuestring, own);
     cr_assert_str_eq(cJSON_GetObjectItem(m, "tracer")->valuestring, "embree16");
+    /* Said when Embree's widest is the build's own set, and then the same numbers. */
+    const cJSON *same = cJSON_GetObjectItem(m, "same_as_widest");
+    cr_assert(cJSON_IsBool(same), "same_as_widest is said");
+    if (cJSON_IsTrue(same))
+        cr_assert_eq(cJSON_GetObjectItem(m, "trace_ratio")->valuedouble,
+                     cJSON_GetObjectItem(j, "trace_ratio")->valuedouble);
     /* Embree runs no wider than asked (on a CPU with less, narrower). */
     const char *isa = cJSON_GetObjectItem(m, "isa")->valuestring;
     if (strcmp(own, "sse4.2") == 0)

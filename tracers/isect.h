@@ -5,11 +5,12 @@
  * different triangles, never because of the test's own rounding.
  *
  * Four lanes (isect_mt4, isect_wt4: the SPU's width), eight in builds with
- * AVX2 (isect_mt8, isect_wt8, ours) and sixteen with AVX-512 (isect_mt16): lane i tests ray i against
- * triangle i, either side may be the same in every lane (a splat). Both
- * widths are one body (tracers/isect_w.inc); isect_mtw and isect_wtw name the
- * build's packet width (cell/simdw.h). Each function returns the lanes that hit
- * with tmin < t < tbest, and their t, u (the weight of v1) and v (of v2).
+ * AVX2 (isect_mt8, isect_wt8, ours) and sixteen with AVX-512 (isect_mt16,
+ * isect_wt16): lane i tests ray i against triangle i, either side may be
+ * the same in every lane (a splat). Every width is one body
+ * (tracers/isect_w.inc); isect_mtw and isect_wtw name the build's packet
+ * width (cell/simdw.h). Each function returns the lanes that hit with
+ * tmin < t < tbest, and their t, u (the weight of v1) and v (of v2).
  *
  * - Möller-Trumbore ("Fast, minimum storage ray/triangle intersection",
  *   1997), as in the Cell SDK's example library the paper used, over v0 and

@@ -6,7 +6,7 @@
  * Tracing: The Bounding Interval Hierarchy", EGSR) is built on the host
  * (bih_build.c); the worker program (bih_trace.c) traces 4x4 packets of
  * primary rays and regrouped packets of secondary rays through it, with SIMD
- * over 4 rays, on the Cell runtime. Only the tracer's own files and its tests
+ * over 4 rays (8 or 16 in the wide builds), on the Cell runtime. Only the tracer's own files and its tests
  * include this header.
  *
  * Main memory holds two arrays, both laid out in 128-byte lines, the unit of
@@ -145,8 +145,9 @@ void bih_destroy(struct tracer *t);
 enum err_status bih_validate(const struct tracer *t, const struct scene *s, struct err *e);
 
 /* A packet of up to 16 rays in structure-of-arrays form, in local store:
- * vector k holds rays 4k .. 4k+3. The traversal reads the rays and updates
- * t, u, v and prim of the lanes it traces, and only those. */
+ * vector k holds rays VW_LANES k .. VW_LANES (k + 1) - 1 (cell/simdw.h).
+ * The traversal reads the rays and updates t, u, v and prim of the lanes it
+ * traces, and only those. */
 struct bih_rays {
     vwf o[3][BIH_VECS];  /* origin, by axis */
     vwf d[3][BIH_VECS];  /* direction, by axis */

@@ -454,27 +454,12 @@ static inline void trace_pass_nv(struct worker *w, struct bih_rays *r, unsigned 
     }
 }
 
-/* True if every lane in lanes starts where the lowest one does (bitwise). */
-static bool common_origin(const struct bih_rays *r, unsigned lanes)
-{
-    unsigned l = (unsigned)__builtin_ctz(lanes);
-    unsigned same = LANES_ALL;
-    for (unsigned a = 0; a < 3; a++) {
-        _Alignas(sizeof(vwf)) float f[BIH_PACKET];
-        for (unsigned k = 0; k < BIH_VECS; k++)
-            vwf_store(&f[VW_LANES * k], r->o[a][k]);
-        int32_t bits;
-        memcpy(&bits, &f[l], sizeof bits);
-        vwi ol = vwi_splat(bits);
-        for (unsigned k = 0; k < BIH_VECS; k++)
-            same &= ~(((unsigned)vwb_movemask(vwi_neq(vwf_as_vwi(r->o[a][k]), ol))) << (VW_LANES * k));
-    }
-    return (same & lanes) == lanes;
-}
-
-/* Lane-wise views of a packet for gathering and scattering lanes. */
+/* Lane-wise views of a packet's fields (gathering, scattering, results). */
 struct lanes_f {
     _Alignas(sizeof(vwf)) float f[BIH_PACKET];
+};
+struct lanes_i {
+    _Alignas(sizeof(vwi)) int32_t i[BIH_PACKET];
 };
 
 static inline void lanes_get(struct lanes_f *out, const vwf *v)
@@ -487,6 +472,35 @@ static inline void lanes_put(vwf *v, const struct lanes_f *in)
 {
     for (unsigned k = 0; k < BIH_VECS; k++)
         v[k] = vwf_load(&in->f[VW_LANES * k]);
+}
+
+static inline void lanes_get_i(struct lanes_i *out, const vwi *v)
+{
+    for (unsigned k = 0; k < BIH_VECS; k++)
+        vwi_store(&out->i[VW_LANES * k], v[k]);
+}
+
+static inline void lanes_put_i(vwi *v, const struct lanes_i *in)
+{
+    for (unsigned k = 0; k < BIH_VECS; k++)
+        v[k] = vwi_load(&in->i[VW_LANES * k]);
+}
+
+/* True if every lane in lanes starts where the lowest one does (bitwise). */
+static bool common_origin(const struct bih_rays *r, unsigned lanes)
+{
+    unsigned l = (unsigned)__builtin_ctz(lanes);
+    unsigned same = LANES_ALL;
+    for (unsigned a = 0; a < 3; a++) {
+        struct lanes_f f;
+        lanes_get(&f, r->o[a]);
+        int32_t bits;
+        memcpy(&bits, &f.f[l], sizeof bits);
+        vwi ol = vwi_splat(bits);
+        for (unsigned k = 0; k < BIH_VECS; k++)
+            same &= ~(((unsigned)vwb_movemask(vwi_neq(vwf_as_vwi(r->o[a][k]), ol))) << (VW_LANES * k));
+    }
+    return (same & lanes) == lanes;
 }
 
 /* dst's first m lanes = src's lanes idx[0..m) (every field); the rest copy lane idx[0]. */
@@ -504,13 +518,11 @@ static void rays_gather(struct bih_rays *dst, const struct bih_rays *src, const 
             b.f[i] = a.f[idx[i < m ? i : 0]];
         lanes_put(df[f], &b);
     }
-    _Alignas(sizeof(vwf)) int32_t pa[BIH_PACKET], pb[BIH_PACKET];
-    for (unsigned k = 0; k < BIH_VECS; k++)
-        vwi_store(&pa[VW_LANES * k], src->prim[k]);
+    struct lanes_i pa, pb;
+    lanes_get_i(&pa, src->prim);
     for (unsigned i = 0; i < BIH_PACKET; i++)
-        pb[i] = pa[idx[i < m ? i : 0]];
-    for (unsigned k = 0; k < BIH_VECS; k++)
-        dst->prim[k] = vwi_load(&pb[VW_LANES * k]);
+        pb.i[i] = pa.i[idx[i < m ? i : 0]];
+    lanes_put_i(dst->prim, &pb);
 }
 
 /* dst's lanes idx[0..m) = src's first m lanes, results only (t, u, v, prim). */
@@ -527,15 +539,12 @@ static void rays_scatter(struct bih_rays *dst, const struct bih_rays *src, const
             b.f[idx[i]] = a.f[i];
         lanes_put(df[f], &b);
     }
-    _Alignas(sizeof(vwf)) int32_t pa[BIH_PACKET], pb[BIH_PACKET];
-    for (unsigned k = 0; k < BIH_VECS; k++) {
-        vwi_store(&pa[VW_LANES * k], src->prim[k]);
-        vwi_store(&pb[VW_LANES * k], dst->prim[k]);
-    }
+    struct lanes_i pa, pb;
+    lanes_get_i(&pa, src->prim);
+    lanes_get_i(&pb, dst->prim);
     for (unsigned i = 0; i < m; i++)
-        pb[idx[i]] = pa[i];
-    for (unsigned k = 0; k < BIH_VECS; k++)
-        dst->prim[k] = vwi_load(&pb[VW_LANES * k]);
+        pb.i[idx[i]] = pa.i[i];
+    lanes_put_i(dst->prim, &pb);
 }
 
 /* The vectors that hold lanes 0..m-1. */
@@ -633,22 +642,20 @@ void bih_rays_load(struct bih_rays *r, const struct ray *rays, unsigned n)
 static void rays_results(const struct bih_rays *r, const struct ray *rays, unsigned n,
                          struct hit *h)
 {
-    _Alignas(sizeof(vwf)) float t[BIH_PACKET], u[BIH_PACKET], v[BIH_PACKET];
-    _Alignas(sizeof(vwf)) int32_t prim[BIH_PACKET];
-    for (unsigned k = 0; k < BIH_VECS; k++) {
-        vwf_store(&t[VW_LANES * k], r->t[k]);
-        vwf_store(&u[VW_LANES * k], r->u[k]);
-        vwf_store(&v[VW_LANES * k], r->v[k]);
-        vwi_store(&prim[VW_LANES * k], r->prim[k]);
-    }
+    struct lanes_f t, u, v;
+    struct lanes_i prim;
+    lanes_get(&t, r->t);
+    lanes_get(&u, r->u);
+    lanes_get(&v, r->v);
+    lanes_get_i(&prim, r->prim);
     for (unsigned i = 0; i < n; i++) {
-        uint32_t pr = (uint32_t)prim[i];
+        uint32_t pr = (uint32_t)prim.i[i];
         if (rays[i].kind == RAY_SHADOW)
             h[i] = (struct hit){.t = NAN, .prim = pr == HIT_NONE ? HIT_NONE : HIT_ANY};
         else if (pr == HIT_NONE)
             h[i] = (struct hit){.t = INFINITY, .prim = HIT_NONE};
         else
-            h[i] = (struct hit){.t = t[i], .u = u[i], .v = v[i], .prim = pr};
+            h[i] = (struct hit){.t = t.f[i], .u = u.f[i], .v = v.f[i], .prim = pr};
     }
 }
 

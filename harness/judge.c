@@ -78,6 +78,27 @@ static struct test not_test(struct test a)
     return a;
 }
 
+/* A claim's tests over many cases: it holds if all hold, partly if any
+ * does; with the timed points the tests read. */
+struct tally {
+    struct test all, any;
+    uint64_t points;
+    unsigned seen; /* tests added */
+};
+
+static struct tally tally_new(void)
+{
+    return (struct tally){{TRI_TRUE, exact((double)INFINITY), 1.0},
+                          {TRI_FALSE, exact(-(double)INFINITY), 1.0}, 0, 0};
+}
+
+static void tally_add(struct tally *t, struct test x)
+{
+    t->all = and_test(t->all, x);
+    t->any = or_test(t->any, x);
+    t->seen++;
+}
+
 /* A test's interval as an estimate: the median (or max, or min) of a few
  * estimates is bracketed by that of their bounds, as each is monotone. */
 static struct estimate est_median3(struct estimate a, struct estimate b, struct estimate c)
@@ -1687,23 +1708,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
 {
     unsigned k = 0;
     const struct scaling_axes ax = scaling_axes(rows, n);
-    struct test all, any;
-    uint64_t points;
-    unsigned seen; /* tests added since SC_RESET */
-#define SC_RESET()                                                                         \
-    do {                                                                                   \
-        all = (struct test){TRI_TRUE, exact((double)INFINITY), 1.0};                       \
-        any = (struct test){TRI_FALSE, exact(-(double)INFINITY), 1.0};                     \
-        points = 0;                                                                        \
-        seen = 0;                                                                          \
-    } while (0)
-#define SC_ADD(t)                                                                          \
-    do {                                                                                   \
-        struct test t_ = (t);                                                              \
-        all = and_test(all, t_);                                                           \
-        any = or_test(any, t_);                                                            \
-        seen++;                                                                            \
-    } while (0)
+    struct tally tl;
 
     /* 1. The paper's: the grids build faster than BIH, one thread, every size. */
     struct report_claim *x = claim(
@@ -1711,7 +1716,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
         "t(bih build) / t(grid build) >= 1 and the same for hgrid, one build thread each as the "
         "paper's PPU, a round each, at every scene and size: holds if all hold; partly if some "
         "do");
-    SC_RESET();
+    tl = tally_new();
     for (unsigned s = 0; s < ax.nscenes; s++)
         for (unsigned z = 0; z < ax.nsizes[s]; z++) {
             const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", ax.size[s][z]),
@@ -1721,17 +1726,17 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
                 continue;
             struct estimate rg = judge_ratio(&g->build1, &b->build1),
                             rh = judge_ratio(&h->build1, &b->build1);
-            SC_ADD(at_least(rg, 1.0));
-            SC_ADD(at_least(rh, 1.0));
-            points |= bit(g->point_build1) | bit(h->point_build1) | bit(b->point_build1);
+            tally_add(&tl, at_least(rg, 1.0));
+            tally_add(&tl, at_least(rh, 1.0));
+            tl.points |= bit(g->point_build1) | bit(h->point_build1) | bit(b->point_build1);
             say_more(x->measured, sizeof x->measured, "%s%s %u k: bih/grid %.2f, bih/hgrid %.2f",
                      *x->measured ? "; " : "", ax.scene[s], ax.size[s][z] / 1000, rg.median,
                      rh.median);
         }
-    if (!seen)
+    if (!tl.seen)
         unmeasured(x, "no size has grid, hgrid and bih builds");
     else
-        decide(x, all, any, true, points);
+        decide(x, tl.all, tl.any, true, tl.points);
     if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
         say(x->mechanism, sizeof x->mechanism,
             "the table's cold builds give the kernel's part of a fresh build (pages provided "
@@ -1813,7 +1818,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
               "(grid/hgrid at the first), each a round each, at depth 0 and 9 on every scene "
               "whose limit binds: holds if all; partly if some",
               SCALING_RECOVERS);
-    SC_RESET();
+    tl = tally_new();
     have = false;
     for (unsigned s = 0; s < ax.nscenes; s++) {
         if (ax.nsizes[s] < 2)
@@ -1839,7 +1844,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
                             at_first = judge_ratio(d ? &hf->render9 : &hf->render0,
                                                    d ? &gf->render9 : &gf->render0);
             struct estimate q = est_quotient(at_top, at_first);
-            SC_ADD(at_least(q, SCALING_RECOVERS));
+            tally_add(&tl, at_least(q, SCALING_RECOVERS));
             say_more(x->measured, sizeof x->measured,
                      "%s%s depth %d, %u k -> %u k: grid/hgrid %.2f -> %.2f (%.2fx)",
                      *x->measured ? "; " : "", ax.scene[s], d ? 9 : 0, first / 1000, top / 1000,
@@ -1849,13 +1854,13 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
     if (!have)
         unmeasured(x, "the cell limit does not bind at the largest size of any scene measured");
     else
-        decide(x, all, any, true, 0);
+        decide(x, tl.all, tl.any, true, 0);
 
     /* 5. The paper's: hgrid recovers where the limit binds. */
     x = claim(c, &k, "where the limit binds, hgrid renders faster than the grid (§3.8)",
               "t(grid) / t(hgrid) >= 1 at the largest size of every scene whose limit binds, "
               "at depth 0 and at depth 9, a round each: holds if all; partly if some");
-    SC_RESET();
+    tl = tally_new();
     for (unsigned s = 0; s < ax.nscenes; s++) {
         uint32_t top = ax.nsizes[s] ? ax.size[s][ax.nsizes[s] - 1] : 0;
         const struct scaling_row *g = scaling_find(rows, n, ax.scene[s], "grid", top),
@@ -1864,18 +1869,18 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
             continue;
         struct estimate r0 = judge_ratio(&h->render0, &g->render0),
                         r9 = judge_ratio(&h->render9, &g->render9);
-        SC_ADD(at_least(r0, 1.0));
-        SC_ADD(at_least(r9, 1.0));
-        points |= bit(g->point_render0) | bit(h->point_render0) | bit(g->point_render9) |
+        tally_add(&tl, at_least(r0, 1.0));
+        tally_add(&tl, at_least(r9, 1.0));
+        tl.points |= bit(g->point_render0) | bit(h->point_render0) | bit(g->point_render9) |
                   bit(h->point_render9);
         say_more(x->measured, sizeof x->measured, "%s%s %u k: grid/hgrid %.2f (depth 0), %.2f "
                  "(depth 9)", *x->measured ? "; " : "", ax.scene[s], top / 1000, r0.median,
                  r9.median);
     }
-    if (!seen)
+    if (!tl.seen)
         unmeasured(x, "the cell limit does not bind at the largest size of any scene measured");
     else
-        decide(x, all, any, true, points);
+        decide(x, tl.all, tl.any, true, tl.points);
 
     /* 6. Ours: threaded builds. */
     unsigned nthreads = n ? rows[0].build_threads : 1;
@@ -1883,7 +1888,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
               "t(1 thread) / t(%u threads) >= %.1f for grid, hgrid and bih at the largest size "
               "of every scene, a round each: holds if all; partly if all are >= 1.1",
               nthreads, SCALING_THREADS);
-    SC_RESET();
+    tl = tally_new();
     struct test partly_all = {TRI_TRUE, exact((double)INFINITY), 1.1};
     for (unsigned s = 0; s < ax.nscenes && nthreads > 1; s++) {
         uint32_t top = ax.nsizes[s] ? ax.size[s][ax.nsizes[s] - 1] : 0;
@@ -1892,19 +1897,19 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
             if (!r)
                 continue;
             struct estimate q = judge_ratio(&r->buildn, &r->build1);
-            SC_ADD(at_least(q, SCALING_THREADS));
+            tally_add(&tl, at_least(q, SCALING_THREADS));
             partly_all = and_test(partly_all, at_least(q, 1.1));
-            points |= bit(r->point_build1) | bit(r->point_buildn);
+            tl.points |= bit(r->point_build1) | bit(r->point_buildn);
             say_more(x->measured, sizeof x->measured, "%s%s %u k %s %.2fx",
                      *x->measured ? "; " : "", ax.scene[s], top / 1000, scaling_ours[t], q.median);
         }
     }
     if (nthreads <= 1)
         unmeasured(x, "the run had one build thread");
-    else if (!seen)
+    else if (!tl.seen)
         unmeasured(x, "no threaded builds");
     else
-        decide(x, all, partly_all, true, points);
+        decide(x, tl.all, partly_all, true, tl.points);
     if (x->verdict == REPORT_NOT || x->verdict == REPORT_PARTLY)
         say(x->mechanism, sizeof x->mechanism,
             "the serial parts (the grid's count and layout, the BIH's top levels and node "
@@ -1948,7 +1953,7 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
               "one thread each, a round each, at every scene and size: holds if all; partly if "
               "the grid is faster than both at every size",
               SCALING_GRID_VS_BIH, SCALING_GRID_VS_EMBREE);
-    SC_RESET();
+    tl = tally_new();
     partly_all = (struct test){TRI_TRUE, exact((double)INFINITY), 1.0};
     for (unsigned s = 0; s < ax.nscenes; s++)
         for (unsigned z = 0; z < ax.nsizes[s]; z++) {
@@ -1959,21 +1964,19 @@ unsigned judge_scaling(const struct scaling_row *rows, unsigned n, struct report
                 continue;
             struct estimate rb = judge_ratio(&g->build1, &b->build1),
                             rm = judge_ratio(&g->build1, &m->build1);
-            SC_ADD(and_test(at_least(rb, SCALING_GRID_VS_BIH),
+            tally_add(&tl, and_test(at_least(rb, SCALING_GRID_VS_BIH),
                             at_least(rm, SCALING_GRID_VS_EMBREE)));
             partly_all = and_test(partly_all, and_test(at_least(rb, 1.0), at_least(rm, 1.0)));
-            points |= bit(g->point_build1) | bit(b->point_build1) | bit(m->point_build1);
+            tl.points |= bit(g->point_build1) | bit(b->point_build1) | bit(m->point_build1);
             say_more(x->measured, sizeof x->measured, "%s%s %u k: bih/grid %.2f, embree/grid %.2f",
                      *x->measured ? "; " : "", ax.scene[s], ax.size[s][z] / 1000, rb.median,
                      rm.median);
         }
-    if (!seen)
+    if (!tl.seen)
         unmeasured(x, "no size has grid, bih and embree builds");
     else
-        decide(x, all, partly_all, true, points);
-    (void)any;
-#undef SC_RESET
-#undef SC_ADD
+        decide(x, tl.all, partly_all, true, tl.points);
+    (void)tl.any;
     return k;
 }
 
@@ -2032,36 +2035,32 @@ static void simd_packets_gain_more(const struct simd_row *rows, unsigned n,
                                    const char *const *single, unsigned nsingle)
 {
     const char *scenes[8];
-    unsigned ns = simd_scenes(rows, n, scenes), seen = 0;
-    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0};
-    struct test any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
-    uint64_t points = 0;
+    unsigned ns = simd_scenes(rows, n, scenes);
+    struct tally tl = tally_new();
     for (unsigned s = 0; s < ns; s++) {
         const char *tr[4] = {packet, single[0], nsingle > 1 ? single[1] : single[0]};
         unsigned w = simd_widest(rows, n, scenes[s], 0, tr, 3);
         if (!w)
             continue;
         const struct simd_row *p = simd_find(rows, n, scenes[s], packet, 0, w);
-        say_more(x->measured, sizeof x->measured, "%s%s at %u lanes: %s %.2fx", seen ? "; " : "",
+        say_more(x->measured, sizeof x->measured, "%s%s at %u lanes: %s %.2fx", tl.seen ? "; " : "",
                  scenes[s], w, packet, est_of(&p->speedup).median);
-        points |= bit(p->point) | bit(simd_point(simd_find(rows, n, scenes[s], packet, 0, 4)));
+        tl.points |= bit(p->point) | bit(simd_point(simd_find(rows, n, scenes[s], packet, 0, 4)));
         for (unsigned k = 0; k < nsingle; k++) {
             const struct simd_row *q = simd_find(rows, n, scenes[s], single[k], 0, w);
             struct estimate r = judge_ratio(&q->speedup, &p->speedup);
             struct test t = at_least(r, 1.0);
-            all = and_test(all, t);
-            any = or_test(any, t);
-            seen++;
-            points |= bit(q->point) | bit(simd_point(simd_find(rows, n, scenes[s], single[k], 0, 4)));
+            tally_add(&tl, t);
+            tl.points |= bit(q->point) | bit(simd_point(simd_find(rows, n, scenes[s], single[k], 0, 4)));
             say_more(x->measured, sizeof x->measured, ", %s %.2fx", single[k],
                      est_of(&q->speedup).median);
         }
     }
-    if (!seen)
+    if (!tl.seen)
         unmeasured(x, "no width beyond 4 lanes was measured for all of them (a wide build, or "
                       "Embree's wider instruction sets, missing on this machine)");
     else
-        decide(x, all, any, true, points);
+        decide(x, tl.all, tl.any, true, tl.points);
 }
 
 /* Claim: depth 9 gains less from width than depth 0, for each tracer at
@@ -2070,10 +2069,8 @@ static void simd_deep_gains_less(const struct simd_row *rows, unsigned n, struct
                                  const char *const *tracers, unsigned nt)
 {
     const char *scenes[8];
-    unsigned ns = simd_scenes(rows, n, scenes), seen = 0;
-    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0};
-    struct test any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
-    uint64_t points = 0;
+    unsigned ns = simd_scenes(rows, n, scenes);
+    struct tally tl = tally_new();
     for (unsigned s = 0; s < ns; s++)
         for (unsigned t = 0; t < nt; t++) {
             unsigned w0 = simd_widest(rows, n, scenes[s], 0, &tracers[t], 1);
@@ -2085,19 +2082,18 @@ static void simd_deep_gains_less(const struct simd_row *rows, unsigned n, struct
                                   *b = simd_find(rows, n, scenes[s], tracers[t], 9, w);
             struct estimate r = judge_ratio(&a->speedup, &b->speedup);
             struct test x9 = at_most(r, 1.0);
-            all = and_test(all, x9);
-            any = or_test(any, x9);
-            points |= bit(a->point) | bit(b->point) |
-                      bit(simd_point(simd_find(rows, n, scenes[s], tracers[t], 0, 4))) |
-                      bit(simd_point(simd_find(rows, n, scenes[s], tracers[t], 9, 4)));
+            tally_add(&tl, x9);
+            tl.points |= bit(a->point) | bit(b->point) |
+                         bit(simd_point(simd_find(rows, n, scenes[s], tracers[t], 0, 4))) |
+                         bit(simd_point(simd_find(rows, n, scenes[s], tracers[t], 9, 4)));
             say_more(x->measured, sizeof x->measured, "%s%s %s at %u: %.2fx / %.2fx",
-                     seen++ ? "; " : "", scenes[s], tracers[t], w, est_of(&b->speedup).median,
-                     est_of(&a->speedup).median);
+                     tl.seen > 1 ? "; " : "", scenes[s], tracers[t], w,
+                     est_of(&b->speedup).median, est_of(&a->speedup).median);
         }
-    if (!seen)
+    if (!tl.seen)
         unmeasured(x, "no width beyond 4 lanes was measured at both depths");
     else
-        decide(x, all, any, true, points);
+        decide(x, tl.all, tl.any, true, tl.points);
 }
 
 /* Claim: tracer at each width is within SIMD_GRID_VS_EMBREE of Embree's
@@ -2106,10 +2102,8 @@ static void simd_equal_width(const struct simd_row *rows, unsigned n, struct rep
                              const char *tracer, unsigned depth)
 {
     const char *scenes[8];
-    unsigned ns = simd_scenes(rows, n, scenes), seen = 0;
-    struct test all = {TRI_TRUE, exact((double)INFINITY), 1.0};
-    struct test any = {TRI_FALSE, exact(-(double)INFINITY), 1.0};
-    uint64_t points = 0;
+    unsigned ns = simd_scenes(rows, n, scenes);
+    struct tally tl = tally_new();
     static const unsigned widths[] = {4, 8, 16};
     for (unsigned s = 0; s < ns; s++)
         for (unsigned w = 0; w < 3; w++) {
@@ -2119,16 +2113,15 @@ static void simd_equal_width(const struct simd_row *rows, unsigned n, struct rep
                 continue;
             struct estimate r = judge_ratio(&g->ms, &m->ms);
             struct test t = at_least(r, SIMD_GRID_VS_EMBREE);
-            all = and_test(all, t);
-            any = or_test(any, t);
-            points |= bit(g->point) | bit(m->point);
+            tally_add(&tl, t);
+            tl.points |= bit(g->point) | bit(m->point);
             say_more(x->measured, sizeof x->measured, "%s%s %u lanes (Embree %s): %.2f",
-                     seen++ ? "; " : "", scenes[s], widths[w], m->isa, r.median);
+                     tl.seen > 1 ? "; " : "", scenes[s], widths[w], m->isa, r.median);
         }
-    if (!seen)
+    if (!tl.seen)
         unmeasured(x, "no width had both this tracer and Embree single rays");
     else
-        decide(x, all, any, true, points);
+        decide(x, tl.all, tl.any, true, tl.points);
 }
 
 unsigned judge_simd(const struct simd_row *rows, unsigned n, struct report_claim *c)

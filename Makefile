@@ -143,6 +143,15 @@ FORCE:
 $(BUILD)/tests/simd_scalar_ref.o $(BUILD)/tests/simd8_ref.o $(BUILD)/tests/simd16_ref.o: \
   CPPFLAGS += -DCELLRT_SIMD_SCALAR
 
+# SIMD=avx512: the grid pipeline (grid and hgrid) uses the 8-wide layer only
+# (two packets a test), and gcc's AVX-512 code for the rest of it, its
+# 4-wide walk in mask registers, made it 4-14 % slower than the same code
+# in the avx2 build (results/notes/measurements.md); so it is compiled as
+# in the avx2 build.
+ifeq ($(SIMD),avx512)
+$(BUILD)/tracers/grid/grid_trace.o: CFLAGS += -mno-avx512f
+endif
+
 # The instruction-set check runs before anything else and must not use the
 # instructions it checks for: baseline x86-64 (the last -march wins).
 $(ISA_OBJ): CFLAGS += -march=x86-64

@@ -444,7 +444,7 @@ static enum err_status run_point(const struct figures_ctx *f, struct figures_poi
 /* Adds a round to p: its time ms, the process's CPU over wall time (util)
  * and other processes' cores (other) while it ran; the first timed round
  * also keeps run o's counts, build phases and image. */
-static enum err_status keep_round(struct figures_point *p, const struct one_run *o, double ms,
+static enum err_status keep_round(struct figures_point *p, struct one_run *o, double ms,
                                   double util, double other, struct err *e)
 {
     enum err_status st = ERR_OK;
@@ -452,10 +452,10 @@ static enum err_status keep_round(struct figures_point *p, const struct one_run 
         if (p->argv) {
             const cJSON *m = cJSON_GetObjectItemCaseSensitive(o->json, "modelled_cell_ms");
             p->modelled_cell_ms = cJSON_IsNumber(m) ? m->valuedouble : -1.0;
+            /* The point takes the run's JSON over. */
             cJSON_Delete(p->json);
-            p->json = cJSON_Duplicate(o->json, 1);
-            if (!p->json)
-                st = err_set(e, ERR_NOMEM, "out of memory");
+            p->json = o->json;
+            o->json = NULL;
         } else if (p->build_tracer) {
             p->build = o->fresh.build;
         } else {

@@ -2051,7 +2051,8 @@ static void simd_packets_gain_more(const struct simd_row *rows, unsigned n,
             struct estimate r = judge_ratio(&q->speedup, &p->speedup);
             struct test t = at_least(r, 1.0);
             tally_add(&tl, t);
-            tl.points |= bit(q->point) | bit(simd_point(simd_find(rows, n, scenes[s], single[k], 0, 4)));
+            tl.points |= bit(q->point) |
+                         bit(simd_point(simd_find(rows, n, scenes[s], single[k], 0, 4)));
             say_more(x->measured, sizeof x->measured, ", %s %.2fx", single[k],
                      est_of(&q->speedup).median);
         }

@@ -92,25 +92,28 @@ static bool same_f(float a, float b, int exact)
 #define TY_F float
 #define TY_I int32_t
 #define TY_M int32_t
+/* The twin's and the build's array form of op. */
+#define REF_(op) SW_CAT(SW_REF_PFX, op)
+#define SUT_(op) SW_CAT(SW_SUT_PFX, op)
 #define CHK1(op, e, A, OT, CMP)                                                            \
-    void SW_CAT(SW_REF_PFX, op)(const TY_##A *, OT *);                                                  \
+    void REF_(op)(const TY_##A *, OT *);                                                   \
     static unsigned chk_##op(void)                                                         \
     {                                                                                      \
-        CHECK_LOOP(#op, OT, SW_CAT(SW_REF_PFX, op)(IN_##A(0), want), SW_CAT(SW_SUT_PFX, op)(IN_##A(0), got), CMP(e)) \
+        CHECK_LOOP(#op, OT, REF_(op)(IN_##A(0), want), SUT_(op)(IN_##A(0), got), CMP(e))   \
     }
 #define CHK2(op, e, A, B, OT, CMP)                                                         \
-    void SW_CAT(SW_REF_PFX, op)(const TY_##A *, const TY_##B *, OT *);                                  \
+    void REF_(op)(const TY_##A *, const TY_##B *, OT *);                                   \
     static unsigned chk_##op(void)                                                         \
     {                                                                                      \
-        CHECK_LOOP(#op, OT, SW_CAT(SW_REF_PFX, op)(IN_##A(0), IN_##B(1), want),                         \
-                   SW_CAT(SW_SUT_PFX, op)(IN_##A(0), IN_##B(1), got), CMP(e))                           \
+        CHECK_LOOP(#op, OT, REF_(op)(IN_##A(0), IN_##B(1), want),                          \
+                   SUT_(op)(IN_##A(0), IN_##B(1), got), CMP(e))                            \
     }
 #define CHK3(op, e, A, B, C, OT, CMP)                                                      \
-    void SW_CAT(SW_REF_PFX, op)(const TY_##A *, const TY_##B *, const TY_##C *, OT *);                  \
+    void REF_(op)(const TY_##A *, const TY_##B *, const TY_##C *, OT *);                   \
     static unsigned chk_##op(void)                                                         \
     {                                                                                      \
-        CHECK_LOOP(#op, OT, SW_CAT(SW_REF_PFX, op)(IN_##A(0), IN_##B(1), IN_##C(2), want),              \
-                   SW_CAT(SW_SUT_PFX, op)(IN_##A(0), IN_##B(1), IN_##C(2), got), CMP(e))                \
+        CHECK_LOOP(#op, OT, REF_(op)(IN_##A(0), IN_##B(1), IN_##C(2), want),               \
+                   SUT_(op)(IN_##A(0), IN_##B(1), IN_##C(2), got), CMP(e))                 \
     }
 
 #define C__F_F(op, e) CHK1(op, e, F, float, CMP_F)

@@ -6,8 +6,8 @@
  * Tracing: The Bounding Interval Hierarchy", EGSR) is built on the host
  * (bih_build.c); the worker program (bih_trace.c) traces 4x4 packets of
  * primary rays and regrouped packets of secondary rays through it, with SIMD
- * over 4 rays (8 or 16 in the wide builds), on the Cell runtime. Only the tracer's own files and its tests
- * include this header.
+ * over 4 rays (8 or 16 in the wide builds), on the Cell runtime. Only the
+ * tracer's own files and its tests include this header.
  *
  * Main memory holds two arrays, both laid out in 128-byte lines, the unit of
  * the software cache through which the worker reads them (see bih_trace.c
@@ -61,7 +61,8 @@ struct spe;
 #define BIH_MAX_DEPTH 64u         /* deepest node; also the traversal stack's entries */
 #define BIH_DEFAULT_LEAF_SIZE 2u  /* triangles per leaf unless tracer_desc says otherwise */
 #define BIH_PACKET 16u            /* rays per packet: 4x4 pixels */
-#define BIH_VECS (BIH_PACKET / VW_LANES) /* vectors per packet: 4 on the SPU, 2 with AVX2, 1 with AVX-512 */
+/* Vectors per packet: 4 on the SPU, 2 with AVX2, 1 with AVX-512. */
+#define BIH_VECS (BIH_PACKET / VW_LANES)
 
 /* One BIH node (12 bytes; see the byte layout above). */
 struct bih_node {

@@ -6,8 +6,8 @@
  * form, as on the SPU; a build with AVX2 holds them in two 8-wide vectors,
  * one with AVX-512 in one 16-wide vector (ours, cell/simdw.h): the same
  * arithmetic lane for lane, so the same results and the same counts, which
- * stay the SPU's 4-wide work. The traversal is the kd-tree-style packet traversal of Wald et al.
- * (2001, "Interactive Rendering with Coherent Ray Tracing") that W&K §2.2
+ * stay the SPU's 4-wide work. The traversal is the kd-tree-style packet
+ * traversal of Wald et al. (2001, "Interactive Rendering with Coherent Ray Tracing") that W&K §2.2
  * adapt to the BIH's two clip planes: every ray keeps its own interval
  * [tnear, tfar]; at an inner node each ray's interval is cut by the near
  * child's far plane and the far child's near plane; the packet descends into
@@ -18,11 +18,11 @@
  * (bih_trace_packet). A popped entry is skipped when no active ray's
  * interval still starts before its nearest hit (early exit). Leaves test one
  * triangle against a vector of rays at a time (Möller & Trumbore 1997),
- * skipping vectors without an active ray. Each octant pass gathers its live lanes
- * into the leading vectors and runs a traversal instance specialised on
- * their number (1..4; 1..2 at 8 wide, 1 at 16), so a sparse packet pays only for
- * its live vectors; camera packets, whose rays share one origin, get their
- * own instance.
+ * skipping vectors without an active ray. Each octant pass gathers its live
+ * lanes into the leading vectors and runs a traversal instance specialised
+ * on their number (1..4; 1..2 at 8 wide, 1 at 16), so a sparse packet pays
+ * only for its live vectors; camera packets, whose rays share one origin,
+ * get their own instance.
  *
  * Secondary rays are regrouped as a packet tracer on the Cell has to: the
  * rays a packet's shading spawns are gathered by kind in the order they occur
@@ -204,7 +204,7 @@ static inline struct vwx3 wt_vertex(const struct bih_rays *r, unsigned k, const 
 
 static inline __attribute__((always_inline)) void
 isect_vec(struct bih_rays *r, unsigned k, vwb act, const struct bih_tri *tri, const bool co,
-       const vwf *o, const bool watertight)
+          const vwf *o, const bool watertight)
 {
     struct vwx3 ro = {co ? o[0] : r->o[0][k], co ? o[1] : r->o[1][k], co ? o[2] : r->o[2][k]};
     struct isectw x;
@@ -498,7 +498,8 @@ static bool common_origin(const struct bih_rays *r, unsigned lanes)
         memcpy(&bits, &f.f[l], sizeof bits);
         vwi ol = vwi_splat(bits);
         for (unsigned k = 0; k < BIH_VECS; k++)
-            same &= ~(((unsigned)vwb_movemask(vwi_neq(vwf_as_vwi(r->o[a][k]), ol))) << (VW_LANES * k));
+            same &= ~((unsigned)vwb_movemask(vwi_neq(vwf_as_vwi(r->o[a][k]), ol))
+                      << (VW_LANES * k));
     }
     return (same & lanes) == lanes;
 }
@@ -878,7 +879,8 @@ static void *bih_worker_begin(struct tracer *t, struct spe *spe, const struct jo
     w->tcache = swc_create(spe, "bih triangle cache", &td);
     w->scache = swc_create(spe, "bih shading cache", &sd);
     w->rays = ls_alloc(spe, "bih packet", sizeof *w->rays, _Alignof(struct bih_rays));
-    w->scratch = ls_alloc(spe, "bih gathered lanes", sizeof *w->scratch, _Alignof(struct bih_rays));
+    w->scratch =
+        ls_alloc(spe, "bih gathered lanes", sizeof *w->scratch, _Alignof(struct bih_rays));
     w->stack = ls_alloc(spe, "bih traversal stack", BIH_MAX_DEPTH * sizeof *w->stack,
                         _Alignof(struct stack_entry));
     w->stack_node = ls_alloc(spe, "bih traversal stack nodes",

@@ -112,10 +112,10 @@ static inline void isect_watertight(const struct grid_packet *p, const struct ra
 }
 
 #if VW_LANES >= 8
-/* Two packets in one 8-wide test (ours, AVX2 and AVX-512 builds): lanes 0-3 test packet
- * p, lanes 4-7 packet q, and each half keeps its own nearest per lane, as the
- * two accumulators of the unrolled 4-wide loop do (grid_trace.c), so the
- * results are the same bits. */
+/* Two packets in one 8-wide test (ours, AVX2 and AVX-512 builds): lanes 0-3
+ * test packet p, lanes 4-7 packet q, and each half keeps its own nearest
+ * per lane, as the two accumulators of the unrolled 4-wide loop do
+ * (grid_trace.c), so the results are the same bits. */
 struct ray8 {
     v8f ox, oy, oz, dx, dy, dz, tmin;
 };
